@@ -1,0 +1,103 @@
+cmake_minimum_required(VERSION 3.25)
+project(ocp_group VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OCP_GROUP_BUILD_TESTS "Build the test suite" ON)
+option(OCP_GROUP_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(OCP_GROUP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Each dependency is a Debian 12 package; name the package when it is missing.
+macro(ocp_require pkg debian)
+  find_package(${pkg} ${ARGN} QUIET)
+  if(NOT ${pkg}_FOUND)
+    message(FATAL_ERROR "ocp_group needs ${pkg}: install the Debian package '${debian}' "
+                        "(or run scripts/setup.sh)")
+  endif()
+endmacro()
+ocp_require(Eigen3 libeigen3-dev 3.4 NO_MODULE)
+ocp_require(SUNDIALS libsundials-dev 6.4)
+ocp_require(yaml-cpp libyaml-cpp-dev 0.7)
+ocp_require(CLI11 libcli11-dev)
+ocp_require(fmt libfmt-dev)
+find_package(Threads REQUIRED)
+
+set(OCP_WARNINGS -Wall -Wextra -Wpedantic)
+if(OCP_GROUP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ocp_group/version.hpp @ONLY)
+
+add_library(ocp_group_lib STATIC
+  src/model_registry.cpp
+  src/group.cpp
+  src/penalty_hamiltonian.cpp
+  src/search_space.cpp
+  src/shooting_evaluator.cpp
+  src/problem.cpp
+  src/example_problems.cpp
+  src/problem_loader.cpp
+  src/integrator.cpp
+  src/cvode_integrator.cpp
+  src/indirect_evaluator.cpp
+  src/direct_evaluator.cpp
+  src/worker_pool.cpp
+  src/modified_soma.cpp
+  src/verification.cpp
+  src/solve.cpp
+  src/output.cpp
+)
+add_library(ocp_group::ocp_group ALIAS ocp_group_lib)
+set_target_properties(ocp_group_lib PROPERTIES OUTPUT_NAME ocp_group EXPORT_NAME ocp_group)
+target_include_directories(ocp_group_lib PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:include>)
+target_compile_options(ocp_group_lib PRIVATE ${OCP_WARNINGS})
+target_link_libraries(ocp_group_lib
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE SUNDIALS::cvode_static SUNDIALS::nvecserial_static yaml-cpp fmt::fmt)
+
+add_executable(ocp_group apps/ocp_group.cpp apps/progress.cpp)
+target_compile_options(ocp_group PRIVATE ${OCP_WARNINGS})
+target_link_libraries(ocp_group PRIVATE ocp_group_lib CLI11::CLI11 fmt::fmt)
+target_compile_definitions(ocp_group PRIVATE OCP_GROUP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(OCP_GROUP_BUILD_BENCH)
+  foreach(b bench_evaluator bench_soma)
+    add_executable(${b} bench/${b}.cpp)
+    target_compile_options(${b} PRIVATE ${OCP_WARNINGS})
+    target_link_libraries(${b} PRIVATE ocp_group_lib fmt::fmt)
+  endforeach()
+endif()
+
+# --- install and exported package -------------------------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS ocp_group_lib EXPORT ocp_groupTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS ocp_group RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ocp_group DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/ocp_group/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ocp_group)
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ocp_group)
+install(EXPORT ocp_groupTargets NAMESPACE ocp_group:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocp_group)
+configure_package_config_file(cmake/ocp_groupConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/ocp_groupConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocp_group)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ocp_groupConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ocp_groupConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/ocp_groupConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocp_group)
+
+if(OCP_GROUP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,22 @@
+#pragma once
+// Helpers shared by the benchmark programs: repeated timing with the median reported.
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <vector>
+
+namespace ocp_group::bench {
+
+// Runs `body` `repeats` times and returns the median wall time in seconds.
+inline double median_seconds(int repeats, const std::function<void()>& body) {
+  std::vector<double> t;
+  for (int r = 0; r < repeats; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    body();
+    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+}  // namespace ocp_group::bench

@@ -1,0 +1,30 @@
+#pragma once
+// The direct method (SPEC §4): q = [K node values per control component (component-major), q_T].
+// Each control is linear between nodes t_k = kΔt, clipped to its bounds, held after the last node.
+#include "ocp_group/shooting_evaluator.hpp"
+
+namespace ocp_group {
+
+class DirectEvaluator final : public ShootingEvaluator {
+ public:
+  explicit DirectEvaluator(const Problem& problem);
+
+  Method method() const override { return Method::kDirect; }
+  const SearchSpace& search_space() const override { return space_; }
+  std::vector<std::string> parameter_names() const override;
+  std::unique_ptr<EvaluatorScratch> make_scratch(const IntegratorSettings* settings = nullptr) const override;
+  Evaluation evaluate(std::span<const double> q, EvaluatorScratch& scratch,
+                      Trajectory* trajectory = nullptr) const override;
+  std::vector<std::string> trajectory_columns() const override;
+
+  int node_count() const { return nodes_; }
+  // The group's control vector at time t for search vector q.
+  void control_at(std::span<const double> q, double t, double* u) const;
+
+ private:
+  int nodes_;
+  SearchSpace space_;
+  std::vector<double> node_times_;
+};
+
+}  // namespace ocp_group

@@ -1,0 +1,75 @@
+#pragma once
+// The modified SOMA of SPEC §5 (Algorithm 1 with the historical vector), as a seeded object with
+// evolve(): any objective over a SearchSpace. Same seed ⇒ same result for every thread count.
+#include <Eigen/Dense>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "ocp_group/search_space.hpp"
+#include "ocp_group/soma_options.hpp"
+
+namespace ocp_group {
+
+// What the optimizer minimises. value() must be safe to call from several threads at once, each
+// with its own scratch (from make_scratch()).
+class Objective {
+ public:
+  class Scratch {
+   public:
+    virtual ~Scratch() = default;
+  };
+  virtual ~Objective() = default;
+  virtual std::unique_ptr<Scratch> make_scratch() const { return nullptr; }
+  virtual double value(std::span<const double> q, Scratch* scratch) const = 0;
+};
+
+// An Objective from a plain function, for tests and small examples.
+class FunctionObjective final : public Objective {
+ public:
+  explicit FunctionObjective(std::function<double(std::span<const double>)> f) : f_(std::move(f)) {}
+  double value(std::span<const double> q, Scratch*) const override { return f_(q); }
+
+ private:
+  std::function<double(std::span<const double>)> f_;
+};
+
+struct GenerationRecord {
+  int generation = 0;        // 0 is the initial population
+  long long evaluations = 0; // cumulative
+  double best = 0.0;
+  double median = 0.0;
+  double wall_seconds = 0.0;
+};
+
+enum class SomaStop { kGenerations, kEvaluationBudget, kTargetReached, kStalled, kInterrupted };
+const char* to_string(SomaStop stop);
+
+struct SomaResult {
+  Eigen::VectorXd best;
+  double best_value = 0.0;
+  long long evaluations = 0;
+  double wall_seconds = 0.0;
+  int threads = 1;
+  SomaStop stop = SomaStop::kGenerations;
+  std::vector<GenerationRecord> log;
+  std::string message;
+};
+
+// Called after each generation with its record and the best vector so far; return false to stop.
+using SomaProgress = std::function<bool(const GenerationRecord&, const Eigen::VectorXd& best)>;
+
+class ModifiedSoma {
+ public:
+  // Throws std::invalid_argument, naming every bad value, if !options.IsValid().
+  explicit ModifiedSoma(SomaOptions options);
+  const SomaOptions& options() const { return options_; }
+  SomaResult evolve(const Objective& objective, const SearchSpace& space, const SomaProgress& progress = {}) const;
+
+ private:
+  SomaOptions options_;
+};
+
+}  // namespace ocp_group

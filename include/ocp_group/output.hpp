@@ -1,0 +1,37 @@
+#pragma once
+// Files a run writes (README "Outputs"): trajectory.csv, log.csv, summary.yaml, and series.yaml for
+// a series. Every file is written whole or not at all: to a temporary name, then renamed.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "ocp_group/problem.hpp"
+#include "ocp_group/solve.hpp"
+
+namespace ocp_group {
+
+struct RunInfo {
+  std::uint64_t seed = 0;
+  int threads = 1;
+  std::string command_line;
+};
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
+// The problem in the problem-file format (docs/problem-format.md); load_problem reads it back.
+std::string problem_yaml(const Problem& problem);
+std::string trajectory_csv(const Problem& problem, const Solution& solution);
+std::string log_csv(const SomaResult& search);
+std::string summary_yaml(const Problem& problem, const Solution& solution, const RunInfo& info);
+// Writes trajectory.csv, log.csv (searches only) and summary.yaml into dir (created if needed).
+void write_run(const std::filesystem::path& dir, const Problem& problem, const Solution& solution, const RunInfo& info);
+
+struct SeriesEntry {
+  std::string directory;
+  std::uint64_t seed = 0;
+  Solution solution;
+};
+std::string series_yaml(const Problem& problem, Method method, const std::vector<SeriesEntry>& runs);
+
+}  // namespace ocp_group

@@ -1,0 +1,43 @@
+#pragma once
+// The run-time face of a robot model. Concrete models are small templated structs (see models/);
+// ModelAdapter<M> (model_adapter.hpp) turns one into a RobotModel. A RobotModel is immutable, so any
+// number of threads may share one.
+#include <Eigen/Dense>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ocp_group {
+
+class RobotModel {
+ public:
+  virtual ~RobotModel() = default;
+
+  virtual std::string_view name() const = 0;
+  virtual int state_size() const = 0;
+  virtual int control_size() const = 0;
+  // Indices of the planar position (x, y) inside the state: phase constraints act on it.
+  virtual int position_x_index() const = 0;
+  virtual int position_y_index() const = 0;
+  virtual const std::vector<std::string>& state_names() const = 0;
+  virtual const std::vector<std::string>& control_names() const = 0;
+  // The PMP control law (bang-bang with special modes) maximises H only for control-affine models.
+  virtual bool control_affine() const = 0;
+
+  // dx = f(x, u).
+  virtual void dynamics(const double* x, const double* u, double* dx) const = 0;
+  // A = ∂f/∂x, B = ∂f/∂u by automatic differentiation.
+  virtual void jacobians(const double* x, const double* u, Eigen::MatrixXd& A, Eigen::MatrixXd& B) const = 0;
+  // dx = f(x, u) and dpsi = -(∂f/∂x)ᵀ psi: the model's share of the costate equation. Uses the
+  // model's closed form where it has one, automatic differentiation otherwise.
+  virtual void state_costate(const double* x, const double* u, const double* psi, double* dx,
+                             double* dpsi) const = 0;
+  // sigma = g · (∂f/∂u)ᵀ psi, the switching functions (g = switching_gain, see the models).
+  virtual void switching(const double* x, const double* psi, double* sigma) const = 0;
+  // The same two by automatic differentiation only, so tests can compare the closed forms.
+  virtual void state_costate_autodiff(const double* x, const double* u, const double* psi, double* dx,
+                                      double* dpsi) const = 0;
+  virtual void switching_autodiff(const double* x, const double* psi, double* sigma) const = 0;
+};
+
+}  // namespace ocp_group

@@ -1,0 +1,20 @@
+#pragma once
+// The box an optimizer searches, with an optional block of components kept on the unit sphere.
+#include <Eigen/Dense>
+#include <string>
+
+namespace ocp_group {
+
+struct SearchSpace {
+  Eigen::VectorXd lower;
+  Eigen::VectorXd upper;
+  int sphere_begin = 0;  // components [sphere_begin, sphere_begin + sphere_size) have unit norm
+  int sphere_size = 0;
+
+  int dimension() const { return static_cast<int>(lower.size()); }
+  bool IsValid(std::string* why) const;
+  // Clip the box components and normalise the sphere block, in place.
+  void project(double* q) const;
+};
+
+}  // namespace ocp_group

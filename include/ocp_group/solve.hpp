@@ -1,0 +1,45 @@
+#pragma once
+// One run of a method on a problem: search (or evaluate a given vector), record the trajectory,
+// verify independently. This is what the ocp_group command does for each run.
+#include <Eigen/Dense>
+#include <string>
+
+#include "ocp_group/modified_soma.hpp"
+#include "ocp_group/problem.hpp"
+#include "ocp_group/verification.hpp"
+
+namespace ocp_group {
+
+enum class SolutionStatus {
+  kSolved,         // targets reached (Σδ < ε) and the independent simulation agrees
+  kTargetMissed,   // the best vector ends with Σδ ≥ ε
+  kUnverified,     // the independent simulation disagrees with the search, or failed
+  kFailed,         // the best vector's own integration failed
+};
+const char* to_string(SolutionStatus status);
+
+struct Solution {
+  Method method = Method::kPmp;
+  SolutionStatus status = SolutionStatus::kFailed;
+  std::string message;
+  bool searched = false;     // false for an evaluation of a given vector
+  bool interrupted = false;  // the search was stopped before its budget
+  Eigen::VectorXd q;
+  std::vector<std::string> parameter_names;
+  std::vector<std::string> trajectory_columns;
+  Evaluation evaluation;
+  Trajectory trajectory;
+  Verification verification;
+  SomaResult search;
+  long long failed_evaluations = 0;
+  double wall_seconds = 0.0;
+
+  std::string BriefReport() const;
+  std::string FullReport() const;
+};
+
+// The method's generations come from the problem (pmp.generations or direct.generations).
+Solution solve(const Problem& problem, Method method, const SomaProgress& progress = {});
+Solution evaluate_vector(const Problem& problem, Method method, const Eigen::VectorXd& q);
+
+}  // namespace ocp_group

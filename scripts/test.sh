@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Quick start 2: set up, build, and run the whole test suite through ctest.
+# With --sanitize, builds into build-asan/ with AddressSanitizer and UndefinedBehaviorSanitizer.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+if [[ "${1:-}" == "--sanitize" ]]; then
+  export BUILD_DIR=build-asan BUILD_TYPE=RelWithDebInfo
+  scripts/build.sh -DOCP_GROUP_SANITIZE=ON -DOCP_GROUP_BUILD_BENCH=OFF
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  export OCP_GROUP_SANITIZED=1
+else
+  export BUILD_DIR=build
+  scripts/build.sh
+fi
+ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" --timeout 600

@@ -1,0 +1,287 @@
+#include "ocp_group/output.hpp"
+
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include "ocp_group/version.hpp"
+
+namespace ocp_group {
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
+  std::filesystem::path tmp = path;
+  tmp += ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << content;
+    out.flush();
+    if (!out) {
+      std::filesystem::remove(tmp);
+      throw std::runtime_error("cannot write " + tmp.string());
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp);
+    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
+  }
+}
+
+namespace {
+
+YAML::Emitter& seq(YAML::Emitter& e, const Eigen::VectorXd& v) {
+  e << YAML::Flow << YAML::BeginSeq;
+  for (int i = 0; i < v.size(); ++i) e << v[i];
+  return e << YAML::EndSeq;
+}
+YAML::Emitter& pair(YAML::Emitter& e, double lo, double hi) {
+  return e << YAML::Flow << YAML::BeginSeq << lo << hi << YAML::EndSeq;
+}
+// YAML has no infinity literal that every reader takes; write .inf the way YAML 1.2 spells it.
+void number(YAML::Emitter& e, double v) {
+  if (std::isinf(v)) e << (v > 0 ? ".inf" : "-.inf");
+  else if (std::isnan(v)) e << ".nan";
+  else e << v;
+}
+
+void emit_problem(YAML::Emitter& e, const Problem& p) {
+  e << YAML::BeginMap;
+  e << YAML::Key << "robots" << YAML::Value << YAML::BeginSeq;
+  for (const Robot& r : p.group.robots()) {
+    e << YAML::BeginMap;
+    e << YAML::Key << "name" << YAML::Value << r.name;
+    e << YAML::Key << "model" << YAML::Value << std::string(r.model->name());
+    e << YAML::Key << "initial" << YAML::Value;
+    seq(e, r.initial);
+    e << YAML::Key << "target" << YAML::Value;
+    seq(e, r.target);
+    e << YAML::Key << "control_lower" << YAML::Value;
+    seq(e, r.control_lower);
+    e << YAML::Key << "control_upper" << YAML::Value;
+    seq(e, r.control_upper);
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+  for (const CircularObstacle& o : p.group.obstacles()) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "center" << YAML::Value;
+    pair(e, o.x, o.y);
+    e << YAML::Key << "radius" << YAML::Value << o.radius << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "min_distance" << YAML::Value << p.group.min_distance();
+  e << YAML::Key << "epsilon" << YAML::Value << p.cost.epsilon;
+  e << YAML::Key << "epsilon0" << YAML::Value << p.cost.epsilon0;
+  e << YAML::Key << "weights" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "a" << YAML::Value
+    << p.cost.a << YAML::Key << "b" << YAML::Value << p.cost.b << YAML::Key << "c" << YAML::Value << p.cost.c
+    << YAML::EndMap;
+  e << YAML::Key << "objective" << YAML::Value << to_string(p.cost.objective);
+  e << YAML::Key << "pmp" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "t_plus" << YAML::Value << p.pmp.t_plus;
+  e << YAML::Key << "psi_bounds" << YAML::Value;
+  pair(e, p.pmp.psi_lower, p.pmp.psi_upper);
+  e << YAML::Key << "time_shift_bounds" << YAML::Value;
+  pair(e, p.pmp.shift_lower, p.pmp.shift_upper);
+  e << YAML::Key << "generations" << YAML::Value << p.pmp.generations << YAML::EndMap;
+  e << YAML::Key << "direct" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "t_plus" << YAML::Value << p.direct.t_plus;
+  e << YAML::Key << "dt" << YAML::Value << p.direct.dt;
+  e << YAML::Key << "node_bounds" << YAML::Value;
+  pair(e, p.direct.node_lower, p.direct.node_upper);
+  e << YAML::Key << "time_shift_bounds" << YAML::Value;
+  pair(e, p.direct.shift_lower, p.direct.shift_upper);
+  e << YAML::Key << "generations" << YAML::Value << p.direct.generations << YAML::EndMap;
+  const SomaOptions& o = p.optimizer;
+  e << YAML::Key << "optimizer" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "population" << YAML::Value << o.population;
+  e << YAML::Key << "path_length" << YAML::Value << o.path_length;
+  e << YAML::Key << "step" << YAML::Value << o.step;
+  e << YAML::Key << "prt" << YAML::Value << o.prt;
+  e << YAML::Key << "alpha" << YAML::Value << o.alpha;
+  e << YAML::Key << "beta" << YAML::Value << o.beta;
+  e << YAML::Key << "tournament" << YAML::Value << o.tournament;
+  e << YAML::Key << "seed" << YAML::Value << o.seed;
+  e << YAML::Key << "threads" << YAML::Value << o.threads;
+  e << YAML::Key << "max_evaluations" << YAML::Value << o.max_evaluations;
+  e << YAML::Key << "stall_generations" << YAML::Value << o.stall_generations;
+  if (std::isfinite(o.target_value)) e << YAML::Key << "target_value" << YAML::Value << o.target_value;
+  e << YAML::EndMap;
+  const IntegratorSettings& s = p.integrator;
+  e << YAML::Key << "integrator" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "type" << YAML::Value << to_string(s.kind);
+  e << YAML::Key << "rtol" << YAML::Value << s.rtol;
+  e << YAML::Key << "atol" << YAML::Value << s.atol;
+  e << YAML::Key << "max_steps" << YAML::Value << s.max_steps;
+  e << YAML::Key << "max_step" << YAML::Value << s.max_step;
+  e << YAML::Key << "max_events" << YAML::Value << s.max_events;
+  e << YAML::Key << "rk4_dt" << YAML::Value << s.rk4_dt;
+  e << YAML::Key << "output_dt" << YAML::Value << s.output_dt;
+  e << YAML::Key << "stop_check_dt" << YAML::Value << s.stop_check_dt;
+  e << YAML::EndMap;
+  e << YAML::EndMap;
+}
+
+void emit_evaluation_fields(YAML::Emitter& e, double t_f, double J, double F, double sum_delta, double p_phi,
+                            double p_chi) {
+  e << YAML::Key << "t_f" << YAML::Value << t_f;
+  e << YAML::Key << "J" << YAML::Value << J;
+  e << YAML::Key << "F" << YAML::Value << F;
+  e << YAML::Key << "terminal_error" << YAML::Value << sum_delta;
+  e << YAML::Key << "P_phi" << YAML::Value << p_phi;
+  e << YAML::Key << "P_chi" << YAML::Value << p_chi;
+}
+
+}  // namespace
+
+std::string problem_yaml(const Problem& problem) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(15);
+  emit_problem(e, problem);
+  return std::string(e.c_str()) + "\n";
+}
+
+std::string trajectory_csv(const Problem& problem, const Solution& s) {
+  const Group& g = problem.group;
+  std::ostringstream o;
+  o << std::setprecision(12);
+  o << "t";
+  for (const auto& c : s.trajectory_columns) o << "," << c;
+  for (const Robot& r : g.robots()) o << "," << r.name << "_delta";
+  for (const Robot& r : g.robots()) o << "," << r.name << "_obstacle_clearance";
+  for (const Robot& r : g.robots()) o << "," << r.name << "_robot_distance";
+  o << "\n";
+  for (const auto& row : s.trajectory.rows) {
+    for (std::size_t i = 0; i < row.size(); ++i) o << (i ? "," : "") << row[i];
+    const double* x = row.data() + 1;
+    for (int j = 0; j < g.robot_count(); ++j) o << "," << g.terminal_error(x, j);
+    for (int j = 0; j < g.robot_count(); ++j) o << "," << g.obstacle_clearance(x, j);
+    for (int j = 0; j < g.robot_count(); ++j) o << "," << g.nearest_robot_distance(x, j);
+    o << "\n";
+  }
+  return o.str();
+}
+
+std::string log_csv(const SomaResult& search) {
+  std::ostringstream o;
+  o << std::setprecision(12) << "generation,evaluations,best,median,wall_seconds\n";
+  for (const GenerationRecord& r : search.log)
+    o << r.generation << "," << r.evaluations << "," << r.best << "," << r.median << "," << r.wall_seconds << "\n";
+  return o.str();
+}
+
+std::string summary_yaml(const Problem& problem, const Solution& s, const RunInfo& info) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(12);
+  e << YAML::BeginMap;
+  e << YAML::Key << "program" << YAML::Value << "ocp_group";
+  e << YAML::Key << "version" << YAML::Value << kVersion;
+  if (!info.command_line.empty()) e << YAML::Key << "command" << YAML::Value << info.command_line;
+  e << YAML::Key << "method" << YAML::Value << to_string(s.method);
+  e << YAML::Key << "mode" << YAML::Value << (s.searched ? "search" : "evaluate");
+  e << YAML::Key << "status" << YAML::Value << to_string(s.status);
+  e << YAML::Key << "message" << YAML::Value << s.message;
+  e << YAML::Key << "interrupted" << YAML::Value << s.interrupted;
+  e << YAML::Key << "integration_status" << YAML::Value << to_string(s.evaluation.status);
+  emit_evaluation_fields(e, s.evaluation.t_f, s.evaluation.J, s.evaluation.F, s.evaluation.sum_delta,
+                         s.evaluation.p_phi, s.evaluation.p_chi);
+  e << YAML::Key << "evaluations" << YAML::Value << (s.searched ? s.search.evaluations : 1LL);
+  e << YAML::Key << "failed_evaluations" << YAML::Value << s.failed_evaluations;
+  if (s.searched) {
+    e << YAML::Key << "generations" << YAML::Value << (s.search.log.empty() ? 0 : s.search.log.back().generation);
+    e << YAML::Key << "stop_reason" << YAML::Value << to_string(s.search.stop);
+  }
+  e << YAML::Key << "wall_seconds" << YAML::Value << s.wall_seconds;
+  e << YAML::Key << "seed" << YAML::Value << info.seed;
+  e << YAML::Key << "threads" << YAML::Value << info.threads;
+  e << YAML::Key << "best_vector" << YAML::Value;
+  seq(e, s.q);
+  e << YAML::Key << "parameter_names" << YAML::Value << YAML::Flow << s.parameter_names;
+  const Verification& v = s.verification;
+  e << YAML::Key << "verified" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "simulated" << YAML::Value << v.simulated;
+  e << YAML::Key << "method" << YAML::Value
+    << "state equations under the method's controls, CVODE rtol 1e-10, dense samples every 1e-3 s";
+  emit_evaluation_fields(e, v.t_f, v.J, v.F, v.terminal_error, v.p_phi, v.p_chi);
+  e << YAML::Key << "min_obstacle_clearance" << YAML::Value;
+  number(e, v.min_obstacle_clearance);
+  e << YAML::Key << "min_robot_distance" << YAML::Value;
+  number(e, v.min_robot_distance);
+  e << YAML::Key << "required_robot_distance" << YAML::Value << problem.group.min_distance();
+  if (s.method == Method::kPmp) {
+    e << YAML::Key << "hamiltonian_drift" << YAML::Value;
+    number(e, v.hamiltonian_drift);
+  }
+  e << YAML::Key << "agrees_with_search" << YAML::Value << v.consistent();
+  e << YAML::Key << "discrepancies" << YAML::Value << YAML::BeginSeq;
+  for (const auto& d : v.discrepancies) e << d;
+  e << YAML::EndSeq;
+  e << YAML::Key << "message" << YAML::Value << v.message;
+  e << YAML::EndMap;
+  e << YAML::Key << "settings" << YAML::Value;
+  emit_problem(e, problem);
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+void write_run(const std::filesystem::path& dir, const Problem& problem, const Solution& solution, const RunInfo& info) {
+  std::filesystem::create_directories(dir);
+  // Build every text first, so a failure while formatting writes nothing.
+  const std::string trajectory = trajectory_csv(problem, solution);
+  const std::string log = solution.searched ? log_csv(solution.search) : std::string();
+  const std::string summary = summary_yaml(problem, solution, info);
+  write_file_atomically(dir / "trajectory.csv", trajectory);
+  if (solution.searched) write_file_atomically(dir / "log.csv", log);
+  write_file_atomically(dir / "summary.yaml", summary);
+}
+
+std::string series_yaml(const Problem& problem, Method method, const std::vector<SeriesEntry>& runs) {
+  (void)problem;
+  std::vector<double> J, tf;
+  for (const auto& r : runs) {
+    J.push_back(r.solution.evaluation.J);
+    tf.push_back(r.solution.evaluation.t_f);
+  }
+  auto stats = [](YAML::Emitter& e, const char* name, std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const double median = v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+    e << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "best" << YAML::Value
+      << (v.empty() ? 0.0 : v.front()) << YAML::Key << "median" << YAML::Value << median << YAML::Key << "worst"
+      << YAML::Value << (v.empty() ? 0.0 : v.back()) << YAML::EndMap;
+  };
+  YAML::Emitter e;
+  e.SetDoublePrecision(12);
+  e << YAML::BeginMap;
+  e << YAML::Key << "method" << YAML::Value << to_string(method);
+  e << YAML::Key << "runs" << YAML::Value << runs.size();
+  stats(e, "J", J);
+  stats(e, "t_f", tf);
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < runs.size(); ++i)
+    if (J[i] < J[best]) best = i;
+  if (!runs.empty()) e << YAML::Key << "best_run" << YAML::Value << runs[best].directory;
+  e << YAML::Key << "seeds" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const auto& r : runs) e << r.seed;
+  e << YAML::EndSeq;
+  e << YAML::Key << "run_list" << YAML::Value << YAML::BeginSeq;
+  for (const auto& r : runs) {
+    const Solution& s = r.solution;
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "dir" << YAML::Value << r.directory << YAML::Key << "seed"
+      << YAML::Value << r.seed << YAML::Key << "status" << YAML::Value << to_string(s.status) << YAML::Key << "J"
+      << YAML::Value << s.evaluation.J << YAML::Key << "t_f" << YAML::Value << s.evaluation.t_f << YAML::Key
+      << "verified_J" << YAML::Value << s.verification.J << YAML::Key << "wall_seconds" << YAML::Value
+      << s.wall_seconds << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+}  // namespace ocp_group

@@ -1,0 +1,350 @@
+#include "ocp_group/problem_loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <set>
+#include <sstream>
+
+#include "ocp_group/model_registry.hpp"
+
+namespace {
+// Numbers in messages as a person writes them (2.5, not 2.500000).
+std::string num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+}  // namespace
+
+namespace ocp_group {
+
+ProblemError::ProblemError(const std::string& source, int line, const std::string& key_path, const std::string& what)
+    : std::runtime_error(source + ":" + std::to_string(line) + ": " + (key_path.empty() ? "(top level)" : key_path) +
+                         ": " + what),
+      key_path_(key_path),
+      line_(line) {}
+
+namespace {
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+// A YAML node with the path that led to it, so every message can say where it is.
+class Entry {
+ public:
+  Entry(const YAML::Node& node, std::string path, const std::string* source, int line)
+      : node_(node), path_(std::move(path)), source_(source), line_(line) {}
+
+  [[noreturn]] void fail(const std::string& what) const { throw ProblemError(*source_, line_, path_, what); }
+  const std::string& path() const { return path_; }
+  bool defined() const { return node_.IsDefined(); }
+
+  // A mapping whose keys must all be in `allowed`.
+  void expect_map(std::initializer_list<const char*> allowed) const {
+    if (!node_.IsMap()) fail("must be a mapping with keys " + join({allowed.begin(), allowed.end()}));
+    std::set<std::string> ok(allowed.begin(), allowed.end());
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.as<std::string>();
+      if (!ok.count(key)) {
+        const int line = kv.first.Mark().line + 1;
+        throw ProblemError(*source_, line, child_path(key),
+                           "unknown key; allowed here: " + join({allowed.begin(), allowed.end()}));
+      }
+    }
+  }
+  // A child of a mapping; messages about it point at its key's line (an absent key: this node's).
+  Entry operator[](const char* key) const {
+    int line = line_;
+    if (node_.IsMap())
+      for (const auto& kv : node_)
+        if (kv.first.Scalar() == key) line = kv.first.Mark().line + 1;
+    return Entry(node_[key], child_path(key), source_, line);
+  }
+  Entry required(const char* key) const {
+    Entry e = (*this)[key];
+    if (!e.defined()) e.fail(std::string("missing required key '") + key + "' in " + (path_.empty() ? "the file" : path_));
+    if (e.node_.IsNull()) e.fail("missing value");
+    return e;
+  }
+
+  std::size_t sequence_size() const {
+    if (!node_.IsSequence()) fail("must be a list");
+    return node_.size();
+  }
+  Entry at(std::size_t i) const {
+    const YAML::Node item = node_[i];
+    const int line = item.Mark().line >= 0 ? item.Mark().line + 1 : line_;
+    return Entry(item, path_ + "[" + std::to_string(i) + "]", source_, line);
+  }
+
+  double number() const {
+    if (!node_.IsScalar()) fail("must be a number");
+    double v;
+    try {
+      v = node_.as<double>();
+    } catch (const YAML::Exception&) {
+      fail("must be a number, got '" + node_.Scalar() + "'");
+    }
+    if (!std::isfinite(v)) fail("must be a finite number");
+    return v;
+  }
+  long long integer() const {
+    if (!node_.IsScalar()) fail("must be an integer");
+    try {
+      return node_.as<long long>();
+    } catch (const YAML::Exception&) {
+      fail("must be an integer, got '" + node_.Scalar() + "'");
+    }
+  }
+  std::string text() const {
+    if (!node_.IsScalar()) fail("must be a string");
+    return node_.Scalar();
+  }
+  Eigen::VectorXd vector(int expected_size, const std::string& what_size) const {
+    const std::size_t n = sequence_size();
+    if (expected_size >= 0 && static_cast<int>(n) != expected_size)
+      fail("must have " + std::to_string(expected_size) + " numbers (" + what_size + "), got " + std::to_string(n));
+    Eigen::VectorXd v(n);
+    for (std::size_t i = 0; i < n; ++i) v[i] = at(i).number();
+    return v;
+  }
+
+  // Optional scalar settings: keep the default when the key is absent.
+  void optional(const char* key, double& out) const {
+    if ((*this)[key].defined()) out = required(key).number();
+  }
+  void optional(const char* key, int& out) const {
+    if ((*this)[key].defined()) out = static_cast<int>(required(key).integer());
+  }
+  void optional(const char* key, long& out) const {
+    if ((*this)[key].defined()) out = static_cast<long>(required(key).integer());
+  }
+  void optional(const char* key, long long& out) const {
+    if ((*this)[key].defined()) out = required(key).integer();
+  }
+  void optional_bounds(const char* key, double& lo, double& hi, bool strict) const {
+    if (!(*this)[key].defined()) return;
+    const Entry e = required(key);
+    const Eigen::VectorXd b = e.vector(2, "[lower, upper]");
+    if (strict ? !(b[0] < b[1]) : !(b[0] <= b[1]))
+      e.fail(std::string("lower bound must be ") + (strict ? "below" : "at most") + " the upper bound, got [" +
+             num(b[0]) + ", " + num(b[1]) + "]");
+    lo = b[0];
+    hi = b[1];
+  }
+  void positive(double v, const char* key, bool allow_zero = false) const {
+    if (allow_zero ? v < 0.0 : v <= 0.0)
+      (*this)[key].fail(std::string("must be ") + (allow_zero ? ">= 0" : "> 0") + ", got " + num(v));
+  }
+
+ private:
+  std::string child_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  YAML::Node node_;
+  std::string path_;
+  const std::string* source_;
+  int line_;
+};
+
+// Settings structs check themselves; their messages start with the field name, which is the key.
+template <class Settings>
+void fail_if_invalid(const Entry& section, const Settings& settings) {
+  std::string why;
+  if (settings.IsValid(&why)) return;
+  const std::string key = why.substr(0, why.find(' '));
+  const Entry field = section[key.c_str()];
+  (field.defined() ? field : section).fail(why);
+}
+
+Robot read_robot(const Entry& e, int index) {
+  e.expect_map({"name", "model", "initial", "target", "control_lower", "control_upper"});
+  Robot r;
+  r.name = e["name"].defined() ? e.required("name").text() : std::string("r").append(std::to_string(index + 1));
+  const Entry model = e.required("model");
+  r.model = ModelRegistry::instance().find(model.text());
+  if (!r.model) model.fail("unknown model '" + model.text() + "'; allowed: " + join(ModelRegistry::instance().names()));
+  const int n = r.model->state_size(), m = r.model->control_size();
+  const std::string states = join(r.model->state_names()), controls = join(r.model->control_names());
+  r.initial = e.required("initial").vector(n, std::string(r.model->name()) + " state: " + states);
+  r.target = e.required("target").vector(n, std::string(r.model->name()) + " state: " + states);
+  const Entry lo = e.required("control_lower"), hi = e.required("control_upper");
+  r.control_lower = lo.vector(m, std::string(r.model->name()) + " controls: " + controls);
+  r.control_upper = hi.vector(m, std::string(r.model->name()) + " controls: " + controls);
+  for (int i = 0; i < m; ++i)
+    if (!(r.control_lower[i] < r.control_upper[i]))
+      lo.fail("each lower bound must be below its upper bound; " + r.model->control_names()[i] + ": " +
+              num(r.control_lower[i]) + " >= " + num(r.control_upper[i]));
+  return r;
+}
+
+void read_optimizer(const Entry& e, SomaOptions& o) {
+  e.expect_map({"population", "path_length", "step", "prt", "alpha", "beta", "tournament", "seed", "threads",
+                "max_evaluations", "stall_generations", "target_value"});
+  e.optional("population", o.population);
+  e.optional("path_length", o.path_length);
+  e.optional("step", o.step);
+  e.optional("prt", o.prt);
+  e.optional("alpha", o.alpha);
+  e.optional("beta", o.beta);
+  e.optional("tournament", o.tournament);
+  if (e["seed"].defined()) {
+    const long long s = e.required("seed").integer();
+    if (s < 0) e["seed"].fail("must be >= 0");
+    o.seed = static_cast<std::uint64_t>(s);
+  }
+  e.optional("threads", o.threads);
+  e.optional("max_evaluations", o.max_evaluations);
+  e.optional("stall_generations", o.stall_generations);
+  e.optional("target_value", o.target_value);
+  fail_if_invalid(e, o);
+}
+
+void read_integrator(const Entry& e, IntegratorSettings& s) {
+  e.expect_map({"type", "rtol", "atol", "max_steps", "max_step", "max_events", "rk4_dt", "output_dt", "stop_check_dt"});
+  if (e["type"].defined()) {
+    const Entry t = e.required("type");
+    const std::string v = t.text();
+    if (v == "cvode") s.kind = IntegratorKind::kCvode;
+    else if (v == "rk4") s.kind = IntegratorKind::kRk4;
+    else t.fail("unknown integrator '" + v + "'; allowed: cvode, rk4");
+  }
+  e.optional("rtol", s.rtol);
+  e.optional("atol", s.atol);
+  e.optional("max_steps", s.max_steps);
+  e.optional("max_step", s.max_step);
+  e.optional("max_events", s.max_events);
+  e.optional("rk4_dt", s.rk4_dt);
+  e.optional("output_dt", s.output_dt);
+  e.optional("stop_check_dt", s.stop_check_dt);
+  fail_if_invalid(e, s);
+}
+
+Problem read_problem(const YAML::Node& root, const std::string& source) {
+  Problem p;
+  p.source = source;
+  const Entry top(root, "", &p.source, root.Mark().line >= 0 ? root.Mark().line + 1 : 1);
+  if (!root.IsMap()) top.fail("the file must be a YAML mapping (see docs/problem-format.md)");
+  top.expect_map({"robots", "obstacles", "min_distance", "epsilon", "epsilon0", "weights", "objective", "pmp",
+                  "direct", "optimizer", "integrator"});
+
+  const Entry robots = top.required("robots");
+  const std::size_t count = robots.sequence_size();
+  if (count == 0) robots.fail("must list at least one robot");
+  std::vector<Robot> list;
+  for (std::size_t j = 0; j < count; ++j) list.push_back(read_robot(robots.at(j), static_cast<int>(j)));
+
+  std::vector<CircularObstacle> obstacles;
+  const Entry obs = top.required("obstacles");
+  for (std::size_t i = 0; i < obs.sequence_size(); ++i) {
+    const Entry o = obs.at(i);
+    o.expect_map({"center", "radius"});
+    const Eigen::VectorXd c = o.required("center").vector(2, "[x, y]");
+    const double r = o.required("radius").number();
+    o.positive(r, "radius");
+    obstacles.push_back({c[0], c[1], r});
+  }
+  const double d = top.required("min_distance").number();
+  top.positive(d, "min_distance", /*allow_zero=*/true);
+
+  // Phase constraints must hold where the robots start and where they must end.
+  for (std::size_t j = 0; j < count; ++j) {
+    const Robot& r = list[j];
+    const int ix = r.model->position_x_index(), iy = r.model->position_y_index();
+    for (const auto& [key, state] : {std::pair{"initial", &r.initial}, std::pair{"target", &r.target}})
+      for (std::size_t i = 0; i < obstacles.size(); ++i) {
+        const CircularObstacle& o = obstacles[i];
+        const double dist = std::hypot((*state)[ix] - o.x, (*state)[iy] - o.y);
+        if (dist < o.radius)
+          robots.at(j)[key].fail(std::string("robot '") + r.name + "' " + (std::string(key) == "initial" ? "starts" : "ends") +
+                                 " inside obstacle " + std::to_string(i) + " (distance " + num(dist) +
+                                 " from its centre, radius " + num(o.radius) + ")");
+      }
+    for (std::size_t k = 0; k < j; ++k)
+      for (const char* key : {"initial", "target"}) {
+        const Eigen::VectorXd& a = std::string(key) == "initial" ? list[j].initial : list[j].target;
+        const Eigen::VectorXd& b = std::string(key) == "initial" ? list[k].initial : list[k].target;
+        const double dist = std::hypot(a[ix] - b[list[k].model->position_x_index()],
+                                       a[iy] - b[list[k].model->position_y_index()]);
+        if (dist < d)
+          robots.at(j)[key].fail("robots '" + list[k].name + "' and '" + r.name + "' " +
+                                 (std::string(key) == "initial" ? "start" : "end") + " " + num(dist) +
+                                 " apart, closer than min_distance " + num(d));
+      }
+  }
+  p.group = Group(std::move(list), std::move(obstacles), d);
+
+  p.cost.epsilon = top.required("epsilon").number();
+  top.positive(p.cost.epsilon, "epsilon");
+  p.cost.epsilon0 = top.required("epsilon0").number();
+  top.positive(p.cost.epsilon0, "epsilon0");
+  const Entry w = top.required("weights");
+  w.expect_map({"a", "b", "c"});
+  p.cost.a = w.required("a").number();
+  p.cost.b = w.required("b").number();
+  p.cost.c = w.required("c").number();
+  w.positive(p.cost.a, "a", true);
+  w.positive(p.cost.b, "b", true);
+  w.positive(p.cost.c, "c", true);
+  const Entry obj = top.required("objective");
+  if (obj.text() == "time") p.cost.objective = ObjectiveKind::kTime;
+  else if (obj.text() == "terminal") p.cost.objective = ObjectiveKind::kTerminal;
+  else obj.fail("unknown objective '" + obj.text() + "'; allowed: time, terminal");
+
+  if (top["pmp"].defined()) {
+    const Entry e = top.required("pmp");
+    e.expect_map({"t_plus", "psi_bounds", "time_shift_bounds", "generations"});
+    e.optional("t_plus", p.pmp.t_plus);
+    e.positive(p.pmp.t_plus, "t_plus");
+    e.optional_bounds("psi_bounds", p.pmp.psi_lower, p.pmp.psi_upper, true);
+    e.optional_bounds("time_shift_bounds", p.pmp.shift_lower, p.pmp.shift_upper, false);
+    if (!(p.pmp.t_plus + p.pmp.shift_lower > 0.0))
+      e["time_shift_bounds"].fail("t_plus + lower shift must be > 0 so every simulation has a positive length");
+    e.optional("generations", p.pmp.generations);
+    e.positive(p.pmp.generations, "generations", true);
+  }
+  if (top["direct"].defined()) {
+    const Entry e = top.required("direct");
+    e.expect_map({"t_plus", "dt", "node_bounds", "time_shift_bounds", "generations"});
+    e.optional("t_plus", p.direct.t_plus);
+    e.positive(p.direct.t_plus, "t_plus");
+    e.optional("dt", p.direct.dt);
+    e.positive(p.direct.dt, "dt");
+    if (p.direct.dt > p.direct.t_plus) e["dt"].fail("must not exceed t_plus");
+    e.optional_bounds("node_bounds", p.direct.node_lower, p.direct.node_upper, true);
+    e.optional_bounds("time_shift_bounds", p.direct.shift_lower, p.direct.shift_upper, false);
+    if (!(p.direct.t_plus + p.direct.shift_lower > 0.0))
+      e["time_shift_bounds"].fail("t_plus + lower shift must be > 0 so every simulation has a positive length");
+    e.optional("generations", p.direct.generations);
+    e.positive(p.direct.generations, "generations", true);
+  }
+  if (top["optimizer"].defined()) read_optimizer(top.required("optimizer"), p.optimizer);
+  if (top["integrator"].defined()) read_integrator(top.required("integrator"), p.integrator);
+  return p;
+}
+
+}  // namespace
+
+Problem load_problem_from_string(const std::string& yaml, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::ParserException& e) {
+    throw ProblemError(source, e.mark.line + 1, "", "not valid YAML: " + e.msg);
+  }
+  return read_problem(root, source);
+}
+
+Problem load_problem(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ProblemError(path, 0, "", "cannot open the file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return load_problem_from_string(buffer.str(), path);
+}
+
+}  // namespace ocp_group

@@ -1,0 +1,34 @@
+#include "ocp_group/shooting_evaluator.hpp"
+
+#include <cmath>
+
+#include "ocp_group/direct_evaluator.hpp"
+#include "ocp_group/indirect_evaluator.hpp"
+
+namespace ocp_group {
+
+Evaluation ShootingEvaluator::finish(EvaluationStatus status, double t_f, const double* x,
+                                     double obstacle_integral, double collision_integral,
+                                     const IntegrationStats& stats, std::string message) const {
+  const CostSettings& cost = problem_->cost;
+  Evaluation e;
+  e.status = status;
+  e.stats = stats;
+  e.message = std::move(message);
+  e.t_f = t_f;
+  e.sum_delta = problem_->group.terminal_error_sum(x);
+  e.p_phi = cost.a * obstacle_integral;
+  e.p_chi = cost.b * collision_integral;
+  e.F = cost.c * e.sum_delta + e.p_phi + e.p_chi;
+  e.J = e.t_f + e.F;
+  const double value = cost.objective == ObjectiveKind::kTime ? e.J : e.F;
+  e.objective = (is_failure(status) || !std::isfinite(value)) ? kFailureValue : value;
+  return e;
+}
+
+std::unique_ptr<ShootingEvaluator> make_evaluator(const Problem& problem, Method method) {
+  if (method == Method::kPmp) return std::make_unique<IndirectEvaluator>(problem);
+  return std::make_unique<DirectEvaluator>(problem);
+}
+
+}  // namespace ocp_group

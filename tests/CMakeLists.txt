@@ -1,0 +1,36 @@
+find_package(Catch2 2 QUIET)
+if(NOT Catch2_FOUND)
+  message(FATAL_ERROR "the tests need Catch2: install the Debian package 'catch2' (or run scripts/setup.sh)")
+endif()
+include(Catch)
+add_executable(ocp_group_tests
+  test_main.cpp
+  test_models.cpp
+  test_hamiltonian.cpp
+  test_problem_loader.cpp
+  test_indirect.cpp
+  test_direct.cpp
+  test_soma.cpp
+  test_cli.cpp
+)
+target_compile_options(ocp_group_tests PRIVATE ${OCP_WARNINGS})
+target_compile_definitions(ocp_group_tests PRIVATE
+  OCP_GROUP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  OCP_GROUP_EXE="$<TARGET_FILE:ocp_group>")
+target_link_libraries(ocp_group_tests PRIVATE ocp_group_lib Catch2::Catch2 yaml-cpp)
+add_dependencies(ocp_group_tests ocp_group)
+catch_discover_tests(ocp_group_tests)
+
+# An outside project builds against the installed package (not under the sanitizers: the consumer
+# would need their runtime too).
+if(NOT OCP_GROUP_SANITIZE)
+add_test(NAME installed_package_consumer
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-check -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check.cmake)
+endif()
+
+# The figure command turns a run directory into PNG files.
+find_program(OCP_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME figures_from_run
+  COMMAND ${CMAKE_COMMAND} -E env OCP_GROUP_EXE=$<TARGET_FILE:ocp_group> OCP_PYTHON=${OCP_DEBIAN_PYTHON}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/figures-check)

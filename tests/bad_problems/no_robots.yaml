@@ -1,0 +1,21 @@
+# expect-path: robots
+# expect-text: at least one robot
+robots: []  # <-- error
+obstacles:
+  - {center: [5, 8], radius: 2}
+  - {center: [5, 2], radius: 2}
+min_distance: 2
+epsilon: 0.01
+epsilon0: 0.1
+weights: {a: 2, b: 2, c: 1}
+objective: time
+pmp:
+  t_plus: 3.5
+  time_shift_bounds: [-2, 1]
+direct:
+  t_plus: 2.5
+  dt: 0.25
+optimizer:
+  population: 32
+integrator:
+  type: cvode

@@ -1,0 +1,234 @@
+// The ocp_group command end to end: outputs written whole and consistent, bad input refused with
+// exit code 1 and nothing written, --evaluate replays, series, and Ctrl-C keeps the best so far.
+#include <catch2/catch.hpp>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "test_helpers.hpp"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+using ocp_group::test::source_path;
+
+namespace {
+
+const std::string kExe = OCP_GROUP_EXE;
+const std::string kPaperDirect =
+    "15.0129,17.4687,17.6772,2.2532,12.5488,9.0041,0.3886,19.9999,19.3899,19.01849,-8.8472,-15.2669,10.5164,"
+    "19.9044,16.5724,18.0328,17.5597,18.3563,16.8607,8.2100,-18.7127,4.3724,-8.9377,-0.7936,10.6309,18.9660,"
+    "18.4597,18.9742,17.2781,14.6362,18.4152,-13.7367,-2.8521,17.0837,18.1753,17.5278,9.4618,19.5178,17.6007,"
+    "11.3479,-0.6898,-5.4015,19.9215,9.6850,0.6628";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("ocp_group_test_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+struct Run {
+  int code;
+  std::string out, err;
+};
+
+Run run(const std::string& args, const fs::path& scratch) {
+  fs::create_directories(scratch);
+  const std::string o = (scratch / "stdout.txt").string(), e = (scratch / "stderr.txt").string();
+  const int status = std::system((kExe + " " + args + " > " + o + " 2> " + e + " < /dev/null").c_str());
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
+}
+
+std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("an end-to-end run writes every file and they agree", "[cli]") {
+  for (const std::string method : {"pmp", "direct"}) {
+    DYNAMIC_SECTION(method) {
+      const fs::path dir = fresh_dir("e2e_" + method), out = dir / "out";
+      const Run r = run("--method " + method + " " + source_path("data/paper_two_robots.yaml") +
+                            " --generations 2 --seed 3 --threads 2 --quiet --out " + out.string(),
+                        dir);
+      INFO(r.err);
+      REQUIRE(r.code == 0);
+      for (const char* f : {"summary.yaml", "trajectory.csv", "log.csv"}) REQUIRE(fs::exists(out / f));
+      for (const auto& e : fs::directory_iterator(out)) REQUIRE(e.path().string().find(".tmp.") == std::string::npos);
+      const YAML::Node s = YAML::LoadFile((out / "summary.yaml").string());
+      for (const char* key : {"method", "status", "t_f", "J", "F", "terminal_error", "P_phi", "P_chi", "evaluations",
+                              "wall_seconds", "seed", "threads", "best_vector", "settings", "version", "verified"})
+        REQUIRE(s[key].IsDefined());
+      for (const char* key : {"terminal_error", "min_obstacle_clearance", "min_robot_distance", "J"})
+        REQUIRE(s["verified"][key].IsDefined());
+      REQUIRE(s["method"].as<std::string>() == method);
+      REQUIRE(s["seed"].as<int>() == 3);
+      REQUIRE(s["threads"].as<int>() == 2);
+      REQUIRE(s["evaluations"].as<long>() == 32 + 2 * 32 * 36);
+      REQUIRE(s["best_vector"].size() == (method == "pmp" ? 11u : 45u));
+      const double J = s["J"].as<double>(), t_f = s["t_f"].as<double>(), F = s["F"].as<double>();
+      REQUIRE(J == Approx(t_f + F));
+      REQUIRE(F == Approx(s["terminal_error"].as<double>() + s["P_phi"].as<double>() + s["P_chi"].as<double>()));
+      // The settings block is a complete problem file.
+      REQUIRE(s["settings"]["robots"].size() == 2);
+      // log.csv: one row per generation, its last best is the summary's J (objective 'time').
+      const auto log = read_csv(out / "log.csv");
+      REQUIRE(log[0][0] == "generation");
+      REQUIRE(log.size() == 1 + 3);
+      REQUIRE(std::stod(log.back()[2]) == Approx(J).epsilon(1e-9));
+      // trajectory.csv: rectangular, ends at t_f.
+      const auto tr = read_csv(out / "trajectory.csv");
+      REQUIRE(tr.size() > 10);
+      for (const auto& row : tr) REQUIRE(row.size() == tr[0].size());
+      REQUIRE(std::stod(tr.back()[0]) == Approx(t_f).margin(1e-9));
+      const std::string header = [&] {
+        std::string h;
+        for (const auto& c : tr[0]) h += c + ",";
+        return h;
+      }();
+      REQUIRE_THAT(header, Catch::Contains("r1_x,") && Catch::Contains("r2_u2,") && Catch::Contains("r1_delta,") &&
+                               Catch::Contains("r2_obstacle_clearance,") && Catch::Contains("r1_robot_distance,"));
+      if (method == "pmp") REQUIRE_THAT(header, Catch::Contains("r1_psi_theta,") && Catch::Contains("r2_sigma_u1,"));
+      fs::remove_all(dir);
+    }
+  }
+}
+
+TEST_CASE("evaluating a given vector replays the paper's direct vector through the command", "[cli][direct]") {
+  for (const std::string integrator : {"cvode", "rk4"}) {
+    DYNAMIC_SECTION(integrator) {
+      const fs::path dir = fresh_dir("evaluate_" + integrator), out = dir / "out";
+      const Run r = run("--method direct --integrator " + integrator + " --evaluate " + kPaperDirect + " --out " +
+                            out.string() + " " + source_path("data/paper_two_robots.yaml"),
+                        dir);
+      INFO(r.err);
+      REQUIRE(r.code == 0);
+      const YAML::Node s = YAML::LoadFile((out / "summary.yaml").string());
+      REQUIRE(s["mode"].as<std::string>() == "evaluate");
+      REQUIRE(s["t_f"].as<double>() == Approx(2.040).margin(0.005));
+      REQUIRE(s["terminal_error"].as<double>() < 0.01);
+      REQUIRE(s["F"].as<double>() > 0.004);
+      REQUIRE(s["F"].as<double>() < 0.012);
+      // The independent check agrees, and sees robot 1 cut about 0.06 into the upper obstacle.
+      REQUIRE(s["verified"]["agrees_with_search"].as<bool>());
+      REQUIRE(s["verified"]["min_obstacle_clearance"].as<double>() == Approx(-0.06).margin(0.01));
+      REQUIRE(s["verified"]["min_robot_distance"].as<double>() > 2.0);
+      REQUIRE(s["status"].as<std::string>() == "solved");
+      fs::remove_all(dir);
+    }
+  }
+}
+
+TEST_CASE("bad input exits 1 with the error on stderr and writes nothing", "[cli]") {
+  const fs::path dir = fresh_dir("bad"), out = dir / "out";
+  SECTION("bad problem file") {
+    const Run r = run(source_path("tests/bad_problems/negative_radius.yaml") + " --out " + out.string(), dir);
+    REQUIRE(r.code == 1);
+    REQUIRE_THAT(r.err, Catch::Contains("obstacles[1].radius") && Catch::Contains("negative_radius.yaml:"));
+  }
+  SECTION("missing problem file") {
+    const Run r = run("/nonexistent.yaml --out " + out.string(), dir);
+    REQUIRE(r.code == 1);
+    REQUIRE_THAT(r.err, Catch::Contains("/nonexistent.yaml"));
+  }
+  SECTION("a search vector of the wrong length") {
+    const Run r = run("--method pmp --evaluate 1,2,3 --out " + out.string(), dir);
+    REQUIRE(r.code == 1);
+    REQUIRE_THAT(r.err, Catch::Contains("11 components"));
+  }
+  SECTION("a search vector that is not numbers") {
+    const Run r = run("--method pmp --evaluate 1,x,3 --out " + out.string(), dir);
+    REQUIRE(r.code == 1);
+    REQUIRE_THAT(r.err, Catch::Contains("'x' is not a number"));
+  }
+  SECTION("unknown option and bad option values") {
+    REQUIRE(run("--colour red --out " + out.string(), dir).code == 1);
+    REQUIRE(run("--method newton --out " + out.string(), dir).code == 1);
+    REQUIRE(run("--integrator euler --out " + out.string(), dir).code == 1);
+    REQUIRE(run("--runs 0 --out " + out.string(), dir).code == 1);
+  }
+  REQUIRE_FALSE(fs::exists(out));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the version and help options", "[cli]") {
+  const fs::path dir = fresh_dir("version");
+  Run r = run("--version", dir);
+  REQUIRE(r.code == 0);
+  REQUIRE_THAT(r.out, Catch::Contains("ocp_group 0."));
+  r = run("--help", dir);
+  REQUIRE(r.code == 0);
+  REQUIRE_THAT(r.out, Catch::Contains("--evaluate") && Catch::Contains("--runs"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a series writes each run and series.yaml", "[cli]") {
+  const fs::path dir = fresh_dir("series"), out = dir / "out";
+  const Run r = run("--method pmp --runs 3 --seed 10 --generations 1 --quiet --integrator rk4 --out " + out.string(), dir);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const YAML::Node s = YAML::LoadFile((out / "series.yaml").string());
+  REQUIRE(s["runs"].as<int>() == 3);
+  REQUIRE(s["seeds"][0].as<int>() == 10);
+  REQUIRE(s["seeds"][2].as<int>() == 12);
+  std::vector<double> J;
+  for (const char* run_dir : {"run-01", "run-02", "run-03"}) {
+    const YAML::Node rs = YAML::LoadFile((out / run_dir / "summary.yaml").string());
+    J.push_back(rs["J"].as<double>());
+  }
+  REQUIRE(s["J"]["best"].as<double>() == Approx(*std::min_element(J.begin(), J.end())));
+  REQUIRE(s["J"]["worst"].as<double>() == Approx(*std::max_element(J.begin(), J.end())));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("SIGINT stops the search and still writes the best result so far", "[cli]") {
+  const fs::path dir = fresh_dir("sigint"), out = dir / "out";
+  fs::create_directories(dir);
+  const std::string out_s = out.string(), problem = source_path("data/paper_two_robots.yaml");
+  std::vector<std::string> args = {kExe, "--method", "pmp", problem, "--generations", "100000", "--quiet", "--out", out_s};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  REQUIRE(posix_spawn(&pid, kExe.c_str(), nullptr, nullptr, argv.data(), environ) == 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  REQUIRE(::kill(pid, SIGINT) == 0);
+  int status = 0;
+  REQUIRE(::waitpid(pid, &status, 0) == pid);
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 130);
+  const YAML::Node s = YAML::LoadFile((out / "summary.yaml").string());
+  REQUIRE(s["interrupted"].as<bool>());
+  REQUIRE(s["stop_reason"].as<std::string>() == "interrupted");
+  REQUIRE(s["best_vector"].size() == 11u);
+  REQUIRE(s["verified"]["simulated"].IsDefined());
+  REQUIRE(s["evaluations"].as<long>() < 32 + 100000LL * 32 * 36);
+  REQUIRE(fs::exists(out / "trajectory.csv"));
+  REQUIRE(fs::exists(out / "log.csv"));
+  fs::remove_all(dir);
+}

@@ -1,0 +1,116 @@
+// Problem files: the paper's file loads with the paper's values, the dump reads back the same,
+// and every bad file in tests/bad_problems/ is refused naming its file, line, key path and rule.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ocp_group/output.hpp"
+#include "ocp_group/problem_loader.hpp"
+#include "test_helpers.hpp"
+
+using namespace ocp_group;
+
+TEST_CASE("the bundled paper problem has the paper's values", "[problem]") {
+  const Problem p = load_problem(test::source_path("data/paper_two_robots.yaml"));
+  const Group& g = p.group;
+  REQUIRE(g.robot_count() == 2);
+  REQUIRE(g.state_size() == 6);
+  REQUIRE(g.control_size() == 4);
+  REQUIRE(g.robot(0).initial == Eigen::Vector3d(0, 0, 0));
+  REQUIRE(g.robot(0).target == Eigen::Vector3d(10, 10, 0));
+  REQUIRE(g.robot(1).initial == Eigen::Vector3d(10, 10, 0));
+  REQUIRE(g.obstacles().size() == 2);
+  REQUIRE(g.obstacles()[0].y == 8.0);
+  REQUIRE(g.obstacles()[1].radius == 2.0);
+  REQUIRE(g.min_distance() == 2.0);
+  REQUIRE(p.cost.epsilon == 0.01);
+  REQUIRE(p.cost.epsilon0 == 0.1);
+  REQUIRE(p.cost.a == 2.0);
+  REQUIRE(p.cost.b == 2.0);
+  REQUIRE(p.cost.c == 1.0);
+  REQUIRE(p.pmp.t_plus == 3.5);
+  REQUIRE(p.pmp.shift_lower == -2.0);
+  REQUIRE(p.direct.t_plus == 2.5);
+  REQUIRE(p.direct.node_count() == 11);
+  REQUIRE(p.direct.generations == 1024);
+  REQUIRE(p.pmp.generations == 256);
+  REQUIRE(p.optimizer.population == 32);
+  REQUIRE(p.optimizer.tournament == 7);
+  REQUIRE(p.optimizer.planned_evaluations() == 294944);
+  REQUIRE(p.integrator.kind == IntegratorKind::kCvode);
+}
+
+TEST_CASE("a dumped problem reads back identically", "[problem]") {
+  Problem p = load_problem(test::source_path("data/paper_two_robots.yaml"));
+  p.optimizer.seed = 12345;
+  p.integrator.kind = IntegratorKind::kRk4;
+  p.cost.objective = ObjectiveKind::kTerminal;
+  const std::string text = problem_yaml(p);
+  const Problem q = load_problem_from_string(text, "dump");
+  REQUIRE(problem_yaml(q) == text);
+  REQUIRE(q.optimizer.seed == 12345);
+  REQUIRE(q.integrator.kind == IntegratorKind::kRk4);
+  REQUIRE(q.cost.objective == ObjectiveKind::kTerminal);
+}
+
+TEST_CASE("every bad problem file is refused with file line key path and rule", "[problem]") {
+  const std::filesystem::path dir = test::source_path("tests/bad_problems");
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    std::ifstream in(entry.path());
+    std::string line, path, text;
+    int marker = -1;
+    for (int number = 1; std::getline(in, line); ++number) {
+      if (line.rfind("# expect-path: ", 0) == 0) path = line.substr(15);
+      if (line.rfind("# expect-text: ", 0) == 0) text = line.substr(15);
+      if (line.find("# <-- error") != std::string::npos) marker = number;
+    }
+    const std::string file = entry.path().string();
+    DYNAMIC_SECTION(entry.path().filename().string()) {
+      try {
+        load_problem(file);
+        FAIL("accepted a bad file: " << file);
+      } catch (const ProblemError& e) {
+        const std::string message = e.what();
+        INFO(message);
+        REQUIRE_THAT(message, Catch::StartsWith(file + ":"));
+        REQUIRE(e.key_path() == path);
+        REQUIRE_THAT(message, Catch::Contains(text));
+        REQUIRE(e.line() > 0);
+        if (marker > 0) REQUIRE(e.line() == marker);
+      }
+    }
+  }
+  REQUIRE(files >= 15);
+}
+
+TEST_CASE("a missing file is a ProblemError naming it", "[problem]") {
+  REQUIRE_THROWS_AS(load_problem("/nonexistent/problem.yaml"), ProblemError);
+  REQUIRE_THROWS_WITH(load_problem("/nonexistent/problem.yaml"), Catch::Contains("/nonexistent/problem.yaml"));
+}
+
+TEST_CASE("optional sections keep their documented defaults", "[problem]") {
+  const std::string minimal = R"(robots:
+  - model: double_integrator
+    initial: [0, 0, 0, 0]
+    target: [1, 0, 0, 0]
+    control_lower: [-1, -1]
+    control_upper: [1, 1]
+obstacles: []
+min_distance: 0
+epsilon: 0.01
+epsilon0: 0.1
+weights: {a: 1, b: 1, c: 1}
+objective: terminal
+)";
+  const Problem p = load_problem_from_string(minimal);
+  REQUIRE(p.group.robot(0).name == "r1");
+  REQUIRE(p.cost.objective == ObjectiveKind::kTerminal);
+  REQUIRE(p.pmp.t_plus == 3.5);
+  REQUIRE(p.optimizer.population == 32);
+  REQUIRE(p.integrator.rtol == 1e-6);
+}
