@@ -73,17 +73,19 @@ double Group::collision_penalty(const double* x) const {
   return sum;
 }
 
-void Group::add_penalty_gradient(const double* x, double a, double b, double* grad) const {
+void Group::penalties(const double* x, double a, double b, double* grad, double* obstacle_sum,
+                      double* collision_sum) const {
   // φ = r² − (x*−x)² − (y*−y)² gives ∂φ/∂x = 2(x*−x), so ∂(aμ²(φ))/∂x = 4aμ(φ)(x*−x);
   // χ = d² − ‖p^j − p^k‖² gives ∂χ/∂x^j = −2(x^j − x^k) and the opposite for robot k.
+  double obstacles = 0.0, collisions = 0.0;
   for (int j = 0; j < robot_count(); ++j) {
     const double xj = px(x, j), yj = py(x, j);
-    double* g = grad + state_offsets_[j];
     for (const CircularObstacle& o : obstacles_) {
       const double m = mu(o.radius * o.radius - (o.x - xj) * (o.x - xj) - (o.y - yj) * (o.y - yj));
       if (m == 0.0) continue;
-      g[pos_x_[j]] += 4.0 * a * m * (o.x - xj);
-      g[pos_y_[j]] += 4.0 * a * m * (o.y - yj);
+      obstacles += m * m;
+      grad[state_offsets_[j] + pos_x_[j]] += 4.0 * a * m * (o.x - xj);
+      grad[state_offsets_[j] + pos_y_[j]] += 4.0 * a * m * (o.y - yj);
     }
   }
   const double d2 = min_distance_ * min_distance_;
@@ -91,11 +93,14 @@ void Group::add_penalty_gradient(const double* x, double a, double b, double* gr
     const double dx = px(x, j) - px(x, k), dy = py(x, j) - py(x, k);
     const double m = mu(d2 - dx * dx - dy * dy);
     if (m == 0.0) continue;
+    collisions += m * m;
     grad[state_offsets_[j] + pos_x_[j]] -= 4.0 * b * m * dx;
     grad[state_offsets_[j] + pos_y_[j]] -= 4.0 * b * m * dy;
     grad[state_offsets_[k] + pos_x_[k]] += 4.0 * b * m * dx;
     grad[state_offsets_[k] + pos_y_[k]] += 4.0 * b * m * dy;
   }
+  if (obstacle_sum) *obstacle_sum = obstacles;
+  if (collision_sum) *collision_sum = collisions;
 }
 
 double Group::terminal_error(const double* x, int j) const {

@@ -17,15 +17,18 @@ class IndirectSystem final : public HybridSystem {
       : group_(problem.group),
         h_(h),
         eps_(problem.cost.epsilon),
-        eps0_(problem.cost.epsilon0),
         n_(group_.state_size()),
         m_(group_.control_size()),
-        lower_(group_.control_lower()),
-        upper_(group_.control_upper()),
+        lower_(m_),
+        upper_(m_),
         special_(m_),
         modes_(m_, 0),
         sigma_(m_),
-        u_(m_) {}
+        u_(m_) {
+    Eigen::VectorXd::Map(lower_.data(), m_) = group_.control_lower();
+    Eigen::VectorXd::Map(upper_.data(), m_) = group_.control_upper();
+    law_ = {lower_.data(), upper_.data(), special_.data(), modes_.data(), problem.cost.epsilon0, false};
+  }
 
   void set_special(const double* s) {
     for (int i = 0; i < m_; ++i) special_[i] = std::clamp(s[i], lower_[i], upper_[i]);
@@ -34,15 +37,12 @@ class IndirectSystem final : public HybridSystem {
   int size() const override { return 2 * n_ + 2; }
 
   void rhs(double, const double* z, double* dz) override {
-    controls();
-    h_.state_costate(z, z + n_, u_.data(), dz, dz + n_);
-    dz[2 * n_] = group_.obstacle_penalty(z);
-    dz[2 * n_ + 1] = group_.collision_penalty(z);
+    h_.pmp_rhs(z, z + n_, law_, sigma_.data(), u_.data(), dz, dz + n_, dz + 2 * n_, dz + 2 * n_ + 1);
   }
 
   void set_modes_from_state(double, const double* z) override {
     h_.switching(z, z + n_, sigma_.data());
-    for (int i = 0; i < m_; ++i) modes_[i] = control_mode(sigma_[i], eps0_);
+    for (int i = 0; i < m_; ++i) modes_[i] = control_mode(sigma_[i], law_.epsilon0);
   }
 
   int switch_root_count() const override { return 2 * m_; }
@@ -50,8 +50,8 @@ class IndirectSystem final : public HybridSystem {
   void switch_roots(double, const double* z, double* g) override {
     h_.switching(z, z + n_, sigma_.data());
     for (int i = 0; i < m_; ++i) {
-      g[2 * i] = sigma_[i] - eps0_;
-      g[2 * i + 1] = sigma_[i] + eps0_;
+      g[2 * i] = sigma_[i] - law_.epsilon0;
+      g[2 * i + 1] = sigma_[i] + law_.epsilon0;
     }
   }
 
@@ -68,8 +68,8 @@ class IndirectSystem final : public HybridSystem {
   std::span<const double> breakpoints() const override { return {}; }
 
   void record(double t, const double* z, std::vector<double>& row) override {
-    controls();
     h_.switching(z, z + n_, sigma_.data());
+    law_.apply(sigma_.data(), u_.data(), m_);
     row.clear();
     row.push_back(t);
     row.insert(row.end(), z, z + n_);
@@ -79,19 +79,14 @@ class IndirectSystem final : public HybridSystem {
   }
 
  private:
-  void controls() {
-    for (int i = 0; i < m_; ++i)
-      u_[i] = modes_[i] > 0 ? upper_[i] : (modes_[i] < 0 ? lower_[i] : special_[i]);
-  }
-
   const Group& group_;
   const PenaltyHamiltonian& h_;
-  double eps_, eps0_;
+  double eps_;
   int n_, m_;
-  Eigen::VectorXd lower_, upper_;
-  std::vector<double> special_;
+  std::vector<double> lower_, upper_, special_;
   std::vector<int> modes_;
   std::vector<double> sigma_, u_;
+  ControlLaw law_;
 };
 
 class IndirectScratch final : public EvaluatorScratch {

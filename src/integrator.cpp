@@ -66,7 +66,6 @@ IntegrationOutcome integrate_rk4(HybridSystem& system, std::vector<double>& z, d
   }
   constexpr double kTiny = 1e-12;
   auto stage = [&](double ts, const double* zs, double* dz) {
-    system.set_modes_from_state(ts, zs);
     system.rhs(ts, zs, dz);
     ++out.stats.rhs_evaluations;
   };
@@ -79,6 +78,9 @@ IntegrationOutcome integrate_rk4(HybridSystem& system, std::vector<double>& z, d
     h = std::min(h, next_check - t);
     const bool check_here = grid == 0.0 || std::abs(t + h - next_check) < kTiny || t + h >= t_end - kTiny;
     z0 = z;
+    // Sample and hold: the modes are chosen at the start of the step and kept over it, as a digital
+    // controller would, so each step integrates a smooth right-hand side.
+    system.set_modes_from_state(t, z.data());
     stage(t, z.data(), k1.data());
     for (int i = 0; i < n; ++i) tmp[i] = z[i] + 0.5 * h * k1[i];
     stage(t + 0.5 * h, tmp.data(), k2.data());

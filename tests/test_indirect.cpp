@@ -111,12 +111,12 @@ TEST_CASE("CVODE and RK4 with a small step agree on the paper's problem", "[indi
   cv.integrator.max_events = 100000;
   const IndirectEvaluator ev_cv(cv);
   auto s_cv = ev_cv.make_scratch();
-  // RK4 re-derives the bang-bang control at every stage, so at each switch it commits an O(dt)
-  // error: agreement is to round-off where the extremal does not switch, and first order in dt
-  // where it does.
+  // RK4 holds the control chosen at the start of each step, so every switch time is quantised to the
+  // step: agreement is to round-off where the extremal does not switch, and of first order in dt where
+  // it does (CVODE places each switch by root finding).
   std::vector<double> coarse, fine;
   int smooth = 0;
-  for (double dt : {1e-3, 1e-4}) {
+  for (double dt : {1e-4, 1e-5}) {
     Problem rk = cv;
     rk.integrator.kind = IntegratorKind::kRk4;
     rk.integrator.rk4_dt = dt;
@@ -134,9 +134,9 @@ TEST_CASE("CVODE and RK4 with a small step agree on the paper's problem", "[indi
       for (int i = 1; i <= 6; ++i) diff = std::max(diff, std::abs(tcv.rows.back()[i] - trk.rows.back()[i]));
       if (a.stats.events == 0) {
         REQUIRE(diff < 1e-8);
-        smooth += dt == 1e-4;
+        smooth += dt == 1e-5;
       } else {
-        (dt == 1e-3 ? coarse : fine).push_back(diff);
+        (dt == 1e-4 ? coarse : fine).push_back(diff);
       }
     }
   }
@@ -145,9 +145,9 @@ TEST_CASE("CVODE and RK4 with a small step agree on the paper's problem", "[indi
   std::sort(coarse.begin(), coarse.end());
   std::sort(fine.begin(), fine.end());
   const double median_coarse = coarse[coarse.size() / 2], median_fine = fine[fine.size() / 2];
-  INFO("median terminal-state difference: dt=1e-3 " << median_coarse << ", dt=1e-4 " << median_fine);
-  REQUIRE(median_fine < 0.02);                // 0.2 % of the 10 m travelled
-  REQUIRE(median_coarse / median_fine > 4.0);  // first-order convergence
+  INFO("median terminal-state difference: dt=1e-4 " << median_coarse << ", dt=1e-5 " << median_fine);
+  REQUIRE(median_fine < 0.05);                 // 0.5 % of the 14 m travelled
+  REQUIRE(median_coarse / median_fine > 5.0);  // first-order convergence (ideally 10)
 }
 
 TEST_CASE("an integration failure is a counted penalty never an exception", "[indirect]") {

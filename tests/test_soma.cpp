@@ -232,8 +232,10 @@ TEST_CASE("minimum-time double integrator solved through the indirect evaluator"
   o.population = 16;
   o.generations = 25;
   o.threads = 2;
+  // The statistical claim (9 of 10) is checked in the normal build; under the sanitizers, which run
+  // ten times slower, three seeds still exercise every code path.
   int good = 0;
-  const int seeds = 10;
+  const int seeds = test::sanitized() ? 3 : 10;
   for (int seed = 1; seed <= seeds; ++seed) {
     o.seed = seed;
     const SomaResult r = ModifiedSoma(o).evolve(obj, ev.search_space());
@@ -241,5 +243,5 @@ TEST_CASE("minimum-time double integrator solved through the indirect evaluator"
     const Evaluation e = ev.evaluate({r.best.data(), static_cast<std::size_t>(r.best.size())}, *s);
     if (e.status == EvaluationStatus::kEarlyStop && std::abs(e.t_f - 2.0) <= 0.02) ++good;
   }
-  REQUIRE(good >= 9);
+  REQUIRE(good >= (test::sanitized() ? 2 : 9));
 }

@@ -50,8 +50,10 @@ class Group {
   // Σ_i Σ_j μ²(φ_i(x^j)) and Σ_{j<k} μ²(χ(x^j, x^k)) for the stacked state x.
   double obstacle_penalty(const double* x) const;
   double collision_penalty(const double* x) const;
-  // grad += ∂/∂x [a·obstacle_penalty + b·collision_penalty].
-  void add_penalty_gradient(const double* x, double a, double b, double* grad) const;
+  // One pass over robots, obstacles and pairs: grad += ∂/∂x [a·obstacle_penalty + b·collision_penalty]
+  // and, where the pointers are not null, the two penalty sums themselves.
+  void penalties(const double* x, double a, double b, double* grad, double* obstacle_sum,
+                 double* collision_sum) const;
   // δ_j = ‖x^j − x^{j,f}‖ for robot j, and Σ_j δ_j.
   double terminal_error(const double* x, int j) const;
   double terminal_error_sum(const double* x) const;

@@ -1,7 +1,7 @@
 #pragma once
 // An ODE whose right-hand side switches between modes (the control law's bang, special and
 // breakpoint pieces). The integrators (integrator.hpp) drive it: CVODE freezes the mode between
-// root-found events, RK4 re-derives the mode from the state at every stage.
+// root-found events, RK4 re-derives it from the state at the start of every step and holds it.
 #include <span>
 #include <vector>
 
@@ -13,7 +13,7 @@ class HybridSystem {
   virtual int size() const = 0;
   // Right-hand side with the modes as they stand.
   virtual void rhs(double t, const double* z, double* dz) = 0;
-  // Choose the modes from the state alone (start of integration, after a breakpoint, every RK4 stage).
+  // Choose the modes from the state alone (start of integration, after a breakpoint, every RK4 step).
   virtual void set_modes_from_state(double t, const double* z) = 0;
   // Mode-switch root functions (their count is fixed for the system).
   virtual int switch_root_count() const = 0;

@@ -2,6 +2,7 @@
 // The penalty Hamiltonian of SPEC §3 for a whole group:
 //   H = −1 − a Σ μ²(φ) − b Σ μ²(χ) + Σ_j ψ^jᵀ f^j(x^j, u^j),
 // its costate right-hand side ψ̇ = −∂H/∂x and the switching functions σ = g·∂H/∂u.
+#include "ocp_group/control_law.hpp"
 #include "ocp_group/group.hpp"
 
 namespace ocp_group {
@@ -17,6 +18,10 @@ class PenaltyHamiltonian {
   void state_costate_autodiff(const double* x, const double* psi, const double* u, double* dx,
                               double* dpsi) const;
   void switching(const double* x, const double* psi, double* sigma) const;
+  // The whole PMP right-hand side in one pass: σ, the controls u by `law`, dx, dpsi = −∂H/∂x, and
+  // the two penalty integrands Σμ²(φ), Σμ²(χ). This is the evaluator's hot path.
+  void pmp_rhs(const double* x, const double* psi, const ControlLaw& law, double* sigma, double* u, double* dx,
+               double* dpsi, double* obstacle_integrand, double* collision_integrand) const;
 
   const Group& group() const { return *group_; }
 
@@ -25,13 +30,5 @@ class PenaltyHamiltonian {
   double a_;
   double b_;
 };
-
-// The control law (45)-(46), (51)-(54): the bang value on the side of σ, the special value inside the
-// band |σ| < ε₀. Modes are −1 (lower bound), 0 (special), +1 (upper bound).
-inline int control_mode(double sigma, double epsilon0) {
-  if (sigma >= epsilon0) return 1;
-  if (sigma <= -epsilon0) return -1;
-  return 0;
-}
 
 }  // namespace ocp_group

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "ocp_group/control_law.hpp"
+
 namespace ocp_group::models {
 
 struct DifferentialDrive {
@@ -34,6 +36,24 @@ struct DifferentialDrive {
   static void state_costate(const double* x, const double* u, const double* psi, double* dx, double* dpsi) {
     const double c = std::cos(x[2]);
     const double s = std::sin(x[2]);
+    const double v = 0.5 * (u[0] + u[1]);
+    dx[0] = v * c;
+    dx[1] = v * s;
+    dx[2] = 0.5 * (u[0] - u[1]);
+    dpsi[0] = 0.0;
+    dpsi[1] = 0.0;
+    dpsi[2] = v * (psi[0] * s - psi[1] * c);
+  }
+
+  // switching, control law and state_costate sharing one sine and cosine: the evaluator's hot path.
+  static void pmp_rhs(const double* x, const double* psi, const ControlLaw& law, double* sigma, double* u,
+                      double* dx, double* dpsi) {
+    const double c = std::cos(x[2]);
+    const double s = std::sin(x[2]);
+    const double w = psi[0] * c + psi[1] * s;
+    sigma[0] = w + psi[2];
+    sigma[1] = w - psi[2];
+    law.apply(sigma, u, 2);
     const double v = 0.5 * (u[0] + u[1]);
     dx[0] = v * c;
     dx[1] = v * s;
