@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("ocp_group ") + kVersion);
   std::string method_name = "pmp", problem_path = default_problem(), out_dir = "out";
   std::string integrator_name, objective_name, evaluate_text;
-  int runs = 1, threads = -1, generations = -1;
+  int runs = 1, threads = -1, generations = -1, restart_generations = -1;
   long long seed = -1, max_evaluations = -1;
   bool quiet = false;
   app.add_option("--method", method_name, "pmp (indirect) or direct")->check(CLI::IsMember({"pmp", "direct"}));
@@ -81,6 +81,9 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "output directory")->capture_default_str();
   app.add_option("--generations", generations, "generations (overrides the file)")->check(CLI::NonNegativeNumber);
   app.add_option("--max-evaluations", max_evaluations, "evaluation budget (0: none)")->check(CLI::NonNegativeNumber);
+  app.add_option("--restart-generations", restart_generations,
+                 "redraw all but the best after this many generations without improvement (0: off, the paper's SOMA)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--integrator", integrator_name, "search integrator")->check(CLI::IsMember({"cvode", "rk4"}));
   app.add_option("--objective", objective_name, "time: minimise t_f + F; terminal: minimise F")
       ->check(CLI::IsMember({"time", "terminal"}));
@@ -102,6 +105,7 @@ int main(int argc, char** argv) {
     if (seed >= 0) problem.optimizer.seed = static_cast<std::uint64_t>(seed);
     if (threads >= 0) problem.optimizer.threads = threads;
     if (max_evaluations >= 0) problem.optimizer.max_evaluations = max_evaluations;
+    if (restart_generations >= 0) problem.optimizer.restart_generations = restart_generations;
     if (generations >= 0) (method == Method::kPmp ? problem.pmp.generations : problem.direct.generations) = generations;
     if (!integrator_name.empty())
       problem.integrator.kind = integrator_name == "cvode" ? IntegratorKind::kCvode : IntegratorKind::kRk4;

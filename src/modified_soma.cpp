@@ -48,6 +48,8 @@ bool SomaOptions::IsValid(std::string* why) const {
     err << "max_evaluations (" << max_evaluations << ") must cover the initial population (" << population << "); ";
   if (std::isnan(target_value)) err << "target_value must not be NaN; ";
   if (stall_generations < 0) err << "stall_generations must be >= 0 (0 = off), got " << stall_generations << "; ";
+  if (restart_generations < 0)
+    err << "restart_generations must be >= 0 (0 = off), got " << restart_generations << "; ";
   const std::string s = err.str();
   if (why) *why = s.empty() ? "" : s.substr(0, s.size() - 2);
   return s.empty();
@@ -121,14 +123,20 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
   Rows q(H, Eigen::VectorXd(d)), hist(H, Eigen::VectorXd::Zero(d));
   std::vector<double> f(H);
 
-  // Initial population (18)-(19): uniform in the box, sphere block normalised.
-  pool.run(H, [&](int j, int worker) {
-    Stream rng(o.seed, 0, j);
+  // Initial population (18)-(19): uniform in the box, sphere block normalised. A restart draws the
+  // same way from streams of its own (individual index offset by H per restart).
+  auto draw = [&](int j, int worker, int generation, int stream) {
+    Stream rng(o.seed, generation, stream);
     for (int i = 0; i < d; ++i) q[j][i] = space.lower[i] + rng.uniform() * (space.upper[i] - space.lower[i]);
     space.project(q[j].data());
+    hist[j].setZero();
     f[j] = safe_value(objective, {q[j].data(), static_cast<std::size_t>(d)}, scratch[worker].get());
-  });
+  };
+  pool.run(H, [&](int j, int worker) { draw(j, worker, 0, j); });
   result.evaluations = H;
+  int restarts = 0;
+  double restart_reference = std::numeric_limits<double>::infinity();
+  int since_improvement = 0;
 
   auto best_index = [&] { return static_cast<int>(std::min_element(f.begin(), f.end()) - f.begin()); };
   auto log_generation = [&](int generation) {
@@ -157,6 +165,17 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
     if (o.max_evaluations > 0 && result.evaluations + static_cast<long long>(H) * ns > o.max_evaluations) {
       result.stop = SomaStop::kEvaluationBudget;
       break;
+    }
+    if (o.restart_generations > 0 && since_improvement >= o.restart_generations &&
+        (o.max_evaluations == 0 || result.evaluations + static_cast<long long>(H) * (ns + 1) <= o.max_evaluations)) {
+      const int keep = best_index();
+      ++restarts;
+      pool.run(H, [&](int j, int worker) {
+        if (j != keep) draw(j, worker, g, H * restarts + j);
+      });
+      result.evaluations += H - 1;
+      since_improvement = 0;
+      restart_reference = f[keep];
     }
     // Everything an individual reads of the others comes from the population as it stood here.
     const int leader = best_index();
@@ -193,6 +212,12 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
     result.evaluations += static_cast<long long>(H) * ns;
 
     const GenerationRecord rec = log_generation(g);
+    if (rec.best < restart_reference - 1e-9 * std::max(1.0, std::abs(restart_reference))) {
+      restart_reference = rec.best;
+      since_improvement = 0;
+    } else {
+      ++since_improvement;
+    }
     if (rec.best < best_so_far) {
       best_so_far = rec.best;
       stalled = 0;
@@ -219,6 +244,8 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
   std::ostringstream msg;
   msg << "stopped by " << to_string(result.stop) << " after " << result.log.back().generation << " generations, "
       << result.evaluations << " evaluations, best " << result.best_value;
+  if (restarts > 0) msg << ", " << restarts << " restarts";
+  result.restarts = restarts;
   result.message = msg.str();
   return result;
 }

@@ -112,6 +112,7 @@ void emit_problem(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "threads" << YAML::Value << o.threads;
   e << YAML::Key << "max_evaluations" << YAML::Value << o.max_evaluations;
   e << YAML::Key << "stall_generations" << YAML::Value << o.stall_generations;
+  e << YAML::Key << "restart_generations" << YAML::Value << o.restart_generations;
   if (std::isfinite(o.target_value)) e << YAML::Key << "target_value" << YAML::Value << o.target_value;
   e << YAML::EndMap;
   const IntegratorSettings& s = p.integrator;
@@ -197,6 +198,7 @@ std::string summary_yaml(const Problem& problem, const Solution& s, const RunInf
   if (s.searched) {
     e << YAML::Key << "generations" << YAML::Value << (s.search.log.empty() ? 0 : s.search.log.back().generation);
     e << YAML::Key << "stop_reason" << YAML::Value << to_string(s.search.stop);
+    e << YAML::Key << "restarts" << YAML::Value << s.search.restarts;
   }
   e << YAML::Key << "wall_seconds" << YAML::Value << s.wall_seconds;
   e << YAML::Key << "seed" << YAML::Value << info.seed;

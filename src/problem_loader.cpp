@@ -184,7 +184,7 @@ Robot read_robot(const Entry& e, int index) {
 
 void read_optimizer(const Entry& e, SomaOptions& o) {
   e.expect_map({"population", "path_length", "step", "prt", "alpha", "beta", "tournament", "seed", "threads",
-                "max_evaluations", "stall_generations", "target_value"});
+                "max_evaluations", "stall_generations", "target_value", "restart_generations"});
   e.optional("population", o.population);
   e.optional("path_length", o.path_length);
   e.optional("step", o.step);
@@ -201,6 +201,7 @@ void read_optimizer(const Entry& e, SomaOptions& o) {
   e.optional("max_evaluations", o.max_evaluations);
   e.optional("stall_generations", o.stall_generations);
   e.optional("target_value", o.target_value);
+  e.optional("restart_generations", o.restart_generations);
   fail_if_invalid(e, o);
 }
 

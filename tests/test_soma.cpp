@@ -103,6 +103,7 @@ TEST_CASE("every bad parameter is refused with its name", "[soma]") {
       {[](SomaOptions& o) { o.max_evaluations = -5; }, "max_evaluations"},
       {[](SomaOptions& o) { o.max_evaluations = 10; }, "max_evaluations"},  // below the population
       {[](SomaOptions& o) { o.stall_generations = -1; }, "stall_generations"},
+      {[](SomaOptions& o) { o.restart_generations = -2; }, "restart_generations"},
       {[](SomaOptions& o) { o.target_value = std::nan(""); }, "target_value"},
   };
   for (const auto& [spoil, name] : bad) {
@@ -244,4 +245,25 @@ TEST_CASE("minimum-time double integrator solved through the indirect evaluator"
     if (e.status == EvaluationStatus::kEarlyStop && std::abs(e.t_f - 2.0) <= 0.02) ++good;
   }
   REQUIRE(good >= (test::sanitized() ? 2 : 9));
+}
+
+TEST_CASE("restarts redraw a collapsed population and stay reproducible", "[soma]") {
+  const FunctionObjective f(rastrigin);
+  const SearchSpace s = box(4, -5.12, 5.12);
+  SomaOptions o;
+  o.generations = 60;
+  o.restart_generations = 5;
+  o.threads = 1;
+  const SomaResult a = ModifiedSoma(o).evolve(f, s);
+  o.threads = 2;
+  const SomaResult b = ModifiedSoma(o).evolve(f, s);
+  REQUIRE(a.restarts > 0);
+  REQUIRE(a.best == b.best);
+  REQUIRE(a.restarts == b.restarts);
+  // Each restart evaluates the H − 1 new individuals on top of the walks.
+  REQUIRE(a.evaluations == 32 + 60LL * 32 * 36 + a.restarts * 31LL);
+  // The best is kept through restarts: the logged best never gets worse.
+  for (std::size_t g = 1; g < a.log.size(); ++g) REQUIRE(a.log[g].best <= a.log[g - 1].best);
+  // Off by default: the paper's algorithm.
+  REQUIRE(SomaOptions{}.restart_generations == 0);
 }

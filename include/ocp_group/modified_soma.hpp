@@ -53,6 +53,7 @@ struct SomaResult {
   long long evaluations = 0;
   double wall_seconds = 0.0;
   int threads = 1;
+  int restarts = 0;
   SomaStop stop = SomaStop::kGenerations;
   std::vector<GenerationRecord> log;
   std::string message;

@@ -20,6 +20,11 @@ struct SomaOptions {
   long long max_evaluations = 0;   // 0: no budget beyond the generations
   double target_value = -std::numeric_limits<double>::infinity();  // stop once best ≤ this
   int stall_generations = 0;   // 0: off; else stop after this many generations without improvement
+  // Our extension, off by default (0) so that the default is the paper's algorithm: after this many
+  // generations without improvement of the best by more than 1e-9 (relative), every individual but
+  // the best is drawn anew and the historical vectors are cleared, so a collapsed population can
+  // explore again within the same budget.
+  int restart_generations = 0;
 
   // Walk steps per individual and generation: #{k ≥ 1 : kδ < P_length}.
   int steps_per_walk() const;
