@@ -45,6 +45,7 @@ add_library(ocp_group_lib STATIC
   src/example_problems.cpp
   src/problem_loader.cpp
   src/integrator.cpp
+  src/controlled_state_system.cpp
   src/cvode_integrator.cpp
   src/indirect_evaluator.cpp
   src/direct_evaluator.cpp

@@ -3,7 +3,6 @@
 // Prints a Markdown table: problem, method, integrator, M, evaluations/s (median of 5 repeats).
 #include <fmt/core.h>
 
-#include <random>
 #include <string>
 
 #include "bench_common.hpp"
@@ -14,22 +13,11 @@ using namespace ocp_group;
 
 namespace {
 
-std::vector<std::vector<double>> random_vectors(const SearchSpace& space, int count, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<std::vector<double>> out(count, std::vector<double>(space.dimension()));
-  for (auto& q : out) {
-    for (int i = 0; i < space.dimension(); ++i) q[i] = space.lower[i] + u(rng) * (space.upper[i] - space.lower[i]);
-    space.project(q.data());
-  }
-  return out;
-}
-
 void measure(const std::string& label, Problem problem, Method method, IntegratorKind kind, double dt, int count) {
   problem.integrator.kind = kind;
   problem.integrator.rk4_dt = dt;
   const auto evaluator = make_evaluator(problem, method);
-  const auto qs = random_vectors(evaluator->search_space(), count, 7);
+  const auto qs = sample_uniform(evaluator->search_space(), count, 7);
   auto scratch = evaluator->make_scratch();
   long failures = 0;
   double sink = 0.0;

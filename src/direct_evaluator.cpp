@@ -10,57 +10,15 @@ namespace ocp_group {
 
 namespace {
 
-// z = [x (n), ∫Σμ²(φ), ∫Σμ²(χ)]; the control is a function of time alone.
-class DirectSystem final : public HybridSystem {
- public:
-  DirectSystem(const Problem& problem, const DirectEvaluator& evaluator, std::span<const double> node_times)
-      : problem_(problem), evaluator_(evaluator), node_times_(node_times),
-        n_(problem.group.state_size()), u_(problem.group.control_size()) {}
-
-  void set_vector(std::span<const double> q) { q_ = q; }
-  int size() const override { return n_ + 2; }
-
-  void rhs(double t, const double* z, double* dz) override {
-    const Group& g = problem_.group;
-    evaluator_.control_at(q_, t, u_.data());
-    for (int j = 0; j < g.robot_count(); ++j)
-      g.robot(j).model->dynamics(z + g.state_offset(j), u_.data() + g.control_offset(j), dz + g.state_offset(j));
-    dz[n_] = g.obstacle_penalty(z);
-    dz[n_ + 1] = g.collision_penalty(z);
-  }
-  void set_modes_from_state(double, const double*) override {}
-  int switch_root_count() const override { return 0; }
-  void switch_roots(double, const double*, double*) override {}
-  void on_switch(double, const double*, const int*) override {}
-  double stop_function(const double* z) const override {
-    return problem_.group.terminal_error_sum(z) - problem_.cost.epsilon;
-  }
-  std::span<const double> breakpoints() const override { return node_times_; }
-  void record(double t, const double* z, std::vector<double>& row) override {
-    evaluator_.control_at(q_, t, u_.data());
-    row.clear();
-    row.push_back(t);
-    row.insert(row.end(), z, z + n_);
-    row.insert(row.end(), u_.begin(), u_.end());
-  }
-
- private:
-  const Problem& problem_;
-  const DirectEvaluator& evaluator_;
-  std::span<const double> node_times_;
-  std::span<const double> q_;
-  int n_;
-  std::vector<double> u_;
-};
-
 class DirectScratch final : public EvaluatorScratch {
  public:
-  DirectScratch(const Problem& p, const DirectEvaluator& e, std::span<const double> nodes, const IntegratorSettings& s)
-      : settings(s), system(p, e, nodes), z(system.size()) {
+  DirectScratch(const Problem& p, const DirectEvaluator& e, const IntegratorSettings& s)
+      : settings(s), control(e), system(p, control), z(system.size()) {
     if (s.kind == IntegratorKind::kCvode) cvode = std::make_unique<CvodeWorkspace>(system.size(), 0, s);
   }
   IntegratorSettings settings;
-  DirectSystem system;
+  NodeControl control;
+  ControlledStateSystem system;
   std::vector<double> z;
   std::unique_ptr<CvodeWorkspace> cvode;
 };
@@ -101,6 +59,8 @@ void DirectEvaluator::control_at(std::span<const double> q, double t, double* u)
   }
 }
 
+std::span<const double> NodeControl::breakpoints() const { return evaluator_.node_times(); }
+
 std::vector<std::string> DirectEvaluator::parameter_names() const {
   std::vector<std::string> names;
   for (const Robot& r : problem().group.robots())
@@ -120,7 +80,7 @@ std::vector<std::string> DirectEvaluator::trajectory_columns() const {
 }
 
 std::unique_ptr<EvaluatorScratch> DirectEvaluator::make_scratch(const IntegratorSettings* settings) const {
-  return std::make_unique<DirectScratch>(problem(), *this, node_times_, settings ? *settings : problem().integrator);
+  return std::make_unique<DirectScratch>(problem(), *this, settings ? *settings : problem().integrator);
 }
 
 Evaluation DirectEvaluator::evaluate(std::span<const double> q, EvaluatorScratch& scratch_base,
@@ -135,7 +95,7 @@ Evaluation DirectEvaluator::evaluate(std::span<const double> q, EvaluatorScratch
   for (int i = 0; i < n; ++i) s.z[i] = x0[i];
   s.z[n] = 0.0;
   s.z[n + 1] = 0.0;
-  s.system.set_vector(q);
+  s.control.set_vector(q);
   const double t_lim = problem().direct.t_plus + q[q.size() - 1];
   if (trajectory) {
     trajectory->state_size = n;

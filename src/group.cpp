@@ -84,6 +84,7 @@ void Group::penalties(const double* x, double a, double b, double* grad, double*
       const double m = mu(o.radius * o.radius - (o.x - xj) * (o.x - xj) - (o.y - yj) * (o.y - yj));
       if (m == 0.0) continue;
       obstacles += m * m;
+      if (!grad) continue;
       grad[state_offsets_[j] + pos_x_[j]] += 4.0 * a * m * (o.x - xj);
       grad[state_offsets_[j] + pos_y_[j]] += 4.0 * a * m * (o.y - yj);
     }
@@ -94,6 +95,7 @@ void Group::penalties(const double* x, double a, double b, double* grad, double*
     const double m = mu(d2 - dx * dx - dy * dy);
     if (m == 0.0) continue;
     collisions += m * m;
+    if (!grad) continue;
     grad[state_offsets_[j] + pos_x_[j]] -= 4.0 * b * m * dx;
     grad[state_offsets_[j] + pos_y_[j]] -= 4.0 * b * m * dy;
     grad[state_offsets_[k] + pos_x_[k]] += 4.0 * b * m * dx;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <sstream>
 
 namespace ocp_group {
@@ -37,6 +38,19 @@ void SearchSpace::project(double* q) const {
     if (i >= sphere_begin && i < sphere_begin + sphere_size) continue;
     q[i] = std::clamp(q[i], lower[i], upper[i]);
   }
+}
+
+std::vector<std::vector<double>> sample_uniform(const SearchSpace& space, int count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<std::vector<double>> out(count, std::vector<double>(space.dimension()));
+  for (auto& q : out) {
+    for (int i = 0; i < space.dimension(); ++i) {
+      const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+      q[i] = space.lower[i] + u * (space.upper[i] - space.lower[i]);
+    }
+    space.project(q.data());
+  }
+  return out;
 }
 
 }  // namespace ocp_group

@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
+#include <memory>
 #include <sstream>
 
+#include "ocp_group/controlled_state_system.hpp"
 #include "ocp_group/direct_evaluator.hpp"
 #include "ocp_group/indirect_evaluator.hpp"
 #include "ocp_group/integrator.hpp"
@@ -12,45 +13,6 @@
 namespace ocp_group {
 
 namespace {
-
-// The states alone under a given control signal u(t).
-class ReplaySystem final : public HybridSystem {
- public:
-  using Control = std::function<void(double t, double* u)>;
-  ReplaySystem(const Problem& p, Control control, std::vector<double> breakpoints)
-      : p_(p), control_(std::move(control)), breakpoints_(std::move(breakpoints)),
-        n_(p.group.state_size()), u_(p.group.control_size()) {}
-  int size() const override { return n_ + 2; }
-  void rhs(double t, const double* z, double* dz) override {
-    const Group& g = p_.group;
-    control_(t, u_.data());
-    for (int j = 0; j < g.robot_count(); ++j)
-      g.robot(j).model->dynamics(z + g.state_offset(j), u_.data() + g.control_offset(j), dz + g.state_offset(j));
-    dz[n_] = g.obstacle_penalty(z);
-    dz[n_ + 1] = g.collision_penalty(z);
-  }
-  void set_modes_from_state(double, const double*) override {}
-  int switch_root_count() const override { return 0; }
-  void switch_roots(double, const double*, double*) override {}
-  void on_switch(double, const double*, const int*) override {}
-  double stop_function(const double* z) const override {
-    return p_.group.terminal_error_sum(z) - p_.cost.epsilon;
-  }
-  std::span<const double> breakpoints() const override { return breakpoints_; }
-  void record(double t, const double* z, std::vector<double>& row) override {
-    control_(t, u_.data());
-    row.assign(z, z + n_);
-    row.insert(row.begin(), t);
-    row.insert(row.end(), u_.begin(), u_.end());
-  }
-
- private:
-  const Problem& p_;
-  Control control_;
-  std::vector<double> breakpoints_;
-  int n_;
-  std::vector<double> u_;
-};
 
 void compare(std::vector<std::string>& out, const char* what, double search, double verified, double tol) {
   if (std::abs(search - verified) > tol) {
@@ -69,15 +31,14 @@ Verification verify(const ShootingEvaluator& evaluator, std::span<const double> 
   const int n = g.state_size(), m = g.control_size();
   Verification v;
 
-  ReplaySystem::Control control;
-  std::vector<double> breaks;
+  std::vector<double> qcopy(q.begin(), q.end());
+  std::unique_ptr<ControlSignal> control;
   if (evaluator.method() == Method::kDirect) {
-    const auto& direct = static_cast<const DirectEvaluator&>(evaluator);
-    std::vector<double> qcopy(q.begin(), q.end());
-    control = [&direct, qcopy](double t, double* u) { direct.control_at(qcopy, t, u); };
-    for (int k = 1; k < direct.node_count(); ++k) breaks.push_back(k * p.direct.dt);
+    auto nodes = std::make_unique<NodeControl>(static_cast<const DirectEvaluator&>(evaluator));
+    nodes->set_vector(qcopy);
+    control = std::move(nodes);
   } else {
-    // Zero-order hold of the recorded controls; where several rows share a time the last one holds.
+    // The recorded controls; where several rows share a time the last one holds.
     std::vector<double> times;
     std::vector<std::vector<double>> values;
     for (const auto& row : search_trajectory.rows) {
@@ -93,16 +54,10 @@ Verification verify(const ShootingEvaluator& evaluator, std::span<const double> 
       v.message = "no search trajectory to replay";
       return v;
     }
-    for (std::size_t k = 1; k < times.size(); ++k)
-      if (values[k] != values[k - 1]) breaks.push_back(times[k]);
-    control = [times, values](double t, double* u) {
-      std::size_t k = std::upper_bound(times.begin(), times.end(), t) - times.begin();
-      k = k == 0 ? 0 : k - 1;
-      std::copy(values[k].begin(), values[k].end(), u);
-    };
+    control = std::make_unique<HeldControl>(std::move(times), std::move(values));
   }
 
-  ReplaySystem system(p, control, breaks);
+  ControlledStateSystem system(p, *control);
   IntegratorSettings tight = p.integrator;
   tight.kind = IntegratorKind::kCvode;
   tight.rtol = vs.rtol;

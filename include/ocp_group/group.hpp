@@ -51,7 +51,7 @@ class Group {
   double obstacle_penalty(const double* x) const;
   double collision_penalty(const double* x) const;
   // One pass over robots, obstacles and pairs: grad += ∂/∂x [a·obstacle_penalty + b·collision_penalty]
-  // and, where the pointers are not null, the two penalty sums themselves.
+  // and the two penalty sums themselves, each wherever its pointer is not null.
   void penalties(const double* x, double a, double b, double* grad, double* obstacle_sum,
                  double* collision_sum) const;
   // δ_j = ‖x^j − x^{j,f}‖ for robot j, and Σ_j δ_j.

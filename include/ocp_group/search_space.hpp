@@ -1,7 +1,9 @@
 #pragma once
 // The box an optimizer searches, with an optional block of components kept on the unit sphere.
 #include <Eigen/Dense>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace ocp_group {
 
@@ -16,5 +18,8 @@ struct SearchSpace {
   // Clip the box components and normalise the sphere block, in place.
   void project(double* q) const;
 };
+
+// `count` points uniform in the box (sphere block normalised), reproducible from `seed`.
+std::vector<std::vector<double>> sample_uniform(const SearchSpace& space, int count, std::uint64_t seed);
 
 }  // namespace ocp_group

@@ -34,15 +34,7 @@ struct DifferentialDrive {
 
   // SPEC §3 closed form of the model's share of ψ̇ (the penalty share is added by the Hamiltonian).
   static void state_costate(const double* x, const double* u, const double* psi, double* dx, double* dpsi) {
-    const double c = std::cos(x[2]);
-    const double s = std::sin(x[2]);
-    const double v = 0.5 * (u[0] + u[1]);
-    dx[0] = v * c;
-    dx[1] = v * s;
-    dx[2] = 0.5 * (u[0] - u[1]);
-    dpsi[0] = 0.0;
-    dpsi[1] = 0.0;
-    dpsi[2] = v * (psi[0] * s - psi[1] * c);
+    state_costate(std::cos(x[2]), std::sin(x[2]), u, psi, dx, dpsi);
   }
 
   // switching, control law and state_costate sharing one sine and cosine: the evaluator's hot path.
@@ -54,13 +46,7 @@ struct DifferentialDrive {
     sigma[0] = w + psi[2];
     sigma[1] = w - psi[2];
     law.apply(sigma, u, 2);
-    const double v = 0.5 * (u[0] + u[1]);
-    dx[0] = v * c;
-    dx[1] = v * s;
-    dx[2] = 0.5 * (u[0] - u[1]);
-    dpsi[0] = 0.0;
-    dpsi[1] = 0.0;
-    dpsi[2] = v * (psi[0] * s - psi[1] * c);
+    state_costate(c, s, u, psi, dx, dpsi);
   }
 
   // sigma1 = W + psi_theta, sigma2 = W - psi_theta, W = psi_x cos(theta) + psi_y sin(theta).
@@ -68,6 +54,17 @@ struct DifferentialDrive {
     const double w = psi[0] * std::cos(x[2]) + psi[1] * std::sin(x[2]);
     sigma[0] = w + psi[2];
     sigma[1] = w - psi[2];
+  }
+
+ private:
+  static void state_costate(double c, double s, const double* u, const double* psi, double* dx, double* dpsi) {
+    const double v = 0.5 * (u[0] + u[1]);
+    dx[0] = v * c;
+    dx[1] = v * s;
+    dx[2] = 0.5 * (u[0] - u[1]);
+    dpsi[0] = 0.0;
+    dpsi[1] = 0.0;
+    dpsi[2] = v * (psi[0] * s - psi[1] * c);
   }
 };
 
