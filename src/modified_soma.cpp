@@ -104,10 +104,17 @@ ModifiedSoma::ModifiedSoma(SomaOptions options) : options_(options) {
   if (!options_.IsValid(&why)) throw std::invalid_argument("invalid SOMA options: " + why);
 }
 
-SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& space,
-                                const SomaProgress& progress) const {
+SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& space, const SomaProgress& progress,
+                                const std::vector<Eigen::VectorXd>& initial) const {
   std::string why;
   if (!space.IsValid(&why)) throw std::invalid_argument("invalid search space: " + why);
+  if (static_cast<int>(initial.size()) > options_.population)
+    throw std::invalid_argument("more initial vectors (" + std::to_string(initial.size()) + ") than the population (" +
+                                std::to_string(options_.population) + ")");
+  for (const Eigen::VectorXd& v : initial)
+    if (v.size() != space.dimension())
+      throw std::invalid_argument("an initial vector has " + std::to_string(v.size()) + " components, the space " +
+                                  std::to_string(space.dimension()));
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
@@ -132,7 +139,15 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
     hist[j].setZero();
     f[j] = safe_value(objective, {q[j].data(), static_cast<std::size_t>(d)}, scratch[worker].get());
   };
-  pool.run(H, [&](int j, int worker) { draw(j, worker, 0, j); });
+  pool.run(H, [&](int j, int worker) {
+    if (j < static_cast<int>(initial.size())) {
+      q[j] = initial[j];
+      space.project(q[j].data());
+      f[j] = safe_value(objective, {q[j].data(), static_cast<std::size_t>(d)}, scratch[worker].get());
+    } else {
+      draw(j, worker, 0, j);
+    }
+  });
   result.evaluations = H;
   int restarts = 0;
   double restart_reference = std::numeric_limits<double>::infinity();

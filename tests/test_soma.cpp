@@ -267,3 +267,23 @@ TEST_CASE("restarts redraw a collapsed population and stay reproducible", "[soma
   // Off by default: the paper's algorithm.
   REQUIRE(SomaOptions{}.restart_generations == 0);
 }
+
+TEST_CASE("initial vectors seed the population for a warm start", "[soma]") {
+  const FunctionObjective sphere([](std::span<const double> q) {
+    double s = 0.0;
+    for (double v : q) s += (v - 0.5) * (v - 0.5);
+    return s;
+  });
+  const SearchSpace s = box(6, -5, 5);
+  SomaOptions o;
+  o.generations = 0;  // only the initial population
+  const Eigen::VectorXd good = Eigen::VectorXd::Constant(6, 0.5), outside = Eigen::VectorXd::Constant(6, 9.0);
+  const SomaResult r = ModifiedSoma(o).evolve(sphere, s, {}, {outside, good});
+  REQUIRE(r.best_value == 0.0);
+  REQUIRE(r.best == good);
+  REQUIRE(r.evaluations == 32);
+  // Too many, or of the wrong size, are refused.
+  REQUIRE_THROWS_WITH(ModifiedSoma(o).evolve(sphere, s, {}, std::vector<Eigen::VectorXd>(33, good)),
+                      Catch::Contains("more initial vectors"));
+  REQUIRE_THROWS_WITH(ModifiedSoma(o).evolve(sphere, s, {}, {Eigen::VectorXd::Zero(3)}), Catch::Contains("components"));
+}

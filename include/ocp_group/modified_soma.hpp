@@ -67,7 +67,9 @@ class ModifiedSoma {
   // Throws std::invalid_argument, naming every bad value, if !options.IsValid().
   explicit ModifiedSoma(SomaOptions options);
   const SomaOptions& options() const { return options_; }
-  SomaResult evolve(const Objective& objective, const SearchSpace& space, const SomaProgress& progress = {}) const;
+  // `initial` vectors (projected onto the space) replace the first random individuals, for warm starts.
+  SomaResult evolve(const Objective& objective, const SearchSpace& space, const SomaProgress& progress = {},
+                    const std::vector<Eigen::VectorXd>& initial = {}) const;
 
  private:
   SomaOptions options_;
