@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
       const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(given.data(), static_cast<Eigen::Index>(given.size()));
       const Solution s = evaluate_vector(problem, method, q);
       write_run(out_dir, problem, s, {problem.optimizer.seed, 1, command_line});
-      fmt::print("{}\n", s.FullReport());
+      fmt::print("{}", s.FullReport());
       return kExitOk;
     }
     std::vector<SeriesEntry> series;
@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
       });
       progress.finish();
       write_run(dir, run_problem, s, {run_problem.optimizer.seed, s.search.threads, command_line});
-      fmt::print("{}{}\n", runs > 1 ? fmt::format("[{}] ", dir) : "", quiet ? s.BriefReport() : s.FullReport());
+      fmt::print("{}{}", runs > 1 ? fmt::format("[{}] ", dir) : "", quiet ? s.BriefReport() + "\n" : s.FullReport());
       series.push_back({dir, run_problem.optimizer.seed, s});
     }
     if (runs > 1 && !series.empty())

@@ -19,6 +19,7 @@ class IndirectSystem final : public HybridSystem {
         eps_(problem.cost.epsilon),
         n_(group_.state_size()),
         m_(group_.control_size()),
+        epsilon0_(problem.cost.epsilon0),
         lower_(m_),
         upper_(m_),
         special_(m_),
@@ -27,7 +28,6 @@ class IndirectSystem final : public HybridSystem {
         u_(m_) {
     Eigen::VectorXd::Map(lower_.data(), m_) = group_.control_lower();
     Eigen::VectorXd::Map(upper_.data(), m_) = group_.control_upper();
-    law_ = {lower_.data(), upper_.data(), special_.data(), modes_.data(), problem.cost.epsilon0, false};
   }
 
   void set_special(const double* s) {
@@ -36,13 +36,15 @@ class IndirectSystem final : public HybridSystem {
 
   int size() const override { return 2 * n_ + 2; }
 
+  // The modes are held (CVODE: between events; RK4: over a step), so the controls are constants here.
   void rhs(double, const double* z, double* dz) override {
-    h_.pmp_rhs(z, z + n_, law_, sigma_.data(), u_.data(), dz, dz + n_, dz + 2 * n_, dz + 2 * n_ + 1);
+    controls_from_modes(modes_, lower_, upper_, special_, u_);
+    h_.state_costate_integrands(z, z + n_, u_.data(), dz, dz + n_, dz + 2 * n_, dz + 2 * n_ + 1);
   }
 
   void set_modes_from_state(double, const double* z) override {
     h_.switching(z, z + n_, sigma_.data());
-    for (int i = 0; i < m_; ++i) modes_[i] = control_mode(sigma_[i], law_.epsilon0);
+    for (int i = 0; i < m_; ++i) modes_[i] = control_mode(sigma_[i], epsilon0_);
   }
 
   int switch_root_count() const override { return 2 * m_; }
@@ -50,8 +52,8 @@ class IndirectSystem final : public HybridSystem {
   void switch_roots(double, const double* z, double* g) override {
     h_.switching(z, z + n_, sigma_.data());
     for (int i = 0; i < m_; ++i) {
-      g[2 * i] = sigma_[i] - law_.epsilon0;
-      g[2 * i + 1] = sigma_[i] + law_.epsilon0;
+      g[2 * i] = sigma_[i] - epsilon0_;
+      g[2 * i + 1] = sigma_[i] + epsilon0_;
     }
   }
 
@@ -69,7 +71,7 @@ class IndirectSystem final : public HybridSystem {
 
   void record(double t, const double* z, std::vector<double>& row) override {
     h_.switching(z, z + n_, sigma_.data());
-    law_.apply(sigma_.data(), u_.data(), m_);
+    controls_from_modes(modes_, lower_, upper_, special_, u_);
     row.clear();
     row.push_back(t);
     row.insert(row.end(), z, z + n_);
@@ -83,10 +85,10 @@ class IndirectSystem final : public HybridSystem {
   const PenaltyHamiltonian& h_;
   double eps_;
   int n_, m_;
+  double epsilon0_;
   std::vector<double> lower_, upper_, special_;
   std::vector<int> modes_;
   std::vector<double> sigma_, u_;
-  ControlLaw law_;
 };
 
 class IndirectScratch final : public EvaluatorScratch {

@@ -24,12 +24,18 @@ double PenaltyHamiltonian::value(const double* x, const double* psi, const doubl
 
 void PenaltyHamiltonian::state_costate(const double* x, const double* psi, const double* u, double* dx,
                                        double* dpsi) const {
+  state_costate_integrands(x, psi, u, dx, dpsi, nullptr, nullptr);
+}
+
+void PenaltyHamiltonian::state_costate_integrands(const double* x, const double* psi, const double* u, double* dx,
+                                                  double* dpsi, double* obstacle_integrand,
+                                                  double* collision_integrand) const {
   const Group& g = *group_;
   for (int j = 0; j < g.robot_count(); ++j) {
     const int o = g.state_offset(j);
     g.robot(j).model->state_costate(x + o, u + g.control_offset(j), psi + o, dx + o, dpsi + o);
   }
-  g.penalties(x, a_, b_, dpsi, nullptr, nullptr);
+  g.penalties(x, a_, b_, dpsi, obstacle_integrand, collision_integrand);
 }
 
 void PenaltyHamiltonian::state_costate_autodiff(const double* x, const double* psi, const double* u,
@@ -40,17 +46,6 @@ void PenaltyHamiltonian::state_costate_autodiff(const double* x, const double* p
     g.robot(j).model->state_costate_autodiff(x + o, u + g.control_offset(j), psi + o, dx + o, dpsi + o);
   }
   g.penalties(x, a_, b_, dpsi, nullptr, nullptr);
-}
-
-void PenaltyHamiltonian::pmp_rhs(const double* x, const double* psi, const ControlLaw& law, double* sigma,
-                                 double* u, double* dx, double* dpsi, double* obstacle_integrand,
-                                 double* collision_integrand) const {
-  const Group& g = *group_;
-  for (int j = 0; j < g.robot_count(); ++j) {
-    const int o = g.state_offset(j), c = g.control_offset(j);
-    g.robot(j).model->pmp_rhs(x + o, psi + o, law.shifted(c), sigma + c, u + c, dx + o, dpsi + o);
-  }
-  g.penalties(x, a_, b_, dpsi, obstacle_integrand, collision_integrand);
 }
 
 void PenaltyHamiltonian::switching(const double* x, const double* psi, double* sigma) const {

@@ -1,7 +1,9 @@
 #pragma once
-// The PMP control law (45)-(46), (51)-(54) for a block of control components: the bang value on
-// the side of σ, the special value inside the band |σ| < ε₀. Modes are −1 (lower bound), 0 (special),
-// +1 (upper bound). The law either derives the modes from σ or applies modes frozen by the caller.
+// The PMP control law (45)-(46), (51)-(54): the bang value on the side of σ, the special value inside
+// the band |σ| < ε₀. A mode per control component records the choice: −1 (lower bound), 0 (special),
+// +1 (upper bound); the integrators choose modes from σ and hold them between switches.
+#include <vector>
+
 namespace ocp_group {
 
 inline int control_mode(double sigma, double epsilon0) {
@@ -10,24 +12,12 @@ inline int control_mode(double sigma, double epsilon0) {
   return 0;
 }
 
-struct ControlLaw {
-  const double* lower = nullptr;
-  const double* upper = nullptr;
-  const double* special = nullptr;
-  int* modes = nullptr;
-  double epsilon0 = 0.0;
-  bool modes_from_sigma = false;
-
-  // The same law for the components starting at `offset`.
-  ControlLaw shifted(int offset) const {
-    return {lower + offset, upper + offset, special + offset, modes + offset, epsilon0, modes_from_sigma};
-  }
-  void apply(const double* sigma, double* u, int count) const {
-    for (int i = 0; i < count; ++i) {
-      if (modes_from_sigma) modes[i] = control_mode(sigma[i], epsilon0);
-      u[i] = modes[i] > 0 ? upper[i] : (modes[i] < 0 ? lower[i] : special[i]);
-    }
-  }
-};
+// The control values that modes stand for.
+inline void controls_from_modes(const std::vector<int>& modes, const std::vector<double>& lower,
+                                const std::vector<double>& upper, const std::vector<double>& special,
+                                std::vector<double>& u) {
+  for (std::size_t i = 0; i < modes.size(); ++i)
+    u[i] = modes[i] > 0 ? upper[i] : (modes[i] < 0 ? lower[i] : special[i]);
+}
 
 }  // namespace ocp_group

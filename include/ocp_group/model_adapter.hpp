@@ -10,7 +10,6 @@
 // and optionally the closed forms
 //   static void state_costate(const double* x, const double* u, const double* psi, double* dx, double* dpsi);
 //   static void switching(const double* x, const double* psi, double* sigma);
-//   static void pmp_rhs(x, psi, const ControlLaw& law, sigma, u, dx, dpsi);  // both in one pass
 // Jacobians come from Eigen's forward-mode AutoDiffScalar applied to the templated dynamics.
 #include "ocp_group/robot_model.hpp"  // brings Eigen/Dense, which AutoDiff needs first
 
@@ -22,11 +21,6 @@ template <class M>
 concept HasClosedFormCostate = requires(const double* c, double* d) { M::state_costate(c, c, c, d, d); };
 template <class M>
 concept HasClosedFormSwitching = requires(const double* c, double* d) { M::switching(c, c, d); };
-
-template <class M>
-concept HasClosedFormPmp = requires(const double* c, double* d, const ControlLaw& law) {
-  M::pmp_rhs(c, c, law, d, d, d, d);
-};
 
 template <class M>
 class ModelAdapter final : public RobotModel {
@@ -72,17 +66,6 @@ class ModelAdapter final : public RobotModel {
       M::switching(x, psi, sigma);
     } else {
       switching_autodiff(x, psi, sigma);
-    }
-  }
-
-  void pmp_rhs(const double* x, const double* psi, const ControlLaw& law, double* sigma, double* u, double* dx,
-               double* dpsi) const override {
-    if constexpr (HasClosedFormPmp<M>) {
-      M::pmp_rhs(x, psi, law, sigma, u, dx, dpsi);
-    } else {
-      switching(x, psi, sigma);
-      law.apply(sigma, u, C);
-      state_costate(x, u, psi, dx, dpsi);
     }
   }
 

@@ -18,10 +18,10 @@ class PenaltyHamiltonian {
   void state_costate_autodiff(const double* x, const double* psi, const double* u, double* dx,
                               double* dpsi) const;
   void switching(const double* x, const double* psi, double* sigma) const;
-  // The whole PMP right-hand side in one pass: σ, the controls u by `law`, dx, dpsi = −∂H/∂x, and
-  // the two penalty integrands Σμ²(φ), Σμ²(χ). This is the evaluator's hot path.
-  void pmp_rhs(const double* x, const double* psi, const ControlLaw& law, double* sigma, double* u, double* dx,
-               double* dpsi, double* obstacle_integrand, double* collision_integrand) const;
+  // state_costate plus the two penalty integrands Σμ²(φ), Σμ²(χ), in one pass over the penalties:
+  // the evaluator's hot path.
+  void state_costate_integrands(const double* x, const double* psi, const double* u, double* dx, double* dpsi,
+                                double* obstacle_integrand, double* collision_integrand) const;
 
   const Group& group() const { return *group_; }
 

@@ -7,8 +7,6 @@
 #include <string_view>
 #include <vector>
 
-#include "ocp_group/control_law.hpp"
-
 namespace ocp_group {
 
 class RobotModel {
@@ -36,9 +34,6 @@ class RobotModel {
                              double* dpsi) const = 0;
   // sigma = g · (∂f/∂u)ᵀ psi, the switching functions (g = switching_gain, see the models).
   virtual void switching(const double* x, const double* psi, double* sigma) const = 0;
-  // switching, then u by `law`, then state_costate, in one pass (the closed form shares its trigonometry).
-  virtual void pmp_rhs(const double* x, const double* psi, const ControlLaw& law, double* sigma, double* u,
-                       double* dx, double* dpsi) const = 0;
   // The same two by automatic differentiation only, so tests can compare the closed forms.
   virtual void state_costate_autodiff(const double* x, const double* u, const double* psi, double* dx,
                                       double* dpsi) const = 0;

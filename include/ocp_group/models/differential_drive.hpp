@@ -5,8 +5,6 @@
 #include <string>
 #include <vector>
 
-#include "ocp_group/control_law.hpp"
-
 namespace ocp_group::models {
 
 struct DifferentialDrive {
@@ -34,30 +32,8 @@ struct DifferentialDrive {
 
   // SPEC §3 closed form of the model's share of ψ̇ (the penalty share is added by the Hamiltonian).
   static void state_costate(const double* x, const double* u, const double* psi, double* dx, double* dpsi) {
-    state_costate(std::cos(x[2]), std::sin(x[2]), u, psi, dx, dpsi);
-  }
-
-  // switching, control law and state_costate sharing one sine and cosine: the evaluator's hot path.
-  static void pmp_rhs(const double* x, const double* psi, const ControlLaw& law, double* sigma, double* u,
-                      double* dx, double* dpsi) {
     const double c = std::cos(x[2]);
     const double s = std::sin(x[2]);
-    const double w = psi[0] * c + psi[1] * s;
-    sigma[0] = w + psi[2];
-    sigma[1] = w - psi[2];
-    law.apply(sigma, u, 2);
-    state_costate(c, s, u, psi, dx, dpsi);
-  }
-
-  // sigma1 = W + psi_theta, sigma2 = W - psi_theta, W = psi_x cos(theta) + psi_y sin(theta).
-  static void switching(const double* x, const double* psi, double* sigma) {
-    const double w = psi[0] * std::cos(x[2]) + psi[1] * std::sin(x[2]);
-    sigma[0] = w + psi[2];
-    sigma[1] = w - psi[2];
-  }
-
- private:
-  static void state_costate(double c, double s, const double* u, const double* psi, double* dx, double* dpsi) {
     const double v = 0.5 * (u[0] + u[1]);
     dx[0] = v * c;
     dx[1] = v * s;
@@ -65,6 +41,13 @@ struct DifferentialDrive {
     dpsi[0] = 0.0;
     dpsi[1] = 0.0;
     dpsi[2] = v * (psi[0] * s - psi[1] * c);
+  }
+
+  // sigma1 = W + psi_theta, sigma2 = W - psi_theta, W = psi_x cos(theta) + psi_y sin(theta).
+  static void switching(const double* x, const double* psi, double* sigma) {
+    const double w = psi[0] * std::cos(x[2]) + psi[1] * std::sin(x[2]);
+    sigma[0] = w + psi[2];
+    sigma[1] = w - psi[2];
   }
 };
 
