@@ -115,8 +115,15 @@ def main(root, doc, fig_dir, quick):
         lines.append(f"![{n} trajectories](figures/{n}/trajectories.png)")
         lines.append(f"![{n} controls](figures/{n}/controls.png)")
         lines.append("")
+    # A hand-written "## Reading" section of an earlier report is kept.
+    reading = ""
+    if os.path.isfile(doc):
+        with open(doc) as f:
+            old = f.read()
+        if "\n## Reading" in old:
+            reading = old[old.index("\n## Reading") + 1:]
     with open(doc + ".tmp", "w") as f:
-        f.write("\n".join(lines) + "\n")
+        f.write("\n".join(lines) + "\n" + (("\n" + reading) if reading else ""))
     os.replace(doc + ".tmp", doc)
 
 

@@ -144,9 +144,8 @@ IntegrationOutcome CvodeWorkspace::integrate(HybridSystem& system, std::vector<d
     if (flag >= 0) flag = CVodeSetStopTime(w.mem, next_stop(t));
     return flag;
   };
-  if (int flag = CVodeReInit(w.mem, 0.0, w.y); flag < 0)
+  if (int flag = CVodeReInit(w.mem, 0.0, w.y); flag < 0 || CVodeSetStopTime(w.mem, next_stop(0.0)) < 0)
     return finish(EvaluationStatus::kSolverError, 0.0, "CVodeReInit failed");
-  CVodeSetStopTime(w.mem, next_stop(0.0));
 
   double t = 0.0;
   double next_sample = trajectory ? w.settings.output_dt : t_end;

@@ -191,6 +191,10 @@ std::string summary_yaml(const Problem& problem, const Solution& s, const RunInf
   e << YAML::Key << "message" << YAML::Value << s.message;
   e << YAML::Key << "interrupted" << YAML::Value << s.interrupted;
   e << YAML::Key << "integration_status" << YAML::Value << to_string(s.evaluation.status);
+  e << YAML::Key << "integration" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "integrator"
+    << YAML::Value << to_string(problem.integrator.kind) << YAML::Key << "steps" << YAML::Value
+    << s.evaluation.stats.steps << YAML::Key << "rhs_evaluations" << YAML::Value << s.evaluation.stats.rhs_evaluations
+    << YAML::Key << "events" << YAML::Value << s.evaluation.stats.events << YAML::EndMap;
   emit_evaluation_fields(e, s.evaluation.t_f, s.evaluation.J, s.evaluation.F, s.evaluation.sum_delta,
                          s.evaluation.p_phi, s.evaluation.p_chi);
   e << YAML::Key << "evaluations" << YAML::Value << (s.searched ? s.search.evaluations : 1LL);

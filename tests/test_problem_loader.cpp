@@ -39,7 +39,8 @@ TEST_CASE("the bundled paper problem has the paper's values", "[problem]") {
   REQUIRE(p.optimizer.population == 32);
   REQUIRE(p.optimizer.tournament == 7);
   REQUIRE(p.optimizer.planned_evaluations() == 294944);
-  REQUIRE(p.integrator.kind == IntegratorKind::kCvode);
+  REQUIRE(p.integrator.kind == IntegratorKind::kRk4);
+  REQUIRE(p.integrator.rk4_dt == 0.01);
 }
 
 TEST_CASE("a dumped problem reads back identically", "[problem]") {
