@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Quick start 1: set up, build, and run the main job on the bundled default problem.
-# Arguments go to ocp_group (default: --method pmp data/paper_two_robots.yaml --out out).
+# Quick start 1: set up, build, and run the main job on the bundled default problem: the direct
+# method on the paper's problem (about a minute on 2 cores; of the two methods it is the one that
+# reaches the targets, see docs/results.md), with its figures, into out/.
+# Arguments, if any, go to ocp_group instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
 if (($#)); then
   exec build/ocp_group "$@"
-else
-  exec build/ocp_group --method pmp data/paper_two_robots.yaml --out out
 fi
+build/ocp_group --method direct data/paper_two_robots.yaml --out out
+/usr/bin/python3 apps/ocp_group_plot.py out
+echo "figures: out/trajectories.png, out/controls.png, out/control_*.png"
