@@ -13,14 +13,11 @@ namespace {
 class DirectScratch final : public EvaluatorScratch {
  public:
   DirectScratch(const Problem& p, const DirectEvaluator& e, const IntegratorSettings& s)
-      : settings(s), control(e), system(p, control), z(system.size()) {
-    if (s.kind == IntegratorKind::kCvode) cvode = std::make_unique<CvodeWorkspace>(system.size(), 0, s);
-  }
-  IntegratorSettings settings;
+      : control(e), system(p, control), z(system.size()), integrator(s, system.size(), 0) {}
   NodeControl control;
   ControlledStateSystem system;
   std::vector<double> z;
-  std::unique_ptr<CvodeWorkspace> cvode;
+  Integrator integrator;
 };
 
 }  // namespace
@@ -103,8 +100,7 @@ Evaluation DirectEvaluator::evaluate(std::span<const double> q, EvaluatorScratch
     trajectory->has_costates = false;
     trajectory->clear();
   }
-  const IntegrationOutcome out = s.cvode ? s.cvode->integrate(s.system, s.z, t_lim, trajectory)
-                                         : integrate_rk4(s.system, s.z, t_lim, s.settings, trajectory);
+  const IntegrationOutcome out = s.integrator.integrate(s.system, s.z, t_lim, trajectory);
   return finish(out.status, out.t_final, s.z.data(), s.z[n], s.z[n + 1], out.stats, out.message);
 }
 

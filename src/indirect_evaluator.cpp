@@ -94,14 +94,10 @@ class IndirectSystem final : public HybridSystem {
 class IndirectScratch final : public EvaluatorScratch {
  public:
   IndirectScratch(const Problem& p, const PenaltyHamiltonian& h, const IntegratorSettings& s)
-      : settings(s), system(p, h), z(system.size()) {
-    if (s.kind == IntegratorKind::kCvode)
-      cvode = std::make_unique<CvodeWorkspace>(system.size(), system.switch_root_count(), s);
-  }
-  IntegratorSettings settings;
+      : system(p, h), z(system.size()), integrator(s, system.size(), system.switch_root_count()) {}
   IndirectSystem system;
   std::vector<double> z;
-  std::unique_ptr<CvodeWorkspace> cvode;
+  Integrator integrator;
 };
 
 }  // namespace
@@ -181,8 +177,7 @@ Evaluation IndirectEvaluator::evaluate(std::span<const double> q, EvaluatorScrat
     trajectory->has_costates = true;
     trajectory->clear();
   }
-  const IntegrationOutcome out = s.cvode ? s.cvode->integrate(s.system, s.z, t_lim, trajectory)
-                                         : integrate_rk4(s.system, s.z, t_lim, s.settings, trajectory);
+  const IntegrationOutcome out = s.integrator.integrate(s.system, s.z, t_lim, trajectory);
   return finish(out.status, out.t_final, s.z.data(), s.z[2 * n], s.z[2 * n + 1], out.stats, out.message);
 }
 

@@ -119,4 +119,14 @@ IntegrationOutcome integrate_rk4(HybridSystem& system, std::vector<double>& z, d
   return out;
 }
 
+Integrator::Integrator(const IntegratorSettings& settings, int size, int switch_roots) : settings_(settings) {
+  if (settings.kind == IntegratorKind::kCvode) cvode_ = std::make_unique<CvodeWorkspace>(size, switch_roots, settings);
+}
+
+IntegrationOutcome Integrator::integrate(HybridSystem& system, std::vector<double>& z, double t_end,
+                                         Trajectory* trajectory) {
+  return cvode_ ? cvode_->integrate(system, z, t_end, trajectory)
+                : integrate_rk4(system, z, t_end, settings_, trajectory);
+}
+
 }  // namespace ocp_group

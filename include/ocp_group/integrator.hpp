@@ -36,4 +36,15 @@ class CvodeWorkspace {
 IntegrationOutcome integrate_rk4(HybridSystem& system, std::vector<double>& z, double t_end,
                                  const IntegratorSettings& settings, Trajectory* trajectory);
 
+// The integrator the settings choose, with its workspace: what one evaluator scratch holds.
+class Integrator {
+ public:
+  Integrator(const IntegratorSettings& settings, int size, int switch_roots);
+  IntegrationOutcome integrate(HybridSystem& system, std::vector<double>& z, double t_end, Trajectory* trajectory);
+
+ private:
+  IntegratorSettings settings_;
+  std::unique_ptr<CvodeWorkspace> cvode_;  // null for RK4
+};
+
 }  // namespace ocp_group
