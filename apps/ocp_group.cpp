@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
       series.push_back({dir, run_problem.optimizer.seed, s});
     }
     if (runs > 1 && !series.empty())
-      write_file_atomically(std::filesystem::path(out_dir) / "series.yaml", series_yaml(problem, method, series));
+      write_file_atomically(std::filesystem::path(out_dir) / "series.yaml", series_yaml(method, series));
     if (g_interrupted.load()) {
       fmt::print(stderr, "ocp_group: interrupted; the best result so far is written to {}\n", out_dir);
       return kExitInterrupted;

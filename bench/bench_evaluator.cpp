@@ -3,6 +3,7 @@
 // Prints a Markdown table: problem, method, integrator, M, evaluations/s (median of 5 repeats).
 #include <fmt/core.h>
 
+#include <cmath>
 #include <string>
 
 #include "bench_common.hpp"
@@ -32,7 +33,7 @@ void measure(const std::string& label, Problem problem, Method method, Integrato
   const std::string integrator = kind == IntegratorKind::kCvode ? "cvode" : fmt::format("rk4 dt={}", dt);
   fmt::print("| {} | {} | {} | {} | {:.0f} | {:.1f} | {} |\n", label, to_string(method), integrator,
              problem.group.robot_count(), count / seconds, 1e6 * seconds / count, failures);
-  (void)sink;
+  if (!std::isfinite(sink)) fmt::print("(non-finite objective seen)\n");  // keeps the work observable
 }
 
 }  // namespace

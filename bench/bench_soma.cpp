@@ -32,8 +32,6 @@ int main(int argc, char** argv) {
              1e6 * overhead / evals, evals);
 
   const Problem paper = paper_problem();
-  const auto evaluator = make_evaluator(paper, Method::kPmp);
-  const EvaluatorObjective objective(*evaluator);
   o.generations = quick ? 4 : 16;
   for (IntegratorKind kind : {IntegratorKind::kRk4, IntegratorKind::kCvode}) {
     Problem p = paper;
@@ -50,6 +48,5 @@ int main(int argc, char** argv) {
                "same best value: {})\n",
                to_string(kind), t[1], t[2], t[1] / t[2], o.planned_evaluations(), best[1] == best[2] ? "yes" : "NO");
   }
-  (void)objective;
   return 0;
 }

@@ -248,8 +248,7 @@ void write_run(const std::filesystem::path& dir, const Problem& problem, const S
   write_file_atomically(dir / "summary.yaml", summary);
 }
 
-std::string series_yaml(const Problem& problem, Method method, const std::vector<SeriesEntry>& runs) {
-  (void)problem;
+std::string series_yaml(Method method, const std::vector<SeriesEntry>& runs) {
   std::vector<double> J, tf;
   for (const auto& r : runs) {
     J.push_back(r.solution.evaluation.J);

@@ -48,7 +48,6 @@ struct Trajectory {
   bool has_costates = false;
   std::vector<std::vector<double>> rows;
 
-  int row_size() const { return 1 + state_size + control_size + (has_costates ? state_size + control_size : 0); }
   void clear() { rows.clear(); }
 };
 

@@ -32,6 +32,6 @@ struct SeriesEntry {
   std::uint64_t seed = 0;
   Solution solution;
 };
-std::string series_yaml(const Problem& problem, Method method, const std::vector<SeriesEntry>& runs);
+std::string series_yaml(Method method, const std::vector<SeriesEntry>& runs);
 
 }  // namespace ocp_group
