@@ -50,26 +50,16 @@ Eigen::VectorXd Group::control_upper() const {
   return stack(robots_, control_size_, [](const Robot& r) -> const Eigen::VectorXd& { return r.control_upper; });
 }
 
+// Both sums come from the one loop in penalties(), so the three can never disagree.
 double Group::obstacle_penalty(const double* x) const {
   double sum = 0.0;
-  for (int j = 0; j < robot_count(); ++j) {
-    const double xj = px(x, j), yj = py(x, j);
-    for (const CircularObstacle& o : obstacles_) {
-      const double m = mu(o.radius * o.radius - (o.x - xj) * (o.x - xj) - (o.y - yj) * (o.y - yj));
-      sum += m * m;
-    }
-  }
+  penalties(x, 0.0, 0.0, nullptr, &sum, nullptr);
   return sum;
 }
 
 double Group::collision_penalty(const double* x) const {
   double sum = 0.0;
-  const double d2 = min_distance_ * min_distance_;
-  for (const auto& [j, k] : pairs_) {
-    const double dx = px(x, j) - px(x, k), dy = py(x, j) - py(x, k);
-    const double m = mu(d2 - dx * dx - dy * dy);
-    sum += m * m;
-  }
+  penalties(x, 0.0, 0.0, nullptr, nullptr, &sum);
   return sum;
 }
 
