@@ -26,6 +26,15 @@ ocp_require(yaml-cpp libyaml-cpp-dev 0.7)
 ocp_require(CLI11 libcli11-dev)
 ocp_require(fmt libfmt-dev)
 find_package(Threads REQUIRED)
+# IPOPT (refinement NLP) has no CMake package in Debian; pkg-config finds it.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt>=3.11)
+endif()
+if(NOT IPOPT_FOUND)
+  message(FATAL_ERROR "ocp_group needs IPOPT: install the Debian packages 'coinor-libipopt-dev' and "
+                      "'pkg-config' (or run scripts/setup.sh)")
+endif()
 
 set(OCP_WARNINGS -Wall -Wextra -Wpedantic)
 if(OCP_GROUP_SANITIZE)
@@ -52,6 +61,8 @@ add_library(ocp_group_lib STATIC
   src/worker_pool.cpp
   src/modified_soma.cpp
   src/verification.cpp
+  src/shooting_transcription.cpp
+  src/refinement.cpp
   src/solve.cpp
   src/output.cpp
 )
@@ -64,7 +75,7 @@ target_include_directories(ocp_group_lib PUBLIC
 target_compile_options(ocp_group_lib PRIVATE ${OCP_WARNINGS})
 target_link_libraries(ocp_group_lib
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE SUNDIALS::cvode_static SUNDIALS::nvecserial_static yaml-cpp fmt::fmt)
+  PRIVATE SUNDIALS::cvode_static SUNDIALS::nvecserial_static yaml-cpp fmt::fmt PkgConfig::IPOPT)
 
 add_executable(ocp_group apps/ocp_group.cpp apps/progress.cpp)
 target_compile_options(ocp_group PRIVATE ${OCP_WARNINGS})

@@ -1,0 +1,58 @@
+#pragma once
+// The refinement stage: a trajectory found by the search (any method) is converged by IPOPT on the
+// multiple-shooting transcription (shooting_transcription.hpp). The search chooses the route (which
+// side of each obstacle, who yields); the NLP converges inside it.
+#include <Eigen/Dense>
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "ocp_group/evaluation.hpp"
+#include "ocp_group/shooting_transcription.hpp"
+
+namespace ocp_group {
+
+struct RefineSettings {
+  bool enabled = true;          // false: the paper's pure search (--refine none)
+  int starts = 4;               // distinct routes refined, best first
+  TranscriptionSettings transcription;
+  int max_iterations = 3000;    // IPOPT iterations per start
+  double tolerance = 1e-7;      // IPOPT's tol (scaled KKT error)
+  double max_seconds = 60.0;    // IPOPT's CPU budget per start
+  // Hard mode: when the verified clearance is negative, the margin grows by the violation (plus the
+  // current margin) and the start is solved again, at most this many times.
+  int margin_rounds = 3;
+
+  bool IsValid(std::string* why) const;
+};
+
+// A starting guess: samples of a trajectory, [t, x (n), u (m), …] as in Trajectory::rows.
+// t_f is the last sample's time.
+Eigen::VectorXd guess_from_trajectory(const ShootingTranscription& transcription, const Trajectory& trajectory);
+
+struct RefinementStart {
+  std::string route;          // the route class of the start (route_class.hpp)
+  double search_value = 0.0;  // the search's objective for this start
+  std::string status;         // IPOPT's return status
+  bool converged = false;     // IPOPT reports a (locally) optimal point
+  int iterations = 0;
+  double seconds = 0.0;
+  double margin = 0.0;        // hard mode: the margin of the final solve
+  // The NLP's values at its solution (discretised): t_f, the penalty integrals and J = t_f + penalties.
+  double t_f = 0.0, p_phi = 0.0, p_chi = 0.0, J = 0.0;
+  double constraint_violation = 0.0;  // max |defect| or bound violation at the solution
+  Eigen::VectorXd z;                  // the NLP variables (layout: ShootingTranscription)
+  Eigen::VectorXd multipliers;        // IPOPT's constraint multipliers λ (same order as g)
+  std::string message;
+};
+
+// Solves the NLP from z0. `stop` (may be null) is polled every iteration: true ends the solve.
+// IPOPT's linear solver (MUMPS) is not thread-safe, so concurrent calls are serialised inside.
+RefinementStart solve_transcription(const ShootingTranscription& transcription, const Eigen::VectorXd& z0,
+                                    const RefineSettings& settings, const std::atomic<bool>* stop = nullptr);
+
+// The group's piecewise-constant controls of a solution z as a trajectory to replay: one row
+// [t_k, X_k, U_k] per node (the last node repeats the last control).
+Trajectory trajectory_of(const ShootingTranscription& transcription, const Eigen::VectorXd& z);
+
+}  // namespace ocp_group

@@ -1,0 +1,455 @@
+#include "ocp_group/shooting_transcription.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace ocp_group {
+
+const char* to_string(ConstraintMode mode) { return mode == ConstraintMode::kSoft ? "soft" : "hard"; }
+
+bool TranscriptionSettings::IsValid(std::string* why) const {
+  std::ostringstream err;
+  if (intervals < 2 || intervals > 5000) err << "intervals must be in [2, 5000], got " << intervals << "; ";
+  if (substeps < 2 || substeps > 64 || substeps % 2 != 0)
+    err << "substeps must be even and in [2, 64], got " << substeps << "; ";
+  if (!(margin >= 0.0 && std::isfinite(margin))) err << "margin must be finite and >= 0, got " << margin << "; ";
+  if (!(t_f_lower > 0.0 && t_f_lower < t_f_upper && std::isfinite(t_f_upper)))
+    err << "final-time bounds must satisfy 0 < lower < upper < inf, got [" << t_f_lower << ", " << t_f_upper << "]; ";
+  const std::string s = err.str();
+  if (why) *why = s.empty() ? "" : s.substr(0, s.size() - 2);
+  return s.empty();
+}
+
+// Sensitivities of one robot's state with respect to its interval parameters
+// p = [X_k^j (n_j), U_k^j (m_j), t_f]: an n_j × (n_j + m_j + 1) matrix.
+struct RobotSensitivity {
+  Eigen::VectorXd x;
+  Eigen::MatrixXd D;
+};
+
+struct ShootingTranscription::Work {
+  // Per interval k: the end state, the midpoint state (hard mode) and their sensitivities per robot;
+  // the penalty integral over the interval and its gradient in the interval's local layout
+  // [X_k (n), U_k (m), t_f].
+  std::vector<std::vector<RobotSensitivity>> end, mid;
+  std::vector<double> obstacle_integral, collision_integral;
+  std::vector<Eigen::VectorXd> penalty_gradient;
+  bool finite = true;
+  // Stage buffers.
+  std::vector<RobotSensitivity> cur, stage;
+  std::vector<Eigen::VectorXd> k_prev, k_sum;
+  std::vector<Eigen::MatrixXd> dk_prev, dk_sum;
+  Eigen::MatrixXd A, B;
+  Eigen::VectorXd group_state, penalty_grad;
+
+  Work(int intervals, int robots, int n)
+      : end(intervals), mid(intervals), obstacle_integral(intervals, 0.0), collision_integral(intervals, 0.0),
+        penalty_gradient(intervals), cur(robots), stage(robots), k_prev(robots), k_sum(robots),
+        dk_prev(robots), dk_sum(robots), group_state(Eigen::VectorXd::Zero(n)) {}
+};
+
+ShootingTranscription::ShootingTranscription(const Problem& problem, const TranscriptionSettings& settings)
+    : problem_(problem), settings_(settings) {
+  std::string why;
+  if (!settings_.IsValid(&why)) throw std::invalid_argument("invalid transcription settings: " + why);
+  N_ = settings_.intervals;
+  n_ = problem_.group.state_size();
+  m_ = problem_.group.control_size();
+  evaluate(Eigen::VectorXd::Zero(variable_count()), nullptr, nullptr, nullptr, nullptr);  // builds structure_
+  build_hessian_structure();
+}
+
+int ShootingTranscription::inequality_count() const {
+  if (settings_.mode == ConstraintMode::kSoft) return 0;
+  const Group& g = problem_.group;
+  const int per_point = g.robot_count() * static_cast<int>(g.obstacles().size()) + static_cast<int>(g.pairs().size());
+  return (2 * N_ - 1) * per_point;
+}
+
+void ShootingTranscription::bounds(Eigen::VectorXd& zl, Eigen::VectorXd& zu, Eigen::VectorXd& gl,
+                                   Eigen::VectorXd& gu) const {
+  const double inf = 1e20;  // IPOPT's default "no bound" threshold is 1e19
+  const Group& g = problem_.group;
+  zl.setConstant(variable_count(), -inf);
+  zu.setConstant(variable_count(), inf);
+  const Eigen::VectorXd x0 = g.initial_state();
+  zl.segment(state_index(0), n_) = x0;
+  zu.segment(state_index(0), n_) = x0;
+  const Eigen::VectorXd ul = g.control_lower(), uu = g.control_upper();
+  for (int k = 0; k < N_; ++k) {
+    zl.segment(control_index(k), m_) = ul;
+    zu.segment(control_index(k), m_) = uu;
+  }
+  zl[time_index()] = settings_.t_f_lower;
+  zu[time_index()] = settings_.t_f_upper;
+  gl.setZero(constraint_count());
+  gu.setZero(constraint_count());
+  gl.segment(N_ * n_, n_) = g.target_state();
+  gu.segment(N_ * n_, n_) = g.target_state();
+  gu.tail(inequality_count()).setConstant(inf);
+}
+
+void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, bool sens) const {
+  const Group& g = problem_.group;
+  const int R = g.robot_count(), S = settings_.substeps;
+  const double t_f = z[time_index()];
+  const double dh = 1.0 / (N_ * S);  // ∂h/∂t_f
+  const double h = t_f * dh;
+  const double a = problem_.cost.a, b = problem_.cost.b;
+  const double stage_c[4] = {0.0, 0.5, 0.5, 1.0};
+  const double stage_w[4] = {1.0, 2.0, 2.0, 1.0};
+
+  double obstacle_sum = 0.0, collision_sum = 0.0;
+  Eigen::VectorXd& dL = w.penalty_gradient[k];
+  dL.setZero(n_ + m_ + 1);
+  for (int j = 0; j < R; ++j) {
+    const int nj = g.robot(j).model->state_size(), mj = g.robot(j).model->control_size();
+    w.cur[j].x = z.segment(state_index(k) + g.state_offset(j), nj);
+    w.cur[j].D.setZero(nj, nj + mj + 1);
+    w.cur[j].D.leftCols(nj).setIdentity();
+  }
+  for (int sub = 0; sub < S; ++sub) {
+    for (int j = 0; j < R; ++j) {
+      w.k_sum[j].setZero(w.cur[j].x.size());
+      w.dk_sum[j].setZero(w.cur[j].D.rows(), w.cur[j].D.cols());
+    }
+    for (int s = 0; s < 4; ++s) {
+      // Stage states of every robot, then the penalty at the stage (it couples the robots).
+      for (int j = 0; j < R; ++j) {
+        RobotSensitivity& st = w.stage[j];
+        st.x = w.cur[j].x;
+        if (sens) st.D = w.cur[j].D;
+        if (s > 0) {
+          st.x += stage_c[s] * h * w.k_prev[j];
+          if (sens) {
+            st.D += stage_c[s] * h * w.dk_prev[j];
+            st.D.col(st.D.cols() - 1) += stage_c[s] * dh * w.k_prev[j];
+          }
+        }
+        w.group_state.segment(g.state_offset(j), st.x.size()) = st.x;
+      }
+      double obs = 0.0, col = 0.0;
+      w.penalty_grad.setZero(n_);
+      g.penalties(w.group_state.data(), a, b, sens ? w.penalty_grad.data() : nullptr, &obs, &col);
+      const double weight = stage_w[s] / 6.0;
+      obstacle_sum += weight * h * obs;
+      collision_sum += weight * h * col;
+      if (sens) {
+        const double P = a * obs + b * col;
+        dL[n_ + m_] += weight * dh * P;
+        for (int j = 0; j < R; ++j) {
+          const int nj = g.robot(j).model->state_size(), mj = g.robot(j).model->control_size();
+          const Eigen::RowVectorXd gj =
+              weight * h * w.penalty_grad.segment(g.state_offset(j), nj).transpose() * w.stage[j].D;
+          dL.segment(g.state_offset(j), nj) += gj.head(nj).transpose();
+          dL.segment(n_ + g.control_offset(j), mj) += gj.segment(nj, mj).transpose();
+          dL[n_ + m_] += gj[nj + mj];
+        }
+      }
+      // Stage derivatives k_s = f(ξ_s, u) and their sensitivities A dξ + B du.
+      for (int j = 0; j < R; ++j) {
+        const RobotModel& model = *g.robot(j).model;
+        const int nj = model.state_size(), mj = model.control_size();
+        const double* u = z.data() + control_index(k) + g.control_offset(j);
+        w.k_prev[j].resize(nj);
+        model.dynamics(w.stage[j].x.data(), u, w.k_prev[j].data());
+        w.k_sum[j] += stage_w[s] * w.k_prev[j];
+        if (sens) {
+          model.jacobians(w.stage[j].x.data(), u, w.A, w.B);
+          w.dk_prev[j].noalias() = w.A * w.stage[j].D;
+          w.dk_prev[j].middleCols(nj, mj) += w.B;
+          w.dk_sum[j] += stage_w[s] * w.dk_prev[j];
+        }
+      }
+    }
+    for (int j = 0; j < R; ++j) {
+      w.cur[j].x += (h / 6.0) * w.k_sum[j];
+      if (sens) {
+        w.cur[j].D += (h / 6.0) * w.dk_sum[j];
+        w.cur[j].D.col(w.cur[j].D.cols() - 1) += (dh / 6.0) * w.k_sum[j];
+      }
+      if (!w.cur[j].x.allFinite()) w.finite = false;
+    }
+    if (sub == S / 2 - 1) w.mid[k] = w.cur;
+  }
+  w.end[k] = w.cur;
+  w.obstacle_integral[k] = obstacle_sum;
+  w.collision_integral[k] = collision_sum;
+}
+
+bool ShootingTranscription::evaluate(const Eigen::VectorXd& z, double* objective, Eigen::VectorXd* gradient,
+                                     Eigen::VectorXd* gvec, std::vector<double>* jac) const {
+  const Group& g = problem_.group;
+  const int R = g.robot_count();
+  const bool build_structure = structure_.empty();
+  const bool sens = gradient || jac || build_structure;
+  Work w(N_, R, n_);
+  for (int k = 0; k < N_; ++k) propagate(z, k, w, sens);
+
+  const double a = problem_.cost.a, b = problem_.cost.b;
+  const bool soft = settings_.mode == ConstraintMode::kSoft;
+  if (objective) {
+    double J = z[time_index()];
+    if (soft)
+      for (int k = 0; k < N_; ++k) J += a * w.obstacle_integral[k] + b * w.collision_integral[k];
+    *objective = J;
+    if (!std::isfinite(J)) w.finite = false;
+  }
+  if (gradient) {
+    gradient->setZero(variable_count());
+    (*gradient)[time_index()] = 1.0;
+    if (soft)
+      for (int k = 0; k < N_; ++k) {
+        const Eigen::VectorXd& dL = w.penalty_gradient[k];
+        gradient->segment(state_index(k), n_) += dL.head(n_);
+        gradient->segment(control_index(k), m_) += dL.segment(n_, m_);
+        (*gradient)[time_index()] += dL[n_ + m_];
+      }
+  }
+
+  // Constraint rows and Jacobian entries, in one fixed order for structure and values.
+  std::vector<JacobianEntry>* structure = build_structure ? const_cast<std::vector<JacobianEntry>*>(&structure_) : nullptr;
+  std::size_t at = 0;
+  auto entry = [&](int row, int col, double value) {
+    if (structure) structure->push_back({row, col});
+    if (jac) (*jac)[at] = value;
+    ++at;
+  };
+  if (jac) jac->assign(structure_.empty() ? 0 : structure_.size(), 0.0);
+  if (gvec) gvec->setZero(constraint_count());
+  // Robot j's interval parameters [X_k^j, U_k^j, t_f] with sensitivity row `row_values` (scaled by s).
+  auto robot_params = [&](int row, int k, int j, const Eigen::RowVectorXd& d) {
+    const int nj = g.robot(j).model->state_size(), mj = g.robot(j).model->control_size();
+    for (int c = 0; c < nj; ++c) entry(row, state_index(k) + g.state_offset(j) + c, d[c]);
+    for (int c = 0; c < mj; ++c) entry(row, control_index(k) + g.control_offset(j) + c, d[nj + c]);
+  };
+
+  int row = 0;
+  for (int k = 0; k < N_; ++k)
+    for (int j = 0; j < R; ++j) {
+      const int nj = g.robot(j).model->state_size();
+      const RobotSensitivity& e = w.end[k][j];
+      for (int r = 0; r < nj; ++r, ++row) {
+        const int next = state_index(k + 1) + g.state_offset(j) + r;
+        if (gvec) (*gvec)[row] = z[next] - e.x[r];
+        robot_params(row, k, j, -e.D.row(r));
+        entry(row, time_index(), -e.D(r, e.D.cols() - 1));
+        entry(row, next, 1.0);
+      }
+    }
+  for (int i = 0; i < n_; ++i, ++row) {
+    if (gvec) (*gvec)[row] = z[state_index(N_) + i];
+    entry(row, state_index(N_) + i, 1.0);
+  }
+  if (!soft) {
+    const double margin = settings_.margin;
+    auto pos = [&](const RobotSensitivity& s, int j, Eigen::RowVectorXd* dx, Eigen::RowVectorXd* dy) {
+      const RobotModel& model = *g.robot(j).model;
+      if (dx) *dx = s.D.row(model.position_x_index());
+      if (dy) *dy = s.D.row(model.position_y_index());
+      return Eigen::Vector2d(s.x[model.position_x_index()], s.x[model.position_y_index()]);
+    };
+    // A point is node k (states only) or the midpoint of interval k (through its sensitivities).
+    auto point_rows = [&](int k, bool midpoint) {
+      std::vector<RobotSensitivity> node;
+      const std::vector<RobotSensitivity>* states = midpoint ? &w.mid[k] : nullptr;
+      if (!midpoint) {
+        node.resize(R);
+        for (int j = 0; j < R; ++j) {
+          const RobotModel& model = *g.robot(j).model;
+          const int nj = model.state_size(), mj = model.control_size();
+          node[j].x = z.segment(state_index(k) + g.state_offset(j), nj);
+          node[j].D.setZero(nj, nj + mj + 1);
+          node[j].D.leftCols(nj).setIdentity();
+        }
+        states = &node;
+      }
+      for (int j = 0; j < R; ++j) {
+        Eigen::RowVectorXd dx, dy;
+        const Eigen::Vector2d p = pos((*states)[j], j, &dx, &dy);
+        for (const CircularObstacle& o : g.obstacles()) {
+          const double ex = p.x() - o.x, ey = p.y() - o.y, r = o.radius + margin;
+          if (gvec) (*gvec)[row] = ex * ex + ey * ey - r * r;
+          const Eigen::RowVectorXd d = 2.0 * ex * dx + 2.0 * ey * dy;
+          robot_params(row, k, j, d);
+          if (midpoint) entry(row, time_index(), d[d.size() - 1]);
+          ++row;
+        }
+      }
+      for (const auto& [j, l] : g.pairs()) {
+        Eigen::RowVectorXd djx, djy, dlx, dly;
+        const Eigen::Vector2d pj = pos((*states)[j], j, &djx, &djy), pl = pos((*states)[l], l, &dlx, &dly);
+        const double ex = pj.x() - pl.x(), ey = pj.y() - pl.y(), r = g.min_distance() + margin;
+        if (gvec) (*gvec)[row] = ex * ex + ey * ey - r * r;
+        const Eigen::RowVectorXd dj = 2.0 * ex * djx + 2.0 * ey * djy;
+        const Eigen::RowVectorXd dl = -2.0 * ex * dlx - 2.0 * ey * dly;
+        robot_params(row, k, j, dj);
+        robot_params(row, k, l, dl);
+        if (midpoint) entry(row, time_index(), dj[dj.size() - 1] + dl[dl.size() - 1]);
+        ++row;
+      }
+    };
+    for (int k = 1; k < N_; ++k) point_rows(k, false);
+    for (int k = 0; k < N_; ++k) point_rows(k, true);
+  }
+  if (gvec && !gvec->allFinite()) w.finite = false;
+  return w.finite;
+}
+
+void ShootingTranscription::penalty_integrals(const Eigen::VectorXd& z, double* p_phi, double* p_chi) const {
+  Work w(N_, problem_.group.robot_count(), n_);
+  double phi = 0.0, chi = 0.0;
+  for (int k = 0; k < N_; ++k) {
+    propagate(z, k, w, false);
+    phi += w.obstacle_integral[k];
+    chi += w.collision_integral[k];
+  }
+  if (p_phi) *p_phi = problem_.cost.a * phi;
+  if (p_chi) *p_chi = problem_.cost.b * chi;
+}
+
+}  // namespace ocp_group
+
+namespace ocp_group {
+
+int ShootingTranscription::local_to_global(int k, int c) const {
+  if (c < n_) return state_index(k) + c;
+  if (c < n_ + m_) return control_index(k) + c - n_;
+  return time_index();
+}
+
+void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, int k, double sigma,
+                                                      const double* lambda, Work& w, Eigen::VectorXd& out) const {
+  const Group& g = problem_.group;
+  const int R = g.robot_count();
+  propagate(z, k, w, true);
+  out.setZero(local_size());
+  // A robot's sensitivity row (columns [X_k^j, U_k^j, t_f]) added into the interval's local layout.
+  auto scatter = [&](int j, const Eigen::RowVectorXd& d, double scale) {
+    const int nj = g.robot(j).model->state_size(), mj = g.robot(j).model->control_size();
+    out.segment(g.state_offset(j), nj) += scale * d.head(nj).transpose();
+    out.segment(n_ + g.control_offset(j), mj) += scale * d.segment(nj, mj).transpose();
+    out[n_ + m_] += scale * d[nj + mj];
+  };
+  const bool soft = settings_.mode == ConstraintMode::kSoft;
+  if (soft) out += sigma * w.penalty_gradient[k];
+  for (int j = 0; j < R; ++j) {
+    const RobotSensitivity& e = w.end[k][j];
+    for (int r = 0; r < e.x.size(); ++r) scatter(j, e.D.row(r), -lambda[k * n_ + g.state_offset(j) + r]);
+  }
+  if (soft) return;
+  const int O = static_cast<int>(g.obstacles().size());
+  const int per_point = R * O + static_cast<int>(g.pairs().size());
+  const double margin = settings_.margin;
+  (void)margin;  // the margin shifts the constraints' values only, not their derivatives
+  auto position = [&](const RobotSensitivity& s, int j) {
+    const RobotModel& model = *g.robot(j).model;
+    return Eigen::Vector2d(s.x[model.position_x_index()], s.x[model.position_y_index()]);
+  };
+  // Midpoint rows of interval k.
+  {
+    const int base = N_ * n_ + n_ + (N_ - 1) * per_point + k * per_point;
+    for (int j = 0; j < R; ++j) {
+      const RobotModel& model = *g.robot(j).model;
+      const RobotSensitivity& s = w.mid[k][j];
+      const Eigen::Vector2d p = position(s, j);
+      for (int i = 0; i < O; ++i) {
+        const CircularObstacle& o = g.obstacles()[i];
+        const double l = lambda[base + j * O + i];
+        scatter(j, 2.0 * (p.x() - o.x) * s.D.row(model.position_x_index()) +
+                       2.0 * (p.y() - o.y) * s.D.row(model.position_y_index()), l);
+      }
+    }
+    for (std::size_t q = 0; q < g.pairs().size(); ++q) {
+      const auto [j, l] = g.pairs()[q];
+      const RobotSensitivity &sj = w.mid[k][j], &sl = w.mid[k][l];
+      const Eigen::Vector2d e = position(sj, j) - position(sl, l);
+      const double lam = lambda[base + R * O + static_cast<int>(q)];
+      const RobotModel &mj = *g.robot(j).model, &ml = *g.robot(l).model;
+      scatter(j, 2.0 * e.x() * sj.D.row(mj.position_x_index()) + 2.0 * e.y() * sj.D.row(mj.position_y_index()), lam);
+      scatter(l, -2.0 * e.x() * sl.D.row(ml.position_x_index()) - 2.0 * e.y() * sl.D.row(ml.position_y_index()), lam);
+    }
+  }
+  // Node rows of node k (interior nodes only): functions of X_k.
+  if (k >= 1 && k <= N_ - 1) {
+    const int base = N_ * n_ + n_ + (k - 1) * per_point;
+    auto node_position = [&](int j, int* ix, int* iy) {
+      const RobotModel& model = *g.robot(j).model;
+      *ix = g.state_offset(j) + model.position_x_index();
+      *iy = g.state_offset(j) + model.position_y_index();
+      return Eigen::Vector2d(z[state_index(k) + *ix], z[state_index(k) + *iy]);
+    };
+    for (int j = 0; j < R; ++j) {
+      int ix, iy;
+      const Eigen::Vector2d p = node_position(j, &ix, &iy);
+      for (int i = 0; i < O; ++i) {
+        const CircularObstacle& o = g.obstacles()[i];
+        const double l = lambda[base + j * O + i];
+        out[ix] += l * 2.0 * (p.x() - o.x);
+        out[iy] += l * 2.0 * (p.y() - o.y);
+      }
+    }
+    for (std::size_t q = 0; q < g.pairs().size(); ++q) {
+      const auto [j, l] = g.pairs()[q];
+      int jx, jy, lx, ly;
+      const Eigen::Vector2d e = node_position(j, &jx, &jy) - node_position(l, &lx, &ly);
+      const double lam = lambda[base + R * O + static_cast<int>(q)];
+      out[jx] += lam * 2.0 * e.x();
+      out[jy] += lam * 2.0 * e.y();
+      out[lx] -= lam * 2.0 * e.x();
+      out[ly] -= lam * 2.0 * e.y();
+    }
+  }
+}
+
+void ShootingTranscription::build_hessian_structure() {
+  const int P = local_size();
+  std::vector<std::pair<int, int>> all;
+  for (int k = 0; k < N_; ++k)
+    for (int a = 0; a < P; ++a)
+      for (int b = 0; b <= a; ++b) {
+        const int r = local_to_global(k, a), c = local_to_global(k, b);
+        all.emplace_back(std::max(r, c), std::min(r, c));
+      }
+  std::vector<std::pair<int, int>> unique = all;
+  std::sort(unique.begin(), unique.end());
+  unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
+  hessian_structure_.clear();
+  for (const auto& [r, c] : unique) hessian_structure_.push_back({r, c});
+  hessian_slots_.assign(N_, {});
+  std::size_t at = 0;
+  for (int k = 0; k < N_; ++k)
+    for (int a = 0; a < P; ++a)
+      for (int b = 0; b <= a; ++b, ++at)
+        hessian_slots_[k].push_back(
+            static_cast<int>(std::lower_bound(unique.begin(), unique.end(), all[at]) - unique.begin()));
+}
+
+void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, const double* lambda,
+                                    std::vector<double>& values) const {
+  const int P = local_size();
+  values.assign(hessian_structure_.size(), 0.0);
+  Work w(N_, problem_.group.robot_count(), n_);
+  Eigen::VectorXd zp = z, gp, gm;
+  Eigen::MatrixXd H(P, P);
+  for (int k = 0; k < N_; ++k) {
+    for (int c = 0; c < P; ++c) {
+      const int i = local_to_global(k, c);
+      const double step = 1e-6 * std::max(1.0, std::abs(z[i]));
+      zp[i] = z[i] + step;
+      local_lagrangian_gradient(zp, k, sigma, lambda, w, gp);
+      zp[i] = z[i] - step;
+      local_lagrangian_gradient(zp, k, sigma, lambda, w, gm);
+      zp[i] = z[i];
+      H.col(c) = (gp - gm) / (2.0 * step);
+    }
+    std::size_t at = 0;
+    for (int a = 0; a < P; ++a)
+      for (int b = 0; b <= a; ++b, ++at) values[hessian_slots_[k][at]] += 0.5 * (H(a, b) + H(b, a));
+  }
+}
+
+}  // namespace ocp_group
