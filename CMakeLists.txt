@@ -63,6 +63,8 @@ add_library(ocp_group_lib STATIC
   src/verification.cpp
   src/shooting_transcription.cpp
   src/refinement.cpp
+  src/route_class.cpp
+  src/route_refinement.cpp
   src/solve.cpp
   src/output.cpp
 )

@@ -68,7 +68,9 @@ int main(int argc, char** argv) {
   CLI::App app{"ocp_group: minimum-time controls for a group of robots (indirect PMP or direct method, modified SOMA)"};
   app.set_version_flag("--version", std::string("ocp_group ") + kVersion);
   std::string method_name = "pmp", problem_path = default_problem(), out_dir = "out";
-  std::string integrator_name, objective_name, evaluate_text;
+  std::string integrator_name, objective_name, evaluate_text, refine_name, constraints_name;
+  int intervals = -1, starts = -1;
+  double margin = -1.0;
   int runs = 1, threads = -1, generations = -1, restart_generations = -1;
   long long seed = -1, max_evaluations = -1;
   bool quiet = false;
@@ -88,6 +90,14 @@ int main(int argc, char** argv) {
   app.add_option("--objective", objective_name, "time: minimise t_f + F; terminal: minimise F")
       ->check(CLI::IsMember({"time", "terminal"}));
   app.add_option("--evaluate", evaluate_text, "evaluate this search vector q1,q2,... instead of searching");
+  app.add_option("--refine", refine_name, "nlp: converge the search's best routes by IPOPT (default); none: the paper's pure search")
+      ->check(CLI::IsMember({"nlp", "none"}));
+  app.add_option("--constraints", constraints_name,
+                 "refinement objective: soft (the paper's penalised J, default) or hard (min t_f with phi <= 0, chi <= 0)")
+      ->check(CLI::IsMember({"soft", "hard"}));
+  app.add_option("--margin", margin, "hard constraints: extra clearance beyond the radii and d")->check(CLI::Range(0.0, 1e3));
+  app.add_option("--intervals", intervals, "refinement: multiple-shooting intervals N")->check(CLI::Range(2, 5000));
+  app.add_option("--starts", starts, "refinement: distinct routes refined")->check(CLI::Range(1, 64));
   app.add_flag("--quiet", quiet, "no progress output");
   try {
     app.parse(argc, argv);
@@ -111,8 +121,15 @@ int main(int argc, char** argv) {
       problem.integrator.kind = integrator_name == "cvode" ? IntegratorKind::kCvode : IntegratorKind::kRk4;
     if (!objective_name.empty())
       problem.cost.objective = objective_name == "time" ? ObjectiveKind::kTime : ObjectiveKind::kTerminal;
+    if (!refine_name.empty()) problem.refine.enabled = refine_name == "nlp";
+    if (!constraints_name.empty())
+      problem.refine.transcription.mode = constraints_name == "hard" ? ConstraintMode::kHard : ConstraintMode::kSoft;
+    if (margin >= 0.0) problem.refine.transcription.margin = margin;
+    if (intervals > 0) problem.refine.transcription.intervals = intervals;
+    if (starts > 0) problem.refine.starts = starts;
     std::string why;
     if (!problem.optimizer.IsValid(&why)) throw std::invalid_argument("optimizer settings: " + why);
+    if (!problem.refine.IsValid(&why)) throw std::invalid_argument("refinement settings: " + why);
     if (!evaluate_text.empty()) {
       given = parse_vector(evaluate_text);
       const auto evaluator = make_evaluator(problem, method);
@@ -145,10 +162,13 @@ int main(int argc, char** argv) {
       const std::string dir = runs > 1 ? fmt::format("{}/run-{:02d}", out_dir, r + 1) : out_dir;
       app::ProgressReporter progress(quiet, generations_planned,
                                      runs > 1 ? fmt::format("run {}/{}", r + 1, runs) : std::string(to_string(method)));
-      const Solution s = solve(run_problem, method, [&](const GenerationRecord& rec, const Eigen::VectorXd&) {
-        progress.update(rec);
-        return !g_interrupted.load();
-      });
+      const Solution s = solve(
+          run_problem, method,
+          [&](const GenerationRecord& rec, const Eigen::VectorXd&) {
+            progress.update(rec);
+            return !g_interrupted.load();
+          },
+          &g_interrupted);
       progress.finish();
       write_run(dir, run_problem, s, {run_problem.optimizer.seed, s.search.threads, command_line});
       fmt::print("{}{}", runs > 1 ? fmt::format("[{}] ", dir) : "", quiet ? s.BriefReport() + "\n" : s.FullReport());

@@ -105,7 +105,7 @@ ModifiedSoma::ModifiedSoma(SomaOptions options) : options_(options) {
 }
 
 SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& space, const SomaProgress& progress,
-                                const std::vector<Eigen::VectorXd>& initial) const {
+                                const std::vector<Eigen::VectorXd>& initial, const SomaObserver& observer) const {
   std::string why;
   if (!space.IsValid(&why)) throw std::invalid_argument("invalid search space: " + why);
   if (static_cast<int>(initial.size()) > options_.population)
@@ -160,6 +160,7 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
     return rec;
   };
   bool keep_going = true;
+  if (observer) observer(0, q, f);
   {
     const GenerationRecord rec = log_generation(0);
     if (progress && !progress(rec, q[best_index()])) {
@@ -227,6 +228,7 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
     result.evaluations += static_cast<long long>(H) * ns;
 
     const GenerationRecord rec = log_generation(g);
+    if (observer) observer(g, q, f);
     if (rec.best < restart_reference - 1e-9 * std::max(1.0, std::abs(restart_reference))) {
       restart_reference = rec.best;
       since_improvement = 0;

@@ -140,6 +140,43 @@ void emit_evaluation_fields(YAML::Emitter& e, double t_f, double J, double F, do
   e << YAML::Key << "P_chi" << YAML::Value << p_chi;
 }
 
+// The refinement block: what each start did, before and after, and which one won.
+void emit_refinement(YAML::Emitter& e, const Solution& s) {
+  const RefinementReport& r = s.refinement;
+  e << YAML::Key << "refinement" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "solver" << YAML::Value << "IPOPT, multiple shooting, exact first derivatives, finite-difference Hessian";
+  e << YAML::Key << "constraints" << YAML::Value << to_string(r.mode);
+  e << YAML::Key << "intervals" << YAML::Value << r.intervals;
+  e << YAML::Key << "routes_seen" << YAML::Value << r.routes_seen;
+  e << YAML::Key << "adopted" << YAML::Value << s.refined;
+  e << YAML::Key << "winner" << YAML::Value << r.winner;
+  e << YAML::Key << "search_J" << YAML::Value << s.search.best_value;
+  e << YAML::Key << "refined_J" << YAML::Value << (r.winner >= 0 ? r.starts[r.winner].verification.J : s.search.best_value);
+  e << YAML::Key << "seconds" << YAML::Value << r.seconds;
+  e << YAML::Key << "starts" << YAML::Value << YAML::BeginSeq;
+  for (const RefinedStart& st : r.starts) {
+    e << YAML::Flow << YAML::BeginMap;
+    e << YAML::Key << "route" << YAML::Value << st.nlp.route;
+    e << YAML::Key << "J_before" << YAML::Value << st.nlp.search_value;
+    e << YAML::Key << "status" << YAML::Value << st.nlp.status;
+    e << YAML::Key << "iterations" << YAML::Value << st.nlp.iterations;
+    e << YAML::Key << "seconds" << YAML::Value << st.nlp.seconds;
+    e << YAML::Key << "J" << YAML::Value << st.nlp.J;
+    e << YAML::Key << "t_f" << YAML::Value << st.nlp.t_f;
+    e << YAML::Key << "verified_J" << YAML::Value << st.verification.J;
+    e << YAML::Key << "verified_t_f" << YAML::Value << st.verification.t_f;
+    e << YAML::Key << "min_obstacle_clearance" << YAML::Value;
+    number(e, st.verification.min_obstacle_clearance);
+    e << YAML::Key << "min_robot_distance" << YAML::Value;
+    number(e, st.verification.min_robot_distance);
+    if (r.mode == ConstraintMode::kHard) e << YAML::Key << "margin" << YAML::Value << st.nlp.margin;
+    e << YAML::Key << "feasible" << YAML::Value << st.feasible;
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string problem_yaml(const Problem& problem) {
@@ -204,6 +241,7 @@ std::string summary_yaml(const Problem& problem, const Solution& s, const RunInf
     e << YAML::Key << "stop_reason" << YAML::Value << to_string(s.search.stop);
     e << YAML::Key << "restarts" << YAML::Value << s.search.restarts;
   }
+  if (s.refinement.ran) emit_refinement(e, s);
   e << YAML::Key << "wall_seconds" << YAML::Value << s.wall_seconds;
   e << YAML::Key << "seed" << YAML::Value << info.seed;
   e << YAML::Key << "threads" << YAML::Value << info.threads;

@@ -1,6 +1,7 @@
 #include "ocp_group/solve.hpp"
 
 #include <chrono>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -11,6 +12,7 @@ namespace ocp_group {
 
 const char* to_string(SolutionStatus status) {
   switch (status) {
+    case SolutionStatus::kLocallyOptimal: return "locally_optimal";
     case SolutionStatus::kSolved: return "solved";
     case SolutionStatus::kTargetMissed: return "target_missed";
     case SolutionStatus::kUnverified: return "unverified";
@@ -46,9 +48,69 @@ void finish_solution(const ShootingEvaluator& evaluator, Solution& s) {
   }
 }
 
+// The search's archive: after every generation, each individual whose value changed is replayed
+// into its trajectory and offered to the best-per-route-class archive.
+class ArchiveObserver {
+ public:
+  explicit ArchiveObserver(const ShootingEvaluator& evaluator)
+      : evaluator_(evaluator), scratch_(evaluator.make_scratch()) {}
+  void operator()(int, const std::vector<Eigen::VectorXd>& population, const std::vector<double>& values) {
+    seen_.resize(population.size(), std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t j = 0; j < population.size(); ++j) {
+      if (values[j] == seen_[j] || !(values[j] < kFailureValue)) continue;
+      seen_[j] = values[j];
+      trajectory_.clear();
+      evaluator_.evaluate({population[j].data(), static_cast<std::size_t>(population[j].size())}, *scratch_,
+                          &trajectory_);
+      archive_.offer(route_class(evaluator_.problem().group, trajectory_), values[j], population[j]);
+    }
+  }
+  const RouteArchive& archive() const { return archive_; }
+
+ private:
+  const ShootingEvaluator& evaluator_;
+  std::unique_ptr<EvaluatorScratch> scratch_;
+  std::vector<double> seen_;
+  Trajectory trajectory_;
+  RouteArchive archive_;
+};
+
+// The refinement's winner becomes the result; the search's best stays in s.q and s.search.
+void adopt_refined(const Problem& problem, Solution& s) {
+  const RefinedStart& w = s.refinement.starts[s.refinement.winner];
+  s.refined = true;
+  s.evaluation = Evaluation{};
+  s.evaluation.status = EvaluationStatus::kEarlyStop;
+  s.evaluation.t_f = w.nlp.t_f;
+  s.evaluation.p_phi = w.nlp.p_phi;
+  s.evaluation.p_chi = w.nlp.p_chi;
+  s.evaluation.F = w.nlp.p_phi + w.nlp.p_chi;
+  s.evaluation.J = w.nlp.J;
+  s.evaluation.objective = problem.cost.objective == ObjectiveKind::kTime ? s.evaluation.J : s.evaluation.F;
+  s.verification = w.verification;
+  s.trajectory = w.verification.trajectory;
+  s.trajectory_columns = state_control_columns(problem.group);
+  const bool hard = s.refinement.mode == ConstraintMode::kHard;
+  std::ostringstream msg;
+  msg << "refined by the NLP (" << to_string(s.refinement.mode) << " constraints, " << s.refinement.intervals
+      << " intervals, route " << w.nlp.route << "): " << w.nlp.message;
+  if (!w.verification.consistent()) {
+    s.status = SolutionStatus::kUnverified;
+    msg << "; the independent simulation differs";
+    for (const auto& d : w.verification.discrepancies) msg << "; " << d;
+  } else if (w.nlp.converged) {
+    s.status = SolutionStatus::kLocallyOptimal;
+    msg << "; locally optimal, targets reached" << (hard ? ", clearances kept" : "") << ", independent simulation agrees";
+  } else {
+    s.status = SolutionStatus::kSolved;
+    msg << "; not converged to the tolerance, but targets reached and verified";
+  }
+  s.message = msg.str();
+}
+
 }  // namespace
 
-Solution solve(const Problem& problem, Method method, const SomaProgress& progress) {
+Solution solve(const Problem& problem, Method method, const SomaProgress& progress, const std::atomic<bool>* stop) {
   const auto start = std::chrono::steady_clock::now();
   const auto evaluator = make_evaluator(problem, method);
   SomaOptions options = problem.optimizer;
@@ -58,11 +120,25 @@ Solution solve(const Problem& problem, Method method, const SomaProgress& progre
   Solution s;
   s.method = method;
   s.searched = true;
-  s.search = soma.evolve(objective, evaluator->search_space(), progress);
+  const bool refine = problem.refine.enabled;
+  ArchiveObserver archive(*evaluator);
+  SomaObserver observer;
+  if (refine)
+    observer = [&archive](int g, const std::vector<Eigen::VectorXd>& q, const std::vector<double>& f) { archive(g, q, f); };
+  s.search = soma.evolve(objective, evaluator->search_space(), progress, {}, observer);
   s.interrupted = s.search.stop == SomaStop::kInterrupted;
   s.failed_evaluations = objective.failures();
   s.q = s.search.best;
   finish_solution(*evaluator, s);
+  if (refine && !s.interrupted && !(stop && stop->load())) {
+    std::vector<RefinementCandidate> candidates =
+        candidates_from_archive(*evaluator, archive.archive().best(problem.refine.starts));
+    if (problem.refine.geometric_starts)
+      for (auto& c : straight_line_candidates(problem, s.evaluation.t_f)) candidates.push_back(std::move(c));
+    s.refinement = refine_candidates(problem, candidates, problem.refine, stop);
+    s.refinement.routes_seen = archive.archive().size();
+    if (s.refinement.winner >= 0) adopt_refined(problem, s);
+  }
   s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
 }

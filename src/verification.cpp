@@ -24,40 +24,30 @@ void compare(std::vector<std::string>& out, const char* what, double search, dou
 
 }  // namespace
 
-Verification verify(const ShootingEvaluator& evaluator, std::span<const double> q, const Evaluation& search,
-                    const Trajectory& search_trajectory, const VerificationSettings& vs) {
-  const Problem& p = evaluator.problem();
+std::unique_ptr<HeldControl> recorded_controls(const Trajectory& trajectory) {
+  const int n = trajectory.state_size, m = trajectory.control_size;
+  // Where several rows share a time the last one holds.
+  std::vector<double> times;
+  std::vector<std::vector<double>> values;
+  for (const auto& row : trajectory.rows) {
+    std::vector<double> u(row.begin() + 1 + n, row.begin() + 1 + n + m);
+    if (!times.empty() && row[0] <= times.back()) {
+      values.back() = std::move(u);
+    } else {
+      times.push_back(row[0]);
+      values.push_back(std::move(u));
+    }
+  }
+  if (times.empty()) return nullptr;
+  return std::make_unique<HeldControl>(std::move(times), std::move(values));
+}
+
+Verification verify_controls(const Problem& p, const ControlSignal& control, const Evaluation& search,
+                             const VerificationSettings& vs) {
   const Group& g = p.group;
   const int n = g.state_size(), m = g.control_size();
   Verification v;
-
-  std::vector<double> qcopy(q.begin(), q.end());
-  std::unique_ptr<ControlSignal> control;
-  if (evaluator.method() == Method::kDirect) {
-    auto nodes = std::make_unique<NodeControl>(static_cast<const DirectEvaluator&>(evaluator));
-    nodes->set_vector(qcopy);
-    control = std::move(nodes);
-  } else {
-    // The recorded controls; where several rows share a time the last one holds.
-    std::vector<double> times;
-    std::vector<std::vector<double>> values;
-    for (const auto& row : search_trajectory.rows) {
-      std::vector<double> u(row.begin() + 1 + n, row.begin() + 1 + n + m);
-      if (!times.empty() && row[0] <= times.back()) {
-        values.back() = std::move(u);
-      } else {
-        times.push_back(row[0]);
-        values.push_back(std::move(u));
-      }
-    }
-    if (times.empty()) {
-      v.message = "no search trajectory to replay";
-      return v;
-    }
-    control = std::make_unique<HeldControl>(std::move(times), std::move(values));
-  }
-
-  ControlledStateSystem system(p, *control);
+  ControlledStateSystem system(p, control);
   IntegratorSettings tight = p.integrator;
   tight.kind = IntegratorKind::kCvode;
   tight.rtol = vs.rtol;
@@ -91,6 +81,36 @@ Verification verify(const ShootingEvaluator& evaluator, std::span<const double> 
       if (g.robot_count() > 1) v.min_robot_distance = std::min(v.min_robot_distance, g.nearest_robot_distance(x, j));
     }
   }
+  compare(v.discrepancies, "J", search.J, v.J, vs.tolerance_J);
+  compare(v.discrepancies, "t_f", search.t_f, v.t_f, vs.tolerance_t_f);
+  compare(v.discrepancies, "terminal_error", search.sum_delta, v.terminal_error, vs.tolerance_sum_delta);
+  v.message = v.discrepancies.empty() ? "search and verification agree" : "search and verification differ";
+  return v;
+}
+
+Verification verify(const ShootingEvaluator& evaluator, std::span<const double> q, const Evaluation& search,
+                    const Trajectory& search_trajectory, const VerificationSettings& vs) {
+  const Problem& p = evaluator.problem();
+  const Group& g = p.group;
+  const int n = g.state_size(), m = g.control_size();
+  Verification v;
+
+  std::vector<double> qcopy(q.begin(), q.end());
+  std::unique_ptr<ControlSignal> control;
+  if (evaluator.method() == Method::kDirect) {
+    auto nodes = std::make_unique<NodeControl>(static_cast<const DirectEvaluator&>(evaluator));
+    nodes->set_vector(qcopy);
+    control = std::move(nodes);
+  } else {
+    control = recorded_controls(search_trajectory);
+    if (!control) {
+      v.message = "no search trajectory to replay";
+      return v;
+    }
+  }
+
+  v = verify_controls(p, *control, search, vs);
+  if (!v.simulated) return v;
   if (evaluator.method() == Method::kPmp && !search_trajectory.rows.empty()) {
     const auto& h = static_cast<const IndirectEvaluator&>(evaluator).hamiltonian();
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -101,10 +121,6 @@ Verification verify(const ShootingEvaluator& evaluator, std::span<const double> 
     }
     v.hamiltonian_drift = hi - lo;
   }
-  compare(v.discrepancies, "J", search.J, v.J, vs.tolerance_J);
-  compare(v.discrepancies, "t_f", search.t_f, v.t_f, vs.tolerance_t_f);
-  compare(v.discrepancies, "terminal_error", search.sum_delta, v.terminal_error, vs.tolerance_sum_delta);
-  v.message = v.discrepancies.empty() ? "search and verification agree" : "search and verification differ";
   return v;
 }
 

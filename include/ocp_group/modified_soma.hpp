@@ -61,6 +61,10 @@ struct SomaResult {
 
 // Called after each generation with its record and the best vector so far; return false to stop.
 using SomaProgress = std::function<bool(const GenerationRecord&, const Eigen::VectorXd& best)>;
+// Called on the calling thread with the whole population and its values, after the initial
+// population (generation 0) and after every generation: how a caller keeps an archive.
+using SomaObserver = std::function<void(int generation, const std::vector<Eigen::VectorXd>& population,
+                                        const std::vector<double>& values)>;
 
 class ModifiedSoma {
  public:
@@ -69,7 +73,7 @@ class ModifiedSoma {
   const SomaOptions& options() const { return options_; }
   // `initial` vectors (projected onto the space) replace the first random individuals, for warm starts.
   SomaResult evolve(const Objective& objective, const SearchSpace& space, const SomaProgress& progress = {},
-                    const std::vector<Eigen::VectorXd>& initial = {}) const;
+                    const std::vector<Eigen::VectorXd>& initial = {}, const SomaObserver& observer = {}) const;
 
  private:
   SomaOptions options_;

@@ -5,6 +5,7 @@
 
 #include "ocp_group/group.hpp"
 #include "ocp_group/integrator_settings.hpp"
+#include "ocp_group/refine_settings.hpp"
 #include "ocp_group/soma_options.hpp"
 
 namespace ocp_group {
@@ -46,6 +47,7 @@ struct Problem {
   DirectSettings direct;
   SomaOptions optimizer;
   IntegratorSettings integrator;
+  RefineSettings refine;  // the NLP stage after the search (--refine none turns it off)
 };
 
 const char* to_string(ObjectiveKind kind);

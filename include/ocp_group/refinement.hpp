@@ -12,20 +12,6 @@
 
 namespace ocp_group {
 
-struct RefineSettings {
-  bool enabled = true;          // false: the paper's pure search (--refine none)
-  int starts = 4;               // distinct routes refined, best first
-  TranscriptionSettings transcription;
-  int max_iterations = 3000;    // IPOPT iterations per start
-  double tolerance = 1e-7;      // IPOPT's tol (scaled KKT error)
-  double max_seconds = 60.0;    // IPOPT's CPU budget per start
-  // Hard mode: when the verified clearance is negative, the margin grows by the violation (plus the
-  // current margin) and the start is solved again, at most this many times.
-  int margin_rounds = 3;
-
-  bool IsValid(std::string* why) const;
-};
-
 // A starting guess: samples of a trajectory, [t, x (n), u (m), …] as in Trajectory::rows.
 // t_f is the last sample's time.
 Eigen::VectorXd guess_from_trajectory(const ShootingTranscription& transcription, const Trajectory& trajectory);

@@ -16,22 +16,9 @@
 #include <vector>
 
 #include "ocp_group/problem.hpp"
+#include "ocp_group/refine_settings.hpp"
 
 namespace ocp_group {
-
-enum class ConstraintMode { kSoft, kHard };
-const char* to_string(ConstraintMode mode);
-
-struct TranscriptionSettings {
-  int intervals = 80;        // N
-  int substeps = 2;          // RK4 steps per interval (even: the midpoint is a substep boundary)
-  ConstraintMode mode = ConstraintMode::kSoft;
-  double margin = 0.0;       // hard mode: required clearance beyond r_i and d
-  double t_f_lower = 1e-3;   // bounds of the final time
-  double t_f_upper = 1e3;
-
-  bool IsValid(std::string* why) const;
-};
 
 // One sparse constraint-Jacobian entry (row, column), in the order values are written.
 struct JacobianEntry {

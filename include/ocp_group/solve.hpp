@@ -2,15 +2,18 @@
 // One run of a method on a problem: search (or evaluate a given vector), record the trajectory,
 // verify independently. This is what the ocp_group command does for each run.
 #include <Eigen/Dense>
+#include <atomic>
 #include <string>
 
 #include "ocp_group/modified_soma.hpp"
 #include "ocp_group/problem.hpp"
+#include "ocp_group/route_refinement.hpp"
 #include "ocp_group/verification.hpp"
 
 namespace ocp_group {
 
 enum class SolutionStatus {
+  kLocallyOptimal, // refined: the NLP converged to a local optimum, targets reached, verified
   kSolved,         // targets reached (Σδ < ε) and the independent simulation agrees
   kTargetMissed,   // the best vector ends with Σδ ≥ ε
   kUnverified,     // the independent simulation disagrees with the search, or failed
@@ -31,6 +34,8 @@ struct Solution {
   Trajectory trajectory;
   Verification verification;
   SomaResult search;
+  RefinementReport refinement;  // ran only for searches with problem.refine.enabled
+  bool refined = false;         // the result is the refinement's winner, not the search's best
   long long failed_evaluations = 0;
   double wall_seconds = 0.0;
 
@@ -38,8 +43,11 @@ struct Solution {
   std::string FullReport() const;
 };
 
-// The method's generations come from the problem (pmp.generations or direct.generations).
-Solution solve(const Problem& problem, Method method, const SomaProgress& progress = {});
+// The method's generations come from the problem (pmp.generations or direct.generations). With
+// problem.refine.enabled the search keeps the best vector of every route class it meets, and the
+// best problem.refine.starts of them are refined by the NLP; `stop` (may be null) ends the NLP early.
+Solution solve(const Problem& problem, Method method, const SomaProgress& progress = {},
+               const std::atomic<bool>* stop = nullptr);
 Solution evaluate_vector(const Problem& problem, Method method, const Eigen::VectorXd& q);
 
 }  // namespace ocp_group

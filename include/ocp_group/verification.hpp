@@ -4,10 +4,12 @@
 // dense samples for the clearances. For PMP the control is the search trajectory's, held between
 // its samples (exact at CVODE's switch events); for the direct method it is the node function.
 #include <limits>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "ocp_group/controlled_state_system.hpp"
 #include "ocp_group/evaluation.hpp"
 #include "ocp_group/shooting_evaluator.hpp"
 
@@ -36,6 +38,14 @@ struct Verification {
   Trajectory trajectory;  // [t, x, u] at the dense samples
   bool consistent() const { return simulated && discrepancies.empty(); }
 };
+
+// The controls of a recorded trajectory (rows [t, x, u, …]), each held until the next row.
+std::unique_ptr<HeldControl> recorded_controls(const Trajectory& trajectory);
+
+// Replays `control` on the state equations from the initial state up to search.t_f (early stop at
+// Σδ < ε) and compares t_f, Σδ and J with `search`.
+Verification verify_controls(const Problem& problem, const ControlSignal& control, const Evaluation& search,
+                             const VerificationSettings& settings = {});
 
 // `search_trajectory` is the trajectory the evaluator recorded for q.
 Verification verify(const ShootingEvaluator& evaluator, std::span<const double> q, const Evaluation& search,

@@ -1,0 +1,37 @@
+#pragma once
+// Settings of the refinement stage (refinement.hpp) and of its transcription
+// (shooting_transcription.hpp), kept apart so that Problem can hold them.
+#include <string>
+
+namespace ocp_group {
+
+enum class ConstraintMode { kSoft, kHard };
+const char* to_string(ConstraintMode mode);
+
+struct TranscriptionSettings {
+  int intervals = 80;        // N
+  int substeps = 2;          // RK4 steps per interval (even: the midpoint is a substep boundary)
+  ConstraintMode mode = ConstraintMode::kSoft;
+  double margin = 0.0;       // hard mode: required clearance beyond r_i and d
+  double t_f_lower = 1e-3;   // bounds of the final time
+  double t_f_upper = 1e3;
+
+  bool IsValid(std::string* why) const;
+};
+
+struct RefineSettings {
+  bool enabled = true;          // false: the paper's pure search (--refine none)
+  int starts = 4;               // distinct routes of the search refined, best first
+  bool geometric_starts = true; // also refine the straight-line "keep left" and "keep right" starts
+  TranscriptionSettings transcription;
+  int max_iterations = 3000;    // IPOPT iterations per start
+  double tolerance = 1e-7;      // IPOPT's tol (scaled KKT error)
+  double max_seconds = 60.0;    // IPOPT's CPU budget per start
+  // Hard mode: when the verified clearance is negative, the margin grows by the violation (plus the
+  // current margin) and the start is solved again, at most this many times.
+  int margin_rounds = 3;
+
+  bool IsValid(std::string* why) const;
+};
+
+}  // namespace ocp_group

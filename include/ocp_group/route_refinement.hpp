@@ -1,0 +1,56 @@
+#pragma once
+// The hybrid solve's second stage: the best search vector of each of several route classes is
+// turned into a trajectory, converged by the NLP (refinement.hpp) and checked by the independent
+// simulation; the best verified start wins.
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "ocp_group/refinement.hpp"
+#include "ocp_group/route_class.hpp"
+#include "ocp_group/shooting_evaluator.hpp"
+#include "ocp_group/verification.hpp"
+
+namespace ocp_group {
+
+struct RefinedStart {
+  RefinementStart nlp;
+  Verification verification;   // CVODE replay of the NLP's controls
+  bool feasible = false;       // targets reached; hard mode: clearances kept as well
+  Trajectory trajectory;       // the NLP's nodes [t, X_k, U_k]
+};
+
+struct RefinementReport {
+  bool ran = false;
+  ConstraintMode mode = ConstraintMode::kSoft;
+  int intervals = 0;
+  int routes_seen = 0;  // route classes the search's archive held
+  std::vector<RefinedStart> starts;
+  int winner = -1;      // index into starts, −1 if none was feasible
+  double seconds = 0.0;
+};
+
+// Where a refinement starts: a trajectory (rows [t, x, u, …]) and where it came from.
+struct RefinementCandidate {
+  std::string route;          // the route class, or the name of a geometric start
+  double search_value = 0.0;  // the search's objective for it (NaN for a geometric start)
+  Trajectory trajectory;
+};
+
+// The search's archive entries replayed into their trajectories.
+std::vector<RefinementCandidate> candidates_from_archive(const ShootingEvaluator& evaluator,
+                                                        const std::vector<RouteArchive::Entry>& entries);
+// Geometric starts that need no search: every robot on the straight line from its initial to its
+// target position, over the time t_f, bent aside by half the robots' distance d mid-way, all to
+// their left ("keep left") or all to their right ("keep right"): the two ways a group can pass
+// through itself without a collision, for any number of robots.
+std::vector<RefinementCandidate> straight_line_candidates(const Problem& problem, double t_f);
+
+// Column names of a [t, x, u] trajectory row after t: "<robot>_<state>", then "<robot>_<control>".
+std::vector<std::string> state_control_columns(const Group& group);
+
+// Refines each candidate in order and picks the best feasible one.
+RefinementReport refine_candidates(const Problem& problem, const std::vector<RefinementCandidate>& candidates,
+                                   const RefineSettings& settings, const std::atomic<bool>* stop = nullptr);
+
+}  // namespace ocp_group

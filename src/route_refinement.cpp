@@ -1,0 +1,139 @@
+#include "ocp_group/route_refinement.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace ocp_group {
+
+std::vector<std::string> state_control_columns(const Group& group) {
+  std::vector<std::string> cols;
+  for (const Robot& r : group.robots())
+    for (const std::string& s : r.model->state_names()) cols.push_back(r.name + "_" + s);
+  for (const Robot& r : group.robots())
+    for (const std::string& c : r.model->control_names()) cols.push_back(r.name + "_" + c);
+  return cols;
+}
+
+namespace {
+
+// Clearances the hard mode must keep; the soft mode trades them against time by its weights.
+double worst_violation(const Problem& p, const Verification& v) {
+  double worst = 0.0;
+  if (std::isfinite(v.min_obstacle_clearance)) worst = std::max(worst, -v.min_obstacle_clearance);
+  if (std::isfinite(v.min_robot_distance)) worst = std::max(worst, p.group.min_distance() - v.min_robot_distance);
+  return worst;
+}
+
+RefinedStart refine_one(const Problem& p, const RefinementCandidate& candidate, const RefineSettings& settings,
+                        const std::atomic<bool>* stop) {
+  RefinedStart out;
+  const Trajectory& searched = candidate.trajectory;
+  TranscriptionSettings ts = settings.transcription;
+  const double t_guess = std::max(searched.rows.empty() ? 1.0 : searched.rows.back()[0], 1e-3);
+  ts.t_f_lower = 1e-3 * t_guess;
+  ts.t_f_upper = 20.0 * t_guess + 1.0;
+  Eigen::VectorXd z0;
+  for (int round = 0;; ++round) {
+    const ShootingTranscription tr(p, ts);
+    if (z0.size() == 0) z0 = guess_from_trajectory(tr, searched);
+    out.nlp = solve_transcription(tr, z0, settings, stop);
+    out.nlp.route = candidate.route;
+    out.nlp.search_value = candidate.search_value;
+    if (out.nlp.z.size() != tr.variable_count()) out.nlp.z = z0;
+    out.trajectory = trajectory_of(tr, out.nlp.z);
+    Evaluation nlp_value;
+    nlp_value.status = EvaluationStatus::kEarlyStop;
+    nlp_value.t_f = out.nlp.t_f;
+    nlp_value.p_phi = out.nlp.p_phi;
+    nlp_value.p_chi = out.nlp.p_chi;
+    nlp_value.F = out.nlp.p_phi + out.nlp.p_chi;
+    nlp_value.J = out.nlp.J;
+    const auto control = recorded_controls(out.trajectory);
+    out.verification = verify_controls(p, *control, nlp_value);
+    const Verification& v = out.verification;
+    const bool reached = v.simulated && v.terminal_error < p.cost.epsilon;
+    const double violation = worst_violation(p, v);
+    out.feasible = reached && (ts.mode == ConstraintMode::kSoft || violation <= 0.0);
+    const bool retry = ts.mode == ConstraintMode::kHard && reached && violation > 0.0 && out.nlp.converged &&
+                       round < settings.margin_rounds && !(stop && stop->load());
+    if (!retry) break;
+    // The continuous trajectory dips between the checked points: ask for more room and solve again
+    // from where this solve ended.
+    ts.margin += ts.margin + 1.5 * violation;
+    z0 = out.nlp.z;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<RefinementCandidate> candidates_from_archive(const ShootingEvaluator& evaluator,
+                                                        const std::vector<RouteArchive::Entry>& entries) {
+  std::vector<RefinementCandidate> out;
+  auto scratch = evaluator.make_scratch();
+  for (const RouteArchive::Entry& e : entries) {
+    RefinementCandidate c{e.route, e.value, {}};
+    evaluator.evaluate({e.q.data(), static_cast<std::size_t>(e.q.size())}, *scratch, &c.trajectory);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::vector<RefinementCandidate> straight_line_candidates(const Problem& p, double t_f) {
+  const Group& g = p.group;
+  const int n = g.state_size(), m = g.control_size(), samples = 40;
+  const Eigen::VectorXd x0 = g.initial_state(), xf = g.target_state();
+  const Eigen::VectorXd u_mid = 0.5 * (g.control_lower() + g.control_upper());
+  std::vector<RefinementCandidate> out;
+  for (int side : {+1, -1}) {
+    RefinementCandidate c{side > 0 ? "keep_left" : "keep_right", std::numeric_limits<double>::quiet_NaN(), {}};
+    c.trajectory.state_size = n;
+    c.trajectory.control_size = m;
+    for (int i = 0; i <= samples; ++i) {
+      const double s = static_cast<double>(i) / samples;
+      std::vector<double> row(1 + n + m);
+      row[0] = t_f * s;
+      for (int k = 0; k < n; ++k) row[1 + k] = x0[k] + s * (xf[k] - x0[k]);
+      for (int j = 0; j < g.robot_count(); ++j) {
+        const int ix = 1 + g.state_offset(j) + g.robot(j).model->position_x_index();
+        const int iy = 1 + g.state_offset(j) + g.robot(j).model->position_y_index();
+        const double dx = xf[ix - 1] - x0[ix - 1], dy = xf[iy - 1] - x0[iy - 1], len = std::hypot(dx, dy);
+        if (len <= 0.0) continue;
+        const double bend = side * 0.5 * g.min_distance() * std::sin(std::numbers::pi * s);
+        row[ix] += -dy / len * bend;  // the left normal of the direction of travel
+        row[iy] += dx / len * bend;
+      }
+      for (int k = 0; k < m; ++k) row[1 + n + k] = u_mid[k];
+      c.trajectory.rows.push_back(std::move(row));
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+RefinementReport refine_candidates(const Problem& problem, const std::vector<RefinementCandidate>& candidates,
+                                   const RefineSettings& settings, const std::atomic<bool>* stop) {
+  const auto start = std::chrono::steady_clock::now();
+  RefinementReport report;
+  report.ran = true;
+  report.mode = settings.transcription.mode;
+  report.intervals = settings.transcription.intervals;
+  for (const RefinementCandidate& c : candidates) {
+    if (stop && stop->load()) break;
+    report.starts.push_back(refine_one(problem, c, settings, stop));
+  }
+  const bool hard = settings.transcription.mode == ConstraintMode::kHard;
+  for (int i = 0; i < static_cast<int>(report.starts.size()); ++i) {
+    const RefinedStart& s = report.starts[i];
+    if (!s.feasible) continue;
+    const auto key = [&](const RefinedStart& r) { return hard ? r.verification.t_f : r.verification.J; };
+    if (report.winner < 0 || key(s) < key(report.starts[report.winner])) report.winner = i;
+  }
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+}  // namespace ocp_group

@@ -1,0 +1,216 @@
+// The refinement stage: the transcription's derivatives against central differences, a closed-form
+// minimum time, and the paper's problem converged from the paper's own direct solution.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "ocp_group/direct_evaluator.hpp"
+#include "ocp_group/example_problems.hpp"
+#include "ocp_group/model_registry.hpp"
+#include "ocp_group/refinement.hpp"
+#include "ocp_group/route_class.hpp"
+#include "ocp_group/route_refinement.hpp"
+#include "ocp_group/verification.hpp"
+
+using namespace ocp_group;
+
+namespace {
+
+// A point where every term is active: a random perturbation of the straight-line guess, which runs
+// through both obstacles and brings the robots within d of each other.
+Eigen::VectorXd active_point(const ShootingTranscription& tr, unsigned seed) {
+  const Problem& p = tr.problem();
+  const int n = p.group.state_size(), m = p.group.control_size(), N = tr.intervals();
+  std::srand(seed);
+  Eigen::VectorXd z(tr.variable_count());
+  const Eigen::VectorXd x0 = p.group.initial_state(), xf = p.group.target_state();
+  for (int k = 0; k <= N; ++k)
+    z.segment(tr.state_index(k), n) = x0 + (xf - x0) * (double(k) / N) + 0.3 * Eigen::VectorXd::Random(n);
+  for (int k = 0; k < N; ++k) z.segment(tr.control_index(k), m) = 8.0 * Eigen::VectorXd::Random(m);
+  z[tr.time_index()] = 1.9;
+  return z;
+}
+
+Problem paper_with(ConstraintMode mode, int intervals) {
+  Problem p = paper_problem();
+  p.refine.transcription.mode = mode;
+  p.refine.transcription.intervals = intervals;
+  p.refine.transcription.margin = mode == ConstraintMode::kHard ? 0.05 : 0.0;
+  return p;
+}
+
+// Single differential-drive robot, no obstacles: the minimum time is (D + |Δ1| + |Δ2|)/u_max with
+// the turns to and from the line of travel (forward or backward, whichever turns less): with
+// |u_i| ≤ u_max the speed and turn rate satisfy |v| + |ω| ≤ u_max, the path needs length ≥ D and
+// its heading must reach the chord's direction and come back, so that sum bounds T from below, and
+// rotate–drive–rotate attains it.
+double rotate_drive_rotate(double x, double y, double theta0, double theta1, double u_max) {
+  auto wrap = [](double a) { return std::remainder(a, 2 * std::numbers::pi); };
+  const double chord = std::atan2(y, x), D = std::hypot(x, y);
+  double best = std::numeric_limits<double>::infinity();
+  for (double dir : {chord, chord + std::numbers::pi})
+    best = std::min(best, D + std::abs(wrap(dir - theta0)) + std::abs(wrap(theta1 - dir)));
+  return best / u_max;
+}
+
+}  // namespace
+
+TEST_CASE("transcription gradient and Jacobian match central differences", "[refine]") {
+  for (ConstraintMode mode : {ConstraintMode::kSoft, ConstraintMode::kHard}) {
+    DYNAMIC_SECTION(to_string(mode)) {
+      const Problem p = paper_with(mode, 12);
+      const ShootingTranscription tr(p, p.refine.transcription);
+      const Eigen::VectorXd z = active_point(tr, 3);
+      double f = 0.0;
+      Eigen::VectorXd grad, g;
+      std::vector<double> jac;
+      REQUIRE(tr.evaluate(z, &f, &grad, &g, &jac));
+      double p_phi = 0.0, p_chi = 0.0;
+      tr.penalty_integrals(z, &p_phi, &p_chi);
+      REQUIRE(p_phi > 0.0);
+      REQUIRE(p_chi > 0.0);
+      Eigen::MatrixXd J = Eigen::MatrixXd::Zero(tr.constraint_count(), tr.variable_count());
+      for (std::size_t e = 0; e < jac.size(); ++e) J(tr.jacobian_structure()[e].row, tr.jacobian_structure()[e].col) += jac[e];
+      double worst_grad = 0.0, worst_jac = 0.0;
+      for (int i = 0; i < tr.variable_count(); ++i) {
+        const double h = 1e-6 * std::max(1.0, std::abs(z[i]));
+        Eigen::VectorXd zp = z, zm = z, gp, gm;
+        zp[i] += h;
+        zm[i] -= h;
+        double fp = 0.0, fm = 0.0;
+        tr.evaluate(zp, &fp, nullptr, &gp, nullptr);
+        tr.evaluate(zm, &fm, nullptr, &gm, nullptr);
+        worst_grad = std::max(worst_grad, std::abs((fp - fm) / (2 * h) - grad[i]));
+        worst_jac = std::max(worst_jac, ((gp - gm) / (2 * h) - J.col(i)).cwiseAbs().maxCoeff());
+      }
+      // Central differences of smooth terms at h = 1e-6: truncation ~h², round-off ~1e-16·|g|/h.
+      CHECK(worst_grad < 1e-6);
+      CHECK(worst_jac < 1e-5);
+    }
+  }
+}
+
+TEST_CASE("transcription Hessian matches differences of the Lagrangian gradient", "[refine]") {
+  const Problem p = paper_with(ConstraintMode::kHard, 6);
+  const ShootingTranscription tr(p, p.refine.transcription);
+  const Eigen::VectorXd z = active_point(tr, 5);
+  Eigen::VectorXd lambda = Eigen::VectorXd::Random(tr.constraint_count());
+  const double sigma = 0.7;
+  std::vector<double> h;
+  tr.hessian(z, sigma, lambda.data(), h);
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(tr.variable_count(), tr.variable_count());
+  for (std::size_t e = 0; e < h.size(); ++e) {
+    const auto [r, c] = tr.hessian_structure()[e];
+    REQUIRE(r >= c);  // lower triangle
+    H(r, c) += h[e];
+    if (r != c) H(c, r) += h[e];
+  }
+  auto lagrangian_gradient = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd grad;
+    std::vector<double> jac;
+    tr.evaluate(x, nullptr, &grad, nullptr, &jac);
+    Eigen::VectorXd out = sigma * grad;
+    for (std::size_t e = 0; e < jac.size(); ++e)
+      out[tr.jacobian_structure()[e].col] += lambda[tr.jacobian_structure()[e].row] * jac[e];
+    return out;
+  };
+  double worst = 0.0, scale = 0.0;
+  for (int i = 0; i < tr.variable_count(); ++i) {
+    const double step = 1e-5 * std::max(1.0, std::abs(z[i]));
+    Eigen::VectorXd zp = z, zm = z;
+    zp[i] += step;
+    zm[i] -= step;
+    const Eigen::VectorXd column = (lagrangian_gradient(zp) - lagrangian_gradient(zm)) / (2 * step);
+    worst = std::max(worst, (column - H.col(i)).cwiseAbs().maxCoeff());
+    scale = std::max(scale, column.cwiseAbs().maxCoeff());
+  }
+  INFO("worst " << worst << " of " << scale);
+  CHECK(worst < 1e-4 * scale);
+}
+
+TEST_CASE("single robot in free space refines to the rotate-drive-rotate minimum time", "[refine]") {
+  Problem p = paper_problem();
+  Robot r = p.group.robot(0);
+  r.target = Eigen::Vector3d(6.0, 3.0, 0.5);
+  p.group = Group({r}, {}, 0.0);
+  p.refine.transcription.intervals = 60;
+  const double T = rotate_drive_rotate(6.0, 3.0, 0.0, 0.5, 10.0);
+  // A crude guess: the straight line, no control, twice the time.
+  const ShootingTranscription tr(p, p.refine.transcription);
+  Trajectory guess;
+  guess.state_size = 3;
+  guess.control_size = 2;
+  for (int i = 0; i <= 10; ++i) {
+    const double s = i / 10.0;
+    guess.rows.push_back({2 * T * s, 6.0 * s, 3.0 * s, 0.5 * s, 1.0, 1.0});
+  }
+  const RefinementStart out = solve_transcription(tr, guess_from_trajectory(tr, guess), p.refine);
+  INFO(out.message);
+  REQUIRE(out.converged);
+  // Piecewise-constant controls on 60 intervals reproduce bang-bang spins and a straight run up to
+  // the switching times' placement on the grid: within 1 % of T.
+  CHECK(out.t_f == Approx(T).epsilon(0.01));
+  CHECK(out.t_f >= T - 1e-6);  // never below the bound
+  const auto control = recorded_controls(trajectory_of(tr, out.z));
+  Evaluation e;
+  e.t_f = out.t_f;
+  e.J = out.J;
+  const Verification v = verify_controls(p, *control, e);
+  CHECK(v.terminal_error < p.cost.epsilon);
+}
+
+TEST_CASE("the paper's direct solution refines into its basin's local optimum, soft and hard", "[refine]") {
+  const std::vector<double> kPaperDirect = {
+      15.0129, 17.4687, 17.6772, 2.2532,   12.5488,  9.0041,  0.3886,  19.9999, 19.3899, 19.01849, -8.8472,
+      -15.2669, 10.5164, 19.9044, 16.5724, 18.0328,  17.5597, 18.3563, 16.8607, 8.2100,  -18.7127, 4.3724,
+      -8.9377, -0.7936, 10.6309,  18.9660, 18.4597,  18.9742, 17.2781, 14.6362, 18.4152, -13.7367, -2.8521,
+      17.0837, 18.1753, 17.5278,  9.4618,  19.5178,  17.6007, 11.3479, -0.6898, -5.4015, 19.9215,  9.6850,
+      0.6628};
+  for (ConstraintMode mode : {ConstraintMode::kSoft, ConstraintMode::kHard}) {
+    DYNAMIC_SECTION(to_string(mode)) {
+      Problem p = paper_problem();
+      p.integrator.kind = IntegratorKind::kRk4;
+      p.refine.transcription.mode = mode;
+      const DirectEvaluator ev(p);
+      RouteArchive::Entry start{"paper", 2.04975, Eigen::Map<const Eigen::VectorXd>(kPaperDirect.data(), 45)};
+      const RefinementReport r = refine_candidates(p, candidates_from_archive(ev, {start}), p.refine);
+      REQUIRE(r.starts.size() == 1);
+      const RefinedStart& s = r.starts[0];
+      INFO(s.nlp.message << "; verified J " << s.verification.J << " t_f " << s.verification.t_f);
+      REQUIRE(s.nlp.converged);
+      REQUIRE(s.feasible);
+      REQUIRE(r.winner == 0);
+      CHECK(s.verification.consistent());
+      // This route's local optimum (measured at N = 80 and 160: soft 1.91185 / 1.91180, hard
+      // 1.91421 / 1.91416): well below the paper's 2.04, above the global 1.7445 of another route.
+      if (mode == ConstraintMode::kSoft) {
+        CHECK(s.verification.J == Approx(1.9119).margin(2e-3));
+      } else {
+        CHECK(s.verification.t_f == Approx(1.9142).margin(3e-3));
+        CHECK(s.verification.min_obstacle_clearance >= 0.0);
+        CHECK(s.verification.min_robot_distance >= p.group.min_distance());
+      }
+    }
+  }
+}
+
+TEST_CASE("route classes tell the two sides of an obstacle apart", "[refine]") {
+  const Problem p = paper_problem();
+  Group one({p.group.robot(0)}, {{5.0, 5.0, 1.0}}, 0.0);
+  Trajectory below, above;
+  for (int i = 0; i <= 20; ++i) {
+    const double s = i / 20.0, bump = 4.0 * std::sin(std::numbers::pi * s);
+    below.rows.push_back({s, 10 * s, 10 * s - bump, 0.0, 0.0, 0.0});
+    above.rows.push_back({s, 10 * s, 10 * s + bump, 0.0, 0.0, 0.0});
+  }
+  CHECK(route_class(one, below) != route_class(one, above));
+  RouteArchive archive;
+  CHECK(archive.offer(route_class(one, below), 3.0, Eigen::VectorXd::Zero(1)));
+  CHECK_FALSE(archive.offer(route_class(one, below), 4.0, Eigen::VectorXd::Zero(1)));
+  CHECK(archive.offer(route_class(one, above), 2.0, Eigen::VectorXd::Ones(1)));
+  const auto best = archive.best(5);
+  REQUIRE(best.size() == 2);
+  CHECK(best[0].value == 2.0);
+  CHECK(best[1].value == 3.0);
+}
