@@ -64,6 +64,7 @@ add_library(ocp_group_lib STATIC
   src/shooting_transcription.cpp
   src/refinement.cpp
   src/route_class.cpp
+  src/time_scale.cpp
   src/route_refinement.cpp
   src/solve.cpp
   src/output.cpp

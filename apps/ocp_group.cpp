@@ -116,7 +116,10 @@ int main(int argc, char** argv) {
     if (threads >= 0) problem.optimizer.threads = threads;
     if (max_evaluations >= 0) problem.optimizer.max_evaluations = max_evaluations;
     if (restart_generations >= 0) problem.optimizer.restart_generations = restart_generations;
-    if (generations >= 0) (method == Method::kPmp ? problem.pmp.generations : problem.direct.generations) = generations;
+    if (generations >= 0) {  // an explicit budget is the search's, with or without refinement
+      (method == Method::kPmp ? problem.pmp.generations : problem.direct.generations) = generations;
+      problem.refine.search_generations = 0;
+    }
     if (!integrator_name.empty())
       problem.integrator.kind = integrator_name == "cvode" ? IntegratorKind::kCvode : IntegratorKind::kRk4;
     if (!objective_name.empty())

@@ -1,5 +1,7 @@
 #include "ocp_group/problem_loader.hpp"
 
+#include "ocp_group/time_scale.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -296,6 +298,8 @@ Problem read_problem(const YAML::Node& root, const std::string& source) {
   else if (obj.text() == "terminal") p.cost.objective = ObjectiveKind::kTerminal;
   else obj.fail("unknown objective '" + obj.text() + "'; allowed: time, terminal");
 
+  // The layout sets the time scale; the pmp and direct sections may override any of it.
+  apply_layout_time_scale(p);
   if (top["pmp"].defined()) {
     const Entry e = top.required("pmp");
     e.expect_map({"t_plus", "psi_bounds", "time_shift_bounds", "generations"});

@@ -21,6 +21,7 @@ bool RefineSettings::IsValid(std::string* why) const {
   if (!(tolerance > 0.0 && tolerance < 1.0)) err << "tolerance must be in (0, 1), got " << tolerance << "; ";
   if (!(max_seconds > 0.0 && max_seconds <= 86400.0))
     err << "max_seconds must be in (0, 86400], got " << max_seconds << "; ";
+  if (search_generations < 0) err << "search_generations must be >= 0 (0: the method's), got " << search_generations << "; ";
   if (margin_rounds < 0 || margin_rounds > 10) err << "margin_rounds must be in [0, 10], got " << margin_rounds << "; ";
   const std::string s = err.str();
   if (why) *why = s.empty() ? "" : s.substr(0, s.size() - 2);

@@ -1,5 +1,6 @@
 #include "ocp_group/solve.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <sstream>
@@ -115,6 +116,8 @@ Solution solve(const Problem& problem, Method method, const SomaProgress& progre
   const auto evaluator = make_evaluator(problem, method);
   SomaOptions options = problem.optimizer;
   options.generations = method == Method::kPmp ? problem.pmp.generations : problem.direct.generations;
+  if (problem.refine.enabled && problem.refine.search_generations > 0)
+    options.generations = std::min(options.generations, problem.refine.search_generations);
   const ModifiedSoma soma(options);
   const EvaluatorObjective objective(*evaluator);
   Solution s;

@@ -74,7 +74,7 @@ TEST_CASE("an end-to-end run writes every file and they agree", "[cli]") {
     DYNAMIC_SECTION(method) {
       const fs::path dir = fresh_dir("e2e_" + method), out = dir / "out";
       const Run r = run("--method " + method + " " + source_path("data/paper_two_robots.yaml") +
-                            " --generations 2 --seed 3 --threads 2 --quiet --out " + out.string(),
+                            " --generations 2 --seed 3 --threads 2 --quiet --starts 1 --intervals 30 --out " + out.string(),
                         dir);
       INFO(r.err);
       REQUIRE(r.code == 0);
@@ -96,16 +96,29 @@ TEST_CASE("an end-to-end run writes every file and they agree", "[cli]") {
       REQUIRE(F == Approx(s["terminal_error"].as<double>() + s["P_phi"].as<double>() + s["P_chi"].as<double>()));
       // The settings block is a complete problem file.
       REQUIRE(s["settings"]["robots"].size() == 2);
-      // log.csv: one row per generation, its last best is the summary's J (objective 'time').
+      // log.csv: one row per generation, its last best is the search's J (objective 'time'); the
+      // refinement starts from it and may only improve on it.
       const auto log = read_csv(out / "log.csv");
       REQUIRE(log[0][0] == "generation");
       REQUIRE(log.size() == 1 + 3);
-      REQUIRE(std::stod(log.back()[2]) == Approx(J).epsilon(1e-9));
-      // trajectory.csv: rectangular, ends at t_f.
+      const YAML::Node refinement = s["refinement"];
+      REQUIRE(refinement.IsDefined());
+      REQUIRE(std::stod(log.back()[2]) == Approx(refinement["search_J"].as<double>()).epsilon(1e-9));
+      const bool adopted = refinement["adopted"].as<bool>();
+      REQUIRE(refinement["starts"].size() >= 2);  // at least the two straight-line starts
+      if (adopted) {
+        REQUIRE(s["status"].as<std::string>() == "locally_optimal");
+        REQUIRE(J < refinement["search_J"].as<double>());
+        REQUIRE(s["verified"]["J"].as<double>() == Approx(J).margin(1e-2));
+      } else {
+        REQUIRE(std::stod(log.back()[2]) == Approx(J).epsilon(1e-9));
+      }
+      // trajectory.csv: rectangular, ends at t_f (the verified one for a refined result: the
+      // independent replay of the NLP's controls, whose early stop may come a little sooner).
       const auto tr = read_csv(out / "trajectory.csv");
       REQUIRE(tr.size() > 10);
       for (const auto& row : tr) REQUIRE(row.size() == tr[0].size());
-      REQUIRE(std::stod(tr.back()[0]) == Approx(t_f).margin(1e-9));
+      REQUIRE(std::stod(tr.back()[0]) == Approx(adopted ? s["verified"]["t_f"].as<double>() : t_f).margin(1e-9));
       const std::string header = [&] {
         std::string h;
         for (const auto& c : tr[0]) h += c + ",";
@@ -113,7 +126,7 @@ TEST_CASE("an end-to-end run writes every file and they agree", "[cli]") {
       }();
       REQUIRE_THAT(header, Catch::Contains("r1_x,") && Catch::Contains("r2_u2,") && Catch::Contains("r1_delta,") &&
                                Catch::Contains("r2_obstacle_clearance,") && Catch::Contains("r1_robot_distance,"));
-      if (method == "pmp") REQUIRE_THAT(header, Catch::Contains("r1_psi_theta,") && Catch::Contains("r2_sigma_u1,"));
+      if (method == "pmp" && !adopted) REQUIRE_THAT(header, Catch::Contains("r1_psi_theta,") && Catch::Contains("r2_sigma_u1,"));
       fs::remove_all(dir);
     }
   }
@@ -189,7 +202,8 @@ TEST_CASE("the version and help options", "[cli]") {
 
 TEST_CASE("a series writes each run and series.yaml", "[cli]") {
   const fs::path dir = fresh_dir("series"), out = dir / "out";
-  const Run r = run("--method pmp --runs 3 --seed 10 --generations 1 --quiet --integrator rk4 --out " + out.string(), dir);
+  const Run r = run("--method pmp --runs 3 --seed 10 --generations 1 --quiet --integrator rk4 --refine none --out " +
+                        out.string(), dir);
   INFO(r.err);
   REQUIRE(r.code == 0);
   const YAML::Node s = YAML::LoadFile((out / "series.yaml").string());
@@ -210,7 +224,7 @@ TEST_CASE("SIGINT stops the search and still writes the best result so far", "[c
   const fs::path dir = fresh_dir("sigint"), out = dir / "out";
   fs::create_directories(dir);
   const std::string out_s = out.string(), problem = source_path("data/paper_two_robots.yaml");
-  std::vector<std::string> args = {kExe, "--method", "pmp", problem, "--generations", "100000", "--quiet", "--out", out_s};
+  std::vector<std::string> args = {kExe, "--method", "pmp", problem, "--generations", "100000", "--quiet", "--refine", "none", "--out", out_s};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

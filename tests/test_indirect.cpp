@@ -85,6 +85,7 @@ TEST_CASE("H stays constant along an extremal without active penalties", "[indir
     Problem p = paper_problem();
     p.group = Group(p.group.robots(), {}, 0.5);  // no obstacles; the robots never come within 0.5
     p.cost.epsilon0 = 1e-9;
+    p.integrator.kind = IntegratorKind::kCvode;
     p.integrator.rtol = 1e-10;
     p.integrator.atol = 1e-12;
     p.integrator.max_step = 0.01;
@@ -104,6 +105,7 @@ TEST_CASE("H stays constant along an extremal without active penalties", "[indir
 
 TEST_CASE("CVODE and RK4 with a small step agree on the paper's problem", "[indirect]") {
   Problem cv = paper_problem();
+  cv.integrator.kind = IntegratorKind::kCvode;
   cv.integrator.rtol = 1e-9;
   cv.integrator.atol = 1e-11;
   cv.integrator.max_step = 0.01;
@@ -152,6 +154,7 @@ TEST_CASE("CVODE and RK4 with a small step agree on the paper's problem", "[indi
 
 TEST_CASE("an integration failure is a counted penalty never an exception", "[indirect]") {
   Problem p = paper_problem();
+  p.integrator.kind = IntegratorKind::kCvode;  // CVODE's step and event budgets are what fail here
   SECTION("too many events") {
     p.integrator.max_events = 0;
     const IndirectEvaluator ev(p);

@@ -2,6 +2,8 @@
 // and every bad file in tests/bad_problems/ is refused naming its file, line, key path and rule.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -111,7 +113,13 @@ objective: terminal
   const Problem p = load_problem_from_string(minimal);
   REQUIRE(p.group.robot(0).name == "r1");
   REQUIRE(p.cost.objective == ObjectiveKind::kTerminal);
-  REQUIRE(p.pmp.t_plus == 3.5);
+  // Without pmp/direct sections the time scale follows the layout (time_scale.hpp): a point mass
+  // at rest with |a| ≤ 1 per axis (corner |a| = √2) going 1 along x: T = 2·√(1/√2).
+  const double T = 2.0 * std::sqrt(1.0 / std::sqrt(2.0));
+  REQUIRE(p.pmp.t_plus == Approx(2.5 * T).epsilon(1e-3));
+  REQUIRE(p.direct.t_plus == Approx(1.75 * T).epsilon(1e-3));
+  REQUIRE(p.direct.dt == Approx(p.direct.t_plus / 10).epsilon(1e-12));
+  REQUIRE(p.integrator.kind == IntegratorKind::kRk4);
   REQUIRE(p.optimizer.population == 32);
   REQUIRE(p.integrator.rtol == 1e-6);
 }

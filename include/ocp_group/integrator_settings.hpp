@@ -7,7 +7,9 @@ namespace ocp_group {
 enum class IntegratorKind { kCvode, kRk4 };
 
 struct IntegratorSettings {
-  IntegratorKind kind = IntegratorKind::kCvode;
+  // RK4 with sample and hold searches as well as CVODE at a tenth of the cost (docs/results.md);
+  // every result is verified by CVODE at rtol 1e-10 either way.
+  IntegratorKind kind = IntegratorKind::kRk4;
   double rtol = 1e-6;      // CVODE relative tolerance
   double atol = 1e-8;      // CVODE absolute tolerance
   long max_steps = 20000;  // CVODE steps per evaluation

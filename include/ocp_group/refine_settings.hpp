@@ -22,6 +22,9 @@ struct TranscriptionSettings {
 struct RefineSettings {
   bool enabled = true;          // false: the paper's pure search (--refine none)
   int starts = 4;               // distinct routes of the search refined, best first
+  // The search only has to find the basins, so with refinement it runs at most this many
+  // generations (0: the method's own generations, as --refine none always does).
+  int search_generations = 48;
   bool geometric_starts = true; // also refine the straight-line "keep left" and "keep right" starts
   TranscriptionSettings transcription;
   int max_iterations = 3000;    // IPOPT iterations per start
