@@ -27,17 +27,24 @@ double worst_violation(const Problem& p, const Verification& v) {
   return worst;
 }
 
-RefinedStart refine_one(const Problem& p, const RefinementCandidate& candidate, const RefineSettings& settings,
-                        const std::atomic<bool>* stop) {
-  RefinedStart out;
-  const Trajectory& searched = candidate.trajectory;
-  TranscriptionSettings ts = settings.transcription;
-  const double t_guess = std::max(searched.rows.empty() ? 1.0 : searched.rows.back()[0], 1e-3);
+// The final-time bounds of a solve started from `guess`: wide, around its duration.
+TranscriptionSettings around(const TranscriptionSettings& base, const Trajectory& guess) {
+  TranscriptionSettings ts = base;
+  const double t_guess = std::max(guess.rows.empty() ? 1.0 : guess.rows.back()[0], 1e-3);
   ts.t_f_lower = 1e-3 * t_guess;
   ts.t_f_upper = 20.0 * t_guess + 1.0;
+  return ts;
+}
+
+RefinedStart refine_one(const Problem& p, const RefinementCandidate& candidate, const RefineSettings& settings,
+                        WorkerPool* pool, const std::atomic<bool>* stop) {
+  RefinedStart out;
+  const Trajectory& searched = candidate.trajectory;
+  TranscriptionSettings ts = around(settings.transcription, searched);
   Eigen::VectorXd z0;
   for (int round = 0;; ++round) {
-    const ShootingTranscription tr(p, ts);
+    ShootingTranscription tr(p, ts);
+    tr.use_pool(pool);
     if (z0.size() == 0) z0 = guess_from_trajectory(tr, searched);
     out.nlp = solve_transcription(tr, z0, settings, stop);
     out.nlp.route = candidate.route;
@@ -121,9 +128,10 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
   report.ran = true;
   report.mode = settings.transcription.mode;
   report.intervals = settings.transcription.intervals;
+  WorkerPool pool(std::max(1, problem.optimizer.resolved_threads()));
   for (const RefinementCandidate& c : candidates) {
     if (stop && stop->load()) break;
-    report.starts.push_back(refine_one(problem, c, settings, stop));
+    report.starts.push_back(refine_one(problem, c, settings, &pool, stop));
   }
   const bool hard = settings.transcription.mode == ConstraintMode::kHard;
   for (int i = 0; i < static_cast<int>(report.starts.size()); ++i) {

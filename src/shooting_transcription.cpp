@@ -30,25 +30,33 @@ struct RobotSensitivity {
   Eigen::MatrixXd D;
 };
 
-struct ShootingTranscription::Work {
-  // Per interval k: the end state, the midpoint state (hard mode) and their sensitivities per robot;
-  // the penalty integral over the interval and its gradient in the interval's local layout
-  // [X_k (n), U_k (m), t_f].
-  std::vector<std::vector<RobotSensitivity>> end, mid;
-  std::vector<double> obstacle_integral, collision_integral;
-  std::vector<Eigen::VectorXd> penalty_gradient;
-  bool finite = true;
-  // Stage buffers.
+// One thread's stage buffers for propagate().
+struct StageBuffers {
   std::vector<RobotSensitivity> cur, stage;
   std::vector<Eigen::VectorXd> k_prev, k_sum;
   std::vector<Eigen::MatrixXd> dk_prev, dk_sum;
   Eigen::MatrixXd A, B;
   Eigen::VectorXd group_state, penalty_grad;
+  StageBuffers(int robots, int n)
+      : cur(robots), stage(robots), k_prev(robots), k_sum(robots), dk_prev(robots), dk_sum(robots),
+        group_state(Eigen::VectorXd::Zero(n)) {}
+};
 
-  Work(int intervals, int robots, int n)
+struct ShootingTranscription::Work {
+  // Per interval k: the end state, the midpoint state (hard mode) and their sensitivities per robot;
+  // the penalty integral over the interval and its gradient in the interval's local layout
+  // [X_k (n), U_k (m), t_f]; whether its numbers stayed finite. Each interval's slots are written by
+  // one thread only.
+  std::vector<std::vector<RobotSensitivity>> end, mid;
+  std::vector<double> obstacle_integral, collision_integral;
+  std::vector<Eigen::VectorXd> penalty_gradient;
+  std::vector<char> finite;
+  std::vector<StageBuffers> buffers;  // one per worker
+
+  Work(int intervals, int robots, int n, int workers)
       : end(intervals), mid(intervals), obstacle_integral(intervals, 0.0), collision_integral(intervals, 0.0),
-        penalty_gradient(intervals), cur(robots), stage(robots), k_prev(robots), k_sum(robots),
-        dk_prev(robots), dk_sum(robots), group_state(Eigen::VectorXd::Zero(n)) {}
+        penalty_gradient(intervals), finite(intervals, 1), buffers(workers, StageBuffers(robots, n)) {}
+  bool all_finite() const { return std::all_of(finite.begin(), finite.end(), [](char f) { return f != 0; }); }
 };
 
 ShootingTranscription::ShootingTranscription(const Problem& problem, const TranscriptionSettings& settings)
@@ -92,7 +100,7 @@ void ShootingTranscription::bounds(Eigen::VectorXd& zl, Eigen::VectorXd& zu, Eig
   gu.tail(inequality_count()).setConstant(inf);
 }
 
-void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, bool sens) const {
+void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, StageBuffers& buf, bool sens) const {
   const Group& g = problem_.group;
   const int R = g.robot_count(), S = settings_.substeps;
   const double t_f = z[time_index()];
@@ -107,33 +115,33 @@ void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, 
   dL.setZero(n_ + m_ + 1);
   for (int j = 0; j < R; ++j) {
     const int nj = g.robot(j).model->state_size(), mj = g.robot(j).model->control_size();
-    w.cur[j].x = z.segment(state_index(k) + g.state_offset(j), nj);
-    w.cur[j].D.setZero(nj, nj + mj + 1);
-    w.cur[j].D.leftCols(nj).setIdentity();
+    buf.cur[j].x = z.segment(state_index(k) + g.state_offset(j), nj);
+    buf.cur[j].D.setZero(nj, nj + mj + 1);
+    buf.cur[j].D.leftCols(nj).setIdentity();
   }
   for (int sub = 0; sub < S; ++sub) {
     for (int j = 0; j < R; ++j) {
-      w.k_sum[j].setZero(w.cur[j].x.size());
-      w.dk_sum[j].setZero(w.cur[j].D.rows(), w.cur[j].D.cols());
+      buf.k_sum[j].setZero(buf.cur[j].x.size());
+      buf.dk_sum[j].setZero(buf.cur[j].D.rows(), buf.cur[j].D.cols());
     }
     for (int s = 0; s < 4; ++s) {
       // Stage states of every robot, then the penalty at the stage (it couples the robots).
       for (int j = 0; j < R; ++j) {
-        RobotSensitivity& st = w.stage[j];
-        st.x = w.cur[j].x;
-        if (sens) st.D = w.cur[j].D;
+        RobotSensitivity& st = buf.stage[j];
+        st.x = buf.cur[j].x;
+        if (sens) st.D = buf.cur[j].D;
         if (s > 0) {
-          st.x += stage_c[s] * h * w.k_prev[j];
+          st.x += stage_c[s] * h * buf.k_prev[j];
           if (sens) {
-            st.D += stage_c[s] * h * w.dk_prev[j];
-            st.D.col(st.D.cols() - 1) += stage_c[s] * dh * w.k_prev[j];
+            st.D += stage_c[s] * h * buf.dk_prev[j];
+            st.D.col(st.D.cols() - 1) += stage_c[s] * dh * buf.k_prev[j];
           }
         }
-        w.group_state.segment(g.state_offset(j), st.x.size()) = st.x;
+        buf.group_state.segment(g.state_offset(j), st.x.size()) = st.x;
       }
       double obs = 0.0, col = 0.0;
-      w.penalty_grad.setZero(n_);
-      g.penalties(w.group_state.data(), a, b, sens ? w.penalty_grad.data() : nullptr, &obs, &col);
+      buf.penalty_grad.setZero(n_);
+      g.penalties(buf.group_state.data(), a, b, sens ? buf.penalty_grad.data() : nullptr, &obs, &col);
       const double weight = stage_w[s] / 6.0;
       obstacle_sum += weight * h * obs;
       collision_sum += weight * h * col;
@@ -143,7 +151,7 @@ void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, 
         for (int j = 0; j < R; ++j) {
           const int nj = g.robot(j).model->state_size(), mj = g.robot(j).model->control_size();
           const Eigen::RowVectorXd gj =
-              weight * h * w.penalty_grad.segment(g.state_offset(j), nj).transpose() * w.stage[j].D;
+              weight * h * buf.penalty_grad.segment(g.state_offset(j), nj).transpose() * buf.stage[j].D;
           dL.segment(g.state_offset(j), nj) += gj.head(nj).transpose();
           dL.segment(n_ + g.control_offset(j), mj) += gj.segment(nj, mj).transpose();
           dL[n_ + m_] += gj[nj + mj];
@@ -154,28 +162,28 @@ void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, 
         const RobotModel& model = *g.robot(j).model;
         const int nj = model.state_size(), mj = model.control_size();
         const double* u = z.data() + control_index(k) + g.control_offset(j);
-        w.k_prev[j].resize(nj);
-        model.dynamics(w.stage[j].x.data(), u, w.k_prev[j].data());
-        w.k_sum[j] += stage_w[s] * w.k_prev[j];
+        buf.k_prev[j].resize(nj);
+        model.dynamics(buf.stage[j].x.data(), u, buf.k_prev[j].data());
+        buf.k_sum[j] += stage_w[s] * buf.k_prev[j];
         if (sens) {
-          model.jacobians(w.stage[j].x.data(), u, w.A, w.B);
-          w.dk_prev[j].noalias() = w.A * w.stage[j].D;
-          w.dk_prev[j].middleCols(nj, mj) += w.B;
-          w.dk_sum[j] += stage_w[s] * w.dk_prev[j];
+          model.jacobians(buf.stage[j].x.data(), u, buf.A, buf.B);
+          buf.dk_prev[j].noalias() = buf.A * buf.stage[j].D;
+          buf.dk_prev[j].middleCols(nj, mj) += buf.B;
+          buf.dk_sum[j] += stage_w[s] * buf.dk_prev[j];
         }
       }
     }
     for (int j = 0; j < R; ++j) {
-      w.cur[j].x += (h / 6.0) * w.k_sum[j];
+      buf.cur[j].x += (h / 6.0) * buf.k_sum[j];
       if (sens) {
-        w.cur[j].D += (h / 6.0) * w.dk_sum[j];
-        w.cur[j].D.col(w.cur[j].D.cols() - 1) += (dh / 6.0) * w.k_sum[j];
+        buf.cur[j].D += (h / 6.0) * buf.dk_sum[j];
+        buf.cur[j].D.col(buf.cur[j].D.cols() - 1) += (dh / 6.0) * buf.k_sum[j];
       }
-      if (!w.cur[j].x.allFinite()) w.finite = false;
+      if (!buf.cur[j].x.allFinite()) w.finite[k] = 0;
     }
-    if (sub == S / 2 - 1) w.mid[k] = w.cur;
+    if (sub == S / 2 - 1) w.mid[k] = buf.cur;
   }
-  w.end[k] = w.cur;
+  w.end[k] = buf.cur;
   w.obstacle_integral[k] = obstacle_sum;
   w.collision_integral[k] = collision_sum;
 }
@@ -186,8 +194,9 @@ bool ShootingTranscription::evaluate(const Eigen::VectorXd& z, double* objective
   const int R = g.robot_count();
   const bool build_structure = structure_.empty();
   const bool sens = gradient || jac || build_structure;
-  Work w(N_, R, n_);
-  for (int k = 0; k < N_; ++k) propagate(z, k, w, sens);
+  Work w(N_, R, n_, workers());
+  for_each_interval([&](int k, int worker) { propagate(z, k, w, w.buffers[worker], sens); });
+  bool finite = w.all_finite();
 
   const double a = problem_.cost.a, b = problem_.cost.b;
   const bool soft = settings_.mode == ConstraintMode::kSoft;
@@ -196,7 +205,7 @@ bool ShootingTranscription::evaluate(const Eigen::VectorXd& z, double* objective
     if (soft)
       for (int k = 0; k < N_; ++k) J += a * w.obstacle_integral[k] + b * w.collision_integral[k];
     *objective = J;
-    if (!std::isfinite(J)) w.finite = false;
+    if (!std::isfinite(J)) finite = false;
   }
   if (gradient) {
     gradient->setZero(variable_count());
@@ -295,15 +304,15 @@ bool ShootingTranscription::evaluate(const Eigen::VectorXd& z, double* objective
     for (int k = 1; k < N_; ++k) point_rows(k, false);
     for (int k = 0; k < N_; ++k) point_rows(k, true);
   }
-  if (gvec && !gvec->allFinite()) w.finite = false;
-  return w.finite;
+  if (gvec && !gvec->allFinite()) finite = false;
+  return finite;
 }
 
 void ShootingTranscription::penalty_integrals(const Eigen::VectorXd& z, double* p_phi, double* p_chi) const {
-  Work w(N_, problem_.group.robot_count(), n_);
+  Work w(N_, problem_.group.robot_count(), n_, workers());
+  for_each_interval([&](int k, int worker) { propagate(z, k, w, w.buffers[worker], false); });
   double phi = 0.0, chi = 0.0;
   for (int k = 0; k < N_; ++k) {
-    propagate(z, k, w, false);
     phi += w.obstacle_integral[k];
     chi += w.collision_integral[k];
   }
@@ -322,10 +331,11 @@ int ShootingTranscription::local_to_global(int k, int c) const {
 }
 
 void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, int k, double sigma,
-                                                      const double* lambda, Work& w, Eigen::VectorXd& out) const {
+                                                      const double* lambda, Work& w, StageBuffers& b,
+                                                      Eigen::VectorXd& out) const {
   const Group& g = problem_.group;
   const int R = g.robot_count();
-  propagate(z, k, w, true);
+  propagate(z, k, w, b, true);
   out.setZero(local_size());
   // A robot's sensitivity row (columns [X_k^j, U_k^j, t_f]) added into the interval's local layout.
   auto scatter = [&](int j, const Eigen::RowVectorXd& d, double scale) {
@@ -431,24 +441,38 @@ void ShootingTranscription::build_hessian_structure() {
 void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, const double* lambda,
                                     std::vector<double>& values) const {
   const int P = local_size();
-  values.assign(hessian_structure_.size(), 0.0);
-  Work w(N_, problem_.group.robot_count(), n_);
-  Eigen::VectorXd zp = z, gp, gm;
-  Eigen::MatrixXd H(P, P);
-  for (int k = 0; k < N_; ++k) {
+  Work w(N_, problem_.group.robot_count(), n_, workers());
+  std::vector<Eigen::MatrixXd> blocks(N_, Eigen::MatrixXd(P, P));
+  std::vector<Eigen::VectorXd> points(workers(), z);
+  for_each_interval([&](int k, int worker) {
+    Eigen::VectorXd& zp = points[worker];
+    Eigen::VectorXd gp, gm;
     for (int c = 0; c < P; ++c) {
       const int i = local_to_global(k, c);
       const double step = 1e-6 * std::max(1.0, std::abs(z[i]));
       zp[i] = z[i] + step;
-      local_lagrangian_gradient(zp, k, sigma, lambda, w, gp);
+      local_lagrangian_gradient(zp, k, sigma, lambda, w, w.buffers[worker], gp);
       zp[i] = z[i] - step;
-      local_lagrangian_gradient(zp, k, sigma, lambda, w, gm);
+      local_lagrangian_gradient(zp, k, sigma, lambda, w, w.buffers[worker], gm);
       zp[i] = z[i];
-      H.col(c) = (gp - gm) / (2.0 * step);
+      blocks[k].col(c) = (gp - gm) / (2.0 * step);
     }
+  });
+  // Summed in interval order on this thread: the t_f entries are shared by every interval.
+  values.assign(hessian_structure_.size(), 0.0);
+  for (int k = 0; k < N_; ++k) {
+    const Eigen::MatrixXd& H = blocks[k];
     std::size_t at = 0;
     for (int a = 0; a < P; ++a)
       for (int b = 0; b <= a; ++b, ++at) values[hessian_slots_[k][at]] += 0.5 * (H(a, b) + H(b, a));
+  }
+}
+
+void ShootingTranscription::for_each_interval(const std::function<void(int, int)>& task) const {
+  if (pool_) {
+    pool_->run(N_, task);
+  } else {
+    for (int k = 0; k < N_; ++k) task(k, 0);
   }
 }
 

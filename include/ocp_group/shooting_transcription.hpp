@@ -12,13 +12,17 @@
 //
 // The transcription holds a reference to the problem: the problem must outlive it.
 #include <Eigen/Dense>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "ocp_group/problem.hpp"
 #include "ocp_group/refine_settings.hpp"
+#include "ocp_group/worker_pool.hpp"
 
 namespace ocp_group {
+
+struct StageBuffers;
 
 // One sparse constraint-Jacobian entry (row, column), in the order values are written.
 struct JacobianEntry {
@@ -58,17 +62,23 @@ class ShootingTranscription {
   const std::vector<JacobianEntry>& hessian_structure() const { return hessian_structure_; }
   void hessian(const Eigen::VectorXd& z, double sigma, const double* lambda, std::vector<double>& values) const;
 
+  // Intervals are integrated in parallel on `pool` (not owned; null: on the calling thread). The
+  // results do not depend on the pool: every interval is computed alone and sums run in order.
+  void use_pool(WorkerPool* pool) { pool_ = pool; }
+
   // The penalty integrals a∫Σμ²(φ) and b∫Σμ²(χ) of z's discretisation.
   void penalty_integrals(const Eigen::VectorXd& z, double* p_phi, double* p_chi) const;
 
  private:
   struct Work;  // per-call buffers
-  void propagate(const Eigen::VectorXd& z, int k, Work& w, bool sensitivities) const;
+  void propagate(const Eigen::VectorXd& z, int k, Work& w, StageBuffers& b, bool sensitivities) const;
+  int workers() const { return pool_ ? pool_->size() : 1; }
+  void for_each_interval(const std::function<void(int interval, int worker)>& task) const;
   int local_size() const { return n_ + m_ + 1; }
   int local_to_global(int k, int c) const;  // interval k's local variable c → index in z
   // ∇ over interval k's local variables of σ·L_k − λ_kᵀΦ_k + the hard rows that depend on them.
   void local_lagrangian_gradient(const Eigen::VectorXd& z, int k, double sigma, const double* lambda, Work& w,
-                                 Eigen::VectorXd& out) const;
+                                 StageBuffers& b, Eigen::VectorXd& out) const;
   void build_hessian_structure();
 
   const Problem& problem_;
@@ -77,6 +87,7 @@ class ShootingTranscription {
   std::vector<JacobianEntry> structure_;
   std::vector<JacobianEntry> hessian_structure_;
   std::vector<std::vector<int>> hessian_slots_;  // per interval: lower-triangle local (a ≥ b) → entry
+  WorkerPool* pool_ = nullptr;
 };
 
 }  // namespace ocp_group
