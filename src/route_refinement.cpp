@@ -69,7 +69,7 @@ RefinedStart refine_one(const Problem& p, const RefinementCandidate& candidate, 
     if (!retry) break;
     // The continuous trajectory dips between the checked points: ask for more room and solve again
     // from where this solve ended.
-    ts.margin += ts.margin + 1.5 * violation;
+    ts.margin += 1.5 * violation;
     z0 = out.nlp.z;
   }
   return out;

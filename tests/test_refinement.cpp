@@ -8,10 +8,13 @@
 #include "ocp_group/direct_evaluator.hpp"
 #include "ocp_group/example_problems.hpp"
 #include "ocp_group/model_registry.hpp"
+#include "ocp_group/problem_loader.hpp"
+#include "ocp_group/solve.hpp"
 #include "ocp_group/refinement.hpp"
 #include "ocp_group/route_class.hpp"
 #include "ocp_group/route_refinement.hpp"
 #include "ocp_group/verification.hpp"
+#include "test_helpers.hpp"
 
 using namespace ocp_group;
 
@@ -213,4 +216,33 @@ TEST_CASE("route classes tell the two sides of an obstacle apart", "[refine]") {
   REQUIRE(best.size() == 2);
   CHECK(best[0].value == 2.0);
   CHECK(best[1].value == 3.0);
+}
+
+TEST_CASE("data/single_robot.yaml: the hybrid solve reaches the closed-form minimum time", "[refine][data]") {
+  Problem p = load_problem(test::source_path("data/single_robot.yaml"));
+  p.optimizer.threads = 2;
+  p.refine.search_generations = 8;  // a basin is all the search must find here
+  const Solution s = solve(p, Method::kDirect);
+  INFO(s.FullReport());
+  REQUIRE(s.status == SolutionStatus::kLocallyOptimal);
+  const double T = rotate_drive_rotate(6.0, 3.0, 0.0, 0.5, 10.0);  // 0.72082
+  CHECK(s.evaluation.t_f == Approx(T).epsilon(2e-3));
+  // The verification stops once Σδ < ε, possibly a grid step sooner; it adds that Σδ to J.
+  CHECK(s.verification.J == Approx(T).margin(p.cost.epsilon + p.integrator.stop_check_dt));
+}
+
+TEST_CASE("data/three_robot_crossing.yaml: three robots cross without touching, near their bound", "[refine][data]") {
+  Problem p = load_problem(test::source_path("data/three_robot_crossing.yaml"));
+  p.optimizer.threads = 2;
+  if (test::sanitized()) p.refine.search_generations = 16;  // the sanitizers run ~5× slower
+  const Solution s = solve(p, Method::kDirect);  // the defaults, as a user who gives only the layout
+  INFO(s.FullReport());
+  REQUIRE(s.status == SolutionStatus::kLocallyOptimal);
+  // No robot can be faster than alone in free space: r1 turns a quarter turn twice and drives 10.
+  const double bound = (10.0 + std::numbers::pi) / 10.0;
+  CHECK(s.evaluation.t_f >= bound - 1e-6);
+  CHECK(s.evaluation.t_f <= 1.05 * bound);
+  // Soft constraints trade clearance against time by the weights: here they cost almost nothing.
+  CHECK(s.verification.p_phi + s.verification.p_chi < 1e-3);
+  CHECK(s.verification.min_robot_distance >= p.group.min_distance() - 0.05);
 }
