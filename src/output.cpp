@@ -127,6 +127,21 @@ void emit_problem(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "output_dt" << YAML::Value << s.output_dt;
   e << YAML::Key << "stop_check_dt" << YAML::Value << s.stop_check_dt;
   e << YAML::EndMap;
+  const RefineSettings& r = p.refine;
+  e << YAML::Key << "refine" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "enabled" << YAML::Value << r.enabled;
+  e << YAML::Key << "constraints" << YAML::Value << to_string(r.transcription.mode);
+  e << YAML::Key << "intervals" << YAML::Value << r.transcription.intervals;
+  e << YAML::Key << "substeps" << YAML::Value << r.transcription.substeps;
+  e << YAML::Key << "margin" << YAML::Value << r.transcription.margin;
+  e << YAML::Key << "starts" << YAML::Value << r.starts;
+  e << YAML::Key << "geometric_starts" << YAML::Value << r.geometric_starts;
+  e << YAML::Key << "search_generations" << YAML::Value << r.search_generations;
+  e << YAML::Key << "max_iterations" << YAML::Value << r.max_iterations;
+  e << YAML::Key << "tolerance" << YAML::Value << r.tolerance;
+  e << YAML::Key << "max_seconds" << YAML::Value << r.max_seconds;
+  e << YAML::Key << "margin_rounds" << YAML::Value << r.margin_rounds;
+  e << YAML::EndMap;
   e << YAML::EndMap;
 }
 

@@ -163,6 +163,36 @@ void fail_if_invalid(const Entry& section, const Settings& settings) {
   (field.defined() ? field : section).fail(why);
 }
 
+void read_refine(const Entry& e, RefineSettings& r) {
+  e.expect_map({"enabled", "constraints", "intervals", "substeps", "margin", "starts", "geometric_starts",
+                "search_generations", "max_iterations", "tolerance", "max_seconds", "margin_rounds"});
+  auto flag = [&](const char* key, bool& out) {
+    if (!e[key].defined()) return;
+    const Entry f = e.required(key);
+    if (f.text() == "true") out = true;
+    else if (f.text() == "false") out = false;
+    else f.fail("must be true or false, got '" + f.text() + "'");
+  };
+  flag("enabled", r.enabled);
+  flag("geometric_starts", r.geometric_starts);
+  if (e["constraints"].defined()) {
+    const Entry c = e.required("constraints");
+    if (c.text() == "soft") r.transcription.mode = ConstraintMode::kSoft;
+    else if (c.text() == "hard") r.transcription.mode = ConstraintMode::kHard;
+    else c.fail("unknown constraints '" + c.text() + "'; allowed: soft, hard");
+  }
+  e.optional("intervals", r.transcription.intervals);
+  e.optional("substeps", r.transcription.substeps);
+  e.optional("margin", r.transcription.margin);
+  e.optional("starts", r.starts);
+  e.optional("search_generations", r.search_generations);
+  e.optional("max_iterations", r.max_iterations);
+  e.optional("tolerance", r.tolerance);
+  e.optional("max_seconds", r.max_seconds);
+  e.optional("margin_rounds", r.margin_rounds);
+  fail_if_invalid(e, r);
+}
+
 Robot read_robot(const Entry& e, int index) {
   e.expect_map({"name", "model", "initial", "target", "control_lower", "control_upper"});
   Robot r;
@@ -233,7 +263,7 @@ Problem read_problem(const YAML::Node& root, const std::string& source) {
   const Entry top(root, "", &p.source, root.Mark().line >= 0 ? root.Mark().line + 1 : 1);
   if (!root.IsMap()) top.fail("the file must be a YAML mapping (see docs/problem-format.md)");
   top.expect_map({"robots", "obstacles", "min_distance", "epsilon", "epsilon0", "weights", "objective", "pmp",
-                  "direct", "optimizer", "integrator"});
+                  "direct", "optimizer", "integrator", "refine"});
 
   const Entry robots = top.required("robots");
   const std::size_t count = robots.sequence_size();
@@ -329,6 +359,7 @@ Problem read_problem(const YAML::Node& root, const std::string& source) {
   }
   if (top["optimizer"].defined()) read_optimizer(top.required("optimizer"), p.optimizer);
   if (top["integrator"].defined()) read_integrator(top.required("integrator"), p.integrator);
+  if (top["refine"].defined()) read_refine(top.required("refine"), p.refine);
   return p;
 }
 

@@ -50,12 +50,18 @@ TEST_CASE("a dumped problem reads back identically", "[problem]") {
   p.optimizer.seed = 12345;
   p.integrator.kind = IntegratorKind::kRk4;
   p.cost.objective = ObjectiveKind::kTerminal;
+  p.refine.transcription.mode = ConstraintMode::kHard;
+  p.refine.transcription.intervals = 57;
+  p.refine.starts = 3;
   const std::string text = problem_yaml(p);
   const Problem q = load_problem_from_string(text, "dump");
   REQUIRE(problem_yaml(q) == text);
   REQUIRE(q.optimizer.seed == 12345);
   REQUIRE(q.integrator.kind == IntegratorKind::kRk4);
   REQUIRE(q.cost.objective == ObjectiveKind::kTerminal);
+  REQUIRE(q.refine.transcription.mode == ConstraintMode::kHard);
+  REQUIRE(q.refine.transcription.intervals == 57);
+  REQUIRE(q.refine.starts == 3);
 }
 
 TEST_CASE("every bad problem file is refused with file line key path and rule", "[problem]") {
