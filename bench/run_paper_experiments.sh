@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reruns the paper's experiments on this machine and writes docs/results.md (and docs/figures/).
+# Reruns the paper's experiments (pure SOMA, --refine none) and writes docs/paper-experiments.md.
 #
 #   bench/run_paper_experiments.sh            # the paper's budgets (about an hour on 2 cores)
 #   bench/run_paper_experiments.sh --quick    # 1/8 of the generations, 3 runs each: a few minutes
@@ -38,7 +38,7 @@ series() {  # name method integrator problem runs generations [extra options]
   echo "== $name: $n runs, $gens generations $*" >&2
   rm -rf "${out:?}/$name"
   "$exe" --method "$method" --integrator "$integrator" --runs "$n" --seed 1 --generations "$gens" \
-    --quiet --out "$out/$name" "$@" "$file" >"$out/$name.log"
+    --refine none --quiet --out "$out/$name" "$@" "$file" >"$out/$name.log"
 }
 
 series pmp-rk4 pmp rk4 "$problem" $runs $pmp_gen
@@ -52,5 +52,5 @@ series pmp-cvode-quarter pmp cvode "$problem" $quarter_runs $((pmp_gen / 4))
 series direct-rk4-quarter direct rk4 "$problem" $quarter_runs $((direct_gen / 4))
 series direct-cvode-quarter direct cvode "$problem" $quarter_runs $((direct_gen / 4))
 
-/usr/bin/python3 bench/results_report.py "$out" docs/results.md docs/figures $quick
-echo "wrote docs/results.md" >&2
+/usr/bin/python3 bench/results_report.py "$out" docs/paper-experiments.md docs/figures $quick
+echo "wrote docs/paper-experiments.md" >&2

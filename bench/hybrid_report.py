@@ -1,0 +1,133 @@
+#!/usr/bin/env python3
+"""Turns the series of bench/run_hybrid_experiments.sh into docs/results.md (and figures).
+
+    python3 bench/hybrid_report.py RESULTS_DIR docs/results.md docs/figures
+"""
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+
+import yaml
+
+J_STAR, J_TARGET = 1.7445, 1.762          # soft optimum (independent reference) and the 1 % target
+TF_HARD_STAR, TF_HARD_TARGET = 1.779, 1.797
+BOUNDS = {  # independent lower bounds of t_f: each robot alone in free space (docs/results.md)
+    "layout-single_robot": ("closed form T*", 0.720822),
+    "layout-three_robot_crossing": ("r1 alone, (10 + π)/10", 1.314159),
+    "layout-four_robot_swap": ("each alone, (14.142 + π/2)/10", 1.571292),
+    "layout-eight_robot_circle": ("each alone, (16 + π)/10 for the vertical pair", 1.914159),
+}
+
+
+def load(root, name):
+    d = os.path.join(root, name)
+    runs = []
+    if not os.path.isdir(d):
+        return runs
+    for r in sorted(os.listdir(d)):
+        p = os.path.join(d, r, "summary.yaml")
+        if os.path.isfile(p):
+            with open(p) as f:
+                s = yaml.safe_load(f)
+            s["_dir"] = os.path.join(d, r)
+            runs.append(s)
+    return runs
+
+
+def winner_route(s):
+    r = s.get("refinement") or {}
+    w = r.get("winner", -1)
+    starts = r.get("starts") or []
+    return starts[w]["route"] if 0 <= w < len(starts) else "-"
+
+
+def row(s):
+    v = s["verified"]
+    return {
+        "seed": s["seed"], "status": s["status"], "J": v["J"], "t_f": v["t_f"],
+        "clear": v["min_obstacle_clearance"], "dist": v["min_robot_distance"], "wall": s["wall_seconds"],
+        "search_J": (s.get("refinement") or {}).get("search_J", float("nan")), "route": winner_route(s),
+    }
+
+
+def fmt(x, p=4):
+    return "inf" if isinstance(x, str) else f"{x:.{p}f}"
+
+
+def main():
+    root, out_md, fig_dir = sys.argv[1], sys.argv[2], sys.argv[3]
+    lines = ["# Results: the hybrid solve", "",
+             "Produced by `bench/run_hybrid_experiments.sh` on this 2-core VM (`ocp_group … --runs N --seed 1",
+             "--threads 2`, default settings: search with the route archive, IPOPT refinement of the best",
+             "routes and the two straight-line starts, CVODE verification at rtol 1e-10). Every J, t_f and",
+             "clearance below is the **verified** one. Wall time is per run, search + refinement +",
+             "verification + output. The paper's pure-SOMA experiments are in",
+             "[paper-experiments.md](paper-experiments.md) (`--refine none` reproduces them).", ""]
+    paper = [("direct-soft", "direct, soft (J)"), ("direct-hard", "direct, hard (t_f)"), ("pmp-soft", "pmp, soft (J)")]
+    lines += ["## The paper's problem", "",
+              f"Reference: soft J* = {J_STAR} (t_f = 1.7338), hard t_f* ≈ {TF_HARD_STAR} (CasADi + IPOPT, many starts).", "",
+              "| series | runs | on target | best | median | worst | median wall s | max wall s |",
+              "|---|---|---|---|---|---|---|---|"]
+    best_dirs = {}
+    for name, label in paper:
+        runs = [row(s) for s in load(root, name)]
+        if not runs:
+            continue
+        hard = name.endswith("hard")
+        key = "t_f" if hard else "J"
+        vals = [r[key] for r in runs]
+        if hard:
+            ok = sum(1 for r in runs if r["t_f"] <= TF_HARD_TARGET and r["clear"] >= 0 and r["dist"] >= 2.0 - 1e-9)
+            target = f"t_f ≤ {TF_HARD_TARGET}, clearance ≥ 0"
+        else:
+            ok = sum(1 for r in runs if r["J"] <= J_TARGET)
+            target = f"J ≤ {J_TARGET}"
+        walls = [r["wall"] for r in runs]
+        lines.append(f"| {label} | {len(runs)} | {ok}/{len(runs)} ({target}) | {min(vals):.5f} | "
+                     f"{statistics.median(vals):.5f} | {max(vals):.5f} | {statistics.median(walls):.1f} | {max(walls):.1f} |")
+        best_dirs[name] = min(load(root, name), key=lambda s: s["verified"][key])["_dir"]
+    lines += ["", "Per run:", ""]
+    for name, label in paper:
+        runs = [row(s) for s in load(root, name)]
+        if not runs:
+            continue
+        lines += [f"### {label}", "", "| seed | status | search J | verified J | t_f | min clearance | min distance | wall s | winning start |",
+                  "|---|---|---|---|---|---|---|---|---|"]
+        for r in runs:
+            lines.append(f"| {r['seed']} | {r['status']} | {r['search_J']:.3f} | {r['J']:.5f} | {r['t_f']:.5f} | "
+                         f"{fmt(r['clear'])} | {fmt(r['dist'])} | {r['wall']:.1f} | {r['route']} |")
+        lines.append("")
+    lines += ["## Other layouts (data/)", "",
+              "Files that give only the problem: the time scale comes from the layout. The bound is an",
+              "independent lower bound on t_f (each robot alone in free space, by the closed form of",
+              "docs/method.md; it ignores obstacles and the other robots).", "",
+              "| problem | runs | status | verified J | t_f | lower bound of t_f | t_f / bound | min clearance | min distance (d) | wall s |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
+    for name, (what, bound) in BOUNDS.items():
+        for s in load(root, name):
+            r = row(s)
+            d = s["settings"]["min_distance"]
+            lines.append(f"| {name[7:]} | seed {r['seed']} | {r['status']} | {r['J']:.5f} | {r['t_f']:.5f} | {bound:.5f} ({what}) | "
+                         f"{r['t_f'] / bound:.3f} | {fmt(r['clear'])} | {fmt(r['dist'])} ({d}) | {r['wall']:.1f} |")
+            best_dirs.setdefault(name, s["_dir"])
+    lines += ["", "## Figures", ""]
+    os.makedirs(fig_dir, exist_ok=True)
+    for name, d in best_dirs.items():
+        target = os.path.join(fig_dir, "refined-" + name)
+        os.makedirs(target, exist_ok=True)
+        subprocess.run(["/usr/bin/python3", "apps/ocp_group_plot.py", d, "--out", target], check=True,
+                       stdout=subprocess.DEVNULL)
+        for extra in os.listdir(target):
+            if extra.startswith("control_"):
+                os.remove(os.path.join(target, extra))
+        lines.append(f"- {name}: ![{name} trajectories](figures/refined-{name}/trajectories.png) "
+                     f"[controls](figures/refined-{name}/controls.png)")
+    with open(out_md + ".tmp", "w") as f:
+        f.write("\n".join(lines) + "\n")
+    shutil.move(out_md + ".tmp", out_md)
+
+
+if __name__ == "__main__":
+    main()
