@@ -30,6 +30,16 @@ struct RobotSensitivity {
   Eigen::MatrixXd D;
 };
 
+// The stage derivatives k_s and dk_s of every robot in one interval's integration, so that a run in
+// which only one robot's inputs moved (a Hessian column) recomputes that robot's model calls only.
+struct StageTape {
+  bool record = false;   // write k, dk
+  bool replay = false;   // read k, dk for every robot but moved_robot
+  int moved_robot = -1;
+  std::vector<Eigen::VectorXd> k;  // [(substep·4 + stage)·robots + robot]
+  std::vector<Eigen::MatrixXd> dk;
+};
+
 // One thread's stage buffers for propagate().
 struct StageBuffers {
   std::vector<RobotSensitivity> cur, stage;
@@ -101,6 +111,12 @@ void ShootingTranscription::bounds(Eigen::VectorXd& zl, Eigen::VectorXd& zu, Eig
 }
 
 void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, StageBuffers& buf, bool sens) const {
+  StageTape none;
+  propagate(z, k, w, buf, sens, none);
+}
+
+void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, StageBuffers& buf, bool sens,
+                                      StageTape& tape) const {
   const Group& g = problem_.group;
   const int R = g.robot_count(), S = settings_.substeps;
   const double t_f = z[time_index()];
@@ -157,20 +173,32 @@ void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, 
           dL[n_ + m_] += gj[nj + mj];
         }
       }
-      // Stage derivatives k_s = f(ξ_s, u) and their sensitivities A dξ + B du.
+      // Stage derivatives k_s = f(ξ_s, u) and their sensitivities A dξ + B du. A robot whose
+      // inputs are those of the taped run takes the tape's values: the same numbers, without the
+      // model calls.
       for (int j = 0; j < R; ++j) {
         const RobotModel& model = *g.robot(j).model;
         const int nj = model.state_size(), mj = model.control_size();
         const double* u = z.data() + control_index(k) + g.control_offset(j);
-        buf.k_prev[j].resize(nj);
-        model.dynamics(buf.stage[j].x.data(), u, buf.k_prev[j].data());
-        buf.k_sum[j] += stage_w[s] * buf.k_prev[j];
-        if (sens) {
-          model.jacobians(buf.stage[j].x.data(), u, buf.A, buf.B);
-          buf.dk_prev[j].noalias() = buf.A * buf.stage[j].D;
-          buf.dk_prev[j].middleCols(nj, mj) += buf.B;
-          buf.dk_sum[j] += stage_w[s] * buf.dk_prev[j];
+        const std::size_t slot = (static_cast<std::size_t>(sub) * 4 + s) * R + j;
+        if (tape.replay && j != tape.moved_robot) {
+          buf.k_prev[j] = tape.k[slot];
+          if (sens) buf.dk_prev[j] = tape.dk[slot];
+        } else {
+          buf.k_prev[j].resize(nj);
+          model.dynamics(buf.stage[j].x.data(), u, buf.k_prev[j].data());
+          if (sens) {
+            model.jacobians(buf.stage[j].x.data(), u, buf.A, buf.B);
+            buf.dk_prev[j].noalias() = buf.A * buf.stage[j].D;
+            buf.dk_prev[j].middleCols(nj, mj) += buf.B;
+          }
         }
+        if (tape.record) {
+          tape.k[slot] = buf.k_prev[j];
+          if (sens) tape.dk[slot] = buf.dk_prev[j];
+        }
+        buf.k_sum[j] += stage_w[s] * buf.k_prev[j];
+        if (sens) buf.dk_sum[j] += stage_w[s] * buf.dk_prev[j];
       }
     }
     for (int j = 0; j < R; ++j) {
@@ -332,10 +360,10 @@ int ShootingTranscription::local_to_global(int k, int c) const {
 
 void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, int k, double sigma,
                                                       const double* lambda, Work& w, StageBuffers& b,
-                                                      Eigen::VectorXd& out) const {
+                                                      StageTape& tape, Eigen::VectorXd& out) const {
   const Group& g = problem_.group;
   const int R = g.robot_count();
-  propagate(z, k, w, b, true);
+  propagate(z, k, w, b, true, tape);
   out.setZero(local_size());
   // A robot's sensitivity row (columns [X_k^j, U_k^j, t_f]) added into the interval's local layout.
   auto scatter = [&](int j, const Eigen::RowVectorXd& d, double scale) {
@@ -444,16 +472,33 @@ void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, cons
   Work w(N_, problem_.group.robot_count(), n_, workers());
   std::vector<Eigen::MatrixXd> blocks(N_, Eigen::MatrixXd(P, P));
   std::vector<Eigen::VectorXd> points(workers(), z);
+  const Group& g = problem_.group;
+  const int R = g.robot_count(), slots = settings_.substeps * 4 * R;
+  // The robot a local variable belongs to (−1 for t_f, which moves every robot).
+  std::vector<int> owner(P, -1);
+  for (int j = 0; j < R; ++j) {
+    const int nj = g.robot(j).model->state_size(), mj = g.robot(j).model->control_size();
+    for (int c = 0; c < nj; ++c) owner[g.state_offset(j) + c] = j;
+    for (int c = 0; c < mj; ++c) owner[n_ + g.control_offset(j) + c] = j;
+  }
   for_each_interval([&](int k, int worker) {
     Eigen::VectorXd& zp = points[worker];
     Eigen::VectorXd gp, gm;
+    StageTape tape;
+    tape.k.resize(slots);
+    tape.dk.resize(slots);
+    tape.record = true;
+    local_lagrangian_gradient(z, k, sigma, lambda, w, w.buffers[worker], tape, gp);  // tapes the base run
+    tape.record = false;
     for (int c = 0; c < P; ++c) {
       const int i = local_to_global(k, c);
       const double step = 1e-6 * std::max(1.0, std::abs(z[i]));
+      tape.replay = owner[c] >= 0;
+      tape.moved_robot = owner[c];
       zp[i] = z[i] + step;
-      local_lagrangian_gradient(zp, k, sigma, lambda, w, w.buffers[worker], gp);
+      local_lagrangian_gradient(zp, k, sigma, lambda, w, w.buffers[worker], tape, gp);
       zp[i] = z[i] - step;
-      local_lagrangian_gradient(zp, k, sigma, lambda, w, w.buffers[worker], gm);
+      local_lagrangian_gradient(zp, k, sigma, lambda, w, w.buffers[worker], tape, gm);
       zp[i] = z[i];
       blocks[k].col(c) = (gp - gm) / (2.0 * step);
     }

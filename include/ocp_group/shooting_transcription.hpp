@@ -23,6 +23,7 @@
 namespace ocp_group {
 
 struct StageBuffers;
+struct StageTape;
 
 // One sparse constraint-Jacobian entry (row, column), in the order values are written.
 struct JacobianEntry {
@@ -72,13 +73,14 @@ class ShootingTranscription {
  private:
   struct Work;  // per-call buffers
   void propagate(const Eigen::VectorXd& z, int k, Work& w, StageBuffers& b, bool sensitivities) const;
+  void propagate(const Eigen::VectorXd& z, int k, Work& w, StageBuffers& b, bool sensitivities, StageTape& tape) const;
   int workers() const { return pool_ ? pool_->size() : 1; }
   void for_each_interval(const std::function<void(int interval, int worker)>& task) const;
   int local_size() const { return n_ + m_ + 1; }
   int local_to_global(int k, int c) const;  // interval k's local variable c → index in z
   // ∇ over interval k's local variables of σ·L_k − λ_kᵀΦ_k + the hard rows that depend on them.
   void local_lagrangian_gradient(const Eigen::VectorXd& z, int k, double sigma, const double* lambda, Work& w,
-                                 StageBuffers& b, Eigen::VectorXd& out) const;
+                                 StageBuffers& b, StageTape& tape, Eigen::VectorXd& out) const;
   void build_hessian_structure();
 
   const Problem& problem_;
