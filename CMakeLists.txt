@@ -42,6 +42,7 @@ add_library(ocp_group_lib STATIC
   src/search_space.cpp
   src/shooting_evaluator.cpp
   src/problem.cpp
+  src/problem_validation.cpp
   src/example_problems.cpp
   src/problem_loader.cpp
   src/integrator.cpp

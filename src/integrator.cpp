@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "ocp_group/work_limits.hpp"
+
 namespace ocp_group {
 
 const char* to_string(IntegratorKind kind) { return kind == IntegratorKind::kCvode ? "cvode" : "rk4"; }
@@ -24,12 +26,13 @@ bool IntegratorSettings::IsValid(std::string* why) const {
   std::ostringstream err;
   if (!(rtol > 0.0 && rtol < 1.0)) err << "rtol must be in (0, 1), got " << rtol << "; ";
   if (!(atol > 0.0)) err << "atol must be > 0, got " << atol << "; ";
-  if (max_steps < 1) err << "max_steps must be >= 1, got " << max_steps << "; ";
-  if (!(max_step > 0.0)) err << "max_step must be > 0, got " << max_step << "; ";
+  if (max_steps < 1 || max_steps > limits::kMaxCvodeSteps)
+    err << "max_steps must be in [1, " << limits::kMaxCvodeSteps << "], got " << max_steps << "; ";
+  if (!(max_step > 0.0 && std::isfinite(max_step))) err << "max_step must be > 0, got " << max_step << "; ";
   if (max_events < 0) err << "max_events must be >= 0, got " << max_events << "; ";
   if (!(rk4_dt > 0.0 && rk4_dt <= 1.0)) err << "rk4_dt must be in (0, 1], got " << rk4_dt << "; ";
-  if (!(output_dt > 0.0)) err << "output_dt must be > 0, got " << output_dt << "; ";
-  if (!(stop_check_dt >= 0.0)) err << "stop_check_dt must be >= 0 (0 = continuous), got " << stop_check_dt << "; ";
+  if (!(output_dt > 0.0 && std::isfinite(output_dt))) err << "output_dt must be > 0, got " << output_dt << "; ";
+  if (!(stop_check_dt >= 0.0 && std::isfinite(stop_check_dt))) err << "stop_check_dt must be >= 0 (0 = continuous), got " << stop_check_dt << "; ";
   const std::string s = err.str();
   if (why) *why = s.empty() ? "" : s.substr(0, s.size() - 2);
   return s.empty();

@@ -9,15 +9,27 @@
 #include <stdexcept>
 #include <thread>
 
+#include "ocp_group/work_limits.hpp"
 #include "ocp_group/worker_pool.hpp"
 
 namespace ocp_group {
 
-int SomaOptions::steps_per_walk() const {
-  if (!(step > 0.0)) return 0;
-  int k = 0;
+namespace {
+// n_s = #{k ≥ 1 : kδ < P_length} without counting one by one: a tiny step must not make this loop.
+double walk_steps(double step, double path_length) {
+  if (!(step > 0.0) || !(path_length > 0.0) || !std::isfinite(path_length)) return 0.0;
+  const double guess = std::ceil(path_length / step) - 1.0;
+  if (!(guess <= limits::kMaxStepsPerWalk)) return guess;
+  long long k = std::max(0LL, static_cast<long long>(guess));
+  while (k > 0 && k * step >= path_length) --k;
   while ((k + 1) * step < path_length) ++k;
-  return k;
+  return static_cast<double>(k);
+}
+}  // namespace
+
+int SomaOptions::steps_per_walk() const {
+  const double k = walk_steps(step, path_length);
+  return k <= limits::kMaxStepsPerWalk ? static_cast<int>(k) : 0;
 }
 
 long long SomaOptions::planned_evaluations() const {
@@ -36,8 +48,20 @@ bool SomaOptions::IsValid(std::string* why) const {
   if (generations < 0) err << "generations must be >= 0, got " << generations << "; ";
   if (!(step > 0.0)) err << "step must be > 0, got " << step << "; ";
   if (!(path_length > 0.0)) err << "path_length must be > 0, got " << path_length << "; ";
-  if (step > 0.0 && path_length > 0.0 && steps_per_walk() < 1)
+  if (!std::isfinite(path_length)) err << "path_length must be finite; ";
+  const double ns = walk_steps(step, path_length);
+  if (step > 0.0 && path_length > 0.0 && ns < 1)
     err << "path_length (" << path_length << ") must exceed step (" << step << ") so a walk has a step; ";
+  if (!(ns <= limits::kMaxStepsPerWalk))
+    err << "path_length / step gives " << ns << " steps per walk (limit " << limits::kMaxStepsPerWalk << "); ";
+  if (population > limits::kMaxPopulation)
+    err << "population must be at most " << limits::kMaxPopulation << ", got " << population << "; ";
+  if (tournament > population)
+    err << "tournament (K = " << tournament << ") must not exceed the population (" << population << "); ";
+  const double planned = population + static_cast<double>(generations) * population * ns;
+  if (!(planned <= limits::kMaxPlannedEvaluations))
+    err << "generations: population + generations * population * steps per walk gives " << planned
+        << " evaluations (limit " << limits::kMaxPlannedEvaluations << "); ";
   if (!(prt >= 0.0 && prt <= 1.0)) err << "prt must be in [0, 1], got " << prt << "; ";
   if (!(alpha >= 0.0 && alpha < 1.0)) err << "alpha must be in [0, 1), got " << alpha << "; ";
   if (!(beta >= 0.0 && beta <= 1.0)) err << "beta must be in [0, 1], got " << beta << "; ";

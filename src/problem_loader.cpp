@@ -1,14 +1,21 @@
 #include "ocp_group/problem_loader.hpp"
 
+#include <sys/stat.h>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
 #include <fstream>
 #include <initializer_list>
 #include <set>
 #include <sstream>
 
 #include "ocp_group/model_registry.hpp"
+#include "ocp_group/work_limits.hpp"
 
 namespace {
 // Numbers in messages as a person writes them (2.5, not 2.500000).
@@ -73,6 +80,7 @@ class Entry {
     return e;
   }
 
+  bool is_sequence() const { return node_.IsSequence(); }
   std::size_t sequence_size() const {
     if (!node_.IsSequence()) fail("must be a list");
     return node_.size();
@@ -94,13 +102,23 @@ class Entry {
     if (!std::isfinite(v)) fail("must be a finite number");
     return v;
   }
-  long long integer() const {
+  // An integer in [lo, hi]: a value that does not fit is refused, never cut to size.
+  long long integer(long long lo = std::numeric_limits<long long>::min(),
+                    long long hi = std::numeric_limits<long long>::max()) const {
     if (!node_.IsScalar()) fail("must be an integer");
+    long long v = 0;
     try {
-      return node_.as<long long>();
+      v = node_.as<long long>();
     } catch (const YAML::Exception&) {
-      fail("must be an integer, got '" + node_.Scalar() + "'");
+      const bool digits = !node_.Scalar().empty() &&
+                          node_.Scalar().find_first_not_of("+-0123456789") == std::string::npos;
+      fail(digits ? "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                        node_.Scalar()
+                  : "must be an integer, got '" + node_.Scalar() + "'");
     }
+    if (v < lo || v > hi)
+      fail("must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + node_.Scalar());
+    return v;
   }
   std::string text() const {
     if (!node_.IsScalar()) fail("must be a string");
@@ -120,10 +138,12 @@ class Entry {
     if ((*this)[key].defined()) out = required(key).number();
   }
   void optional(const char* key, int& out) const {
-    if ((*this)[key].defined()) out = static_cast<int>(required(key).integer());
+    if ((*this)[key].defined())
+      out = static_cast<int>(required(key).integer(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
   }
   void optional(const char* key, long& out) const {
-    if ((*this)[key].defined()) out = static_cast<long>(required(key).integer());
+    if ((*this)[key].defined())
+      out = static_cast<long>(required(key).integer(std::numeric_limits<long>::min(), std::numeric_limits<long>::max()));
   }
   void optional(const char* key, long long& out) const {
     if ((*this)[key].defined()) out = required(key).integer();
@@ -150,6 +170,41 @@ class Entry {
   const std::string* source_;
   int line_;
 };
+
+// The entry a key path such as "robots[1].name" or "direct.dt" names, as deep as the file has it.
+Entry locate(const Entry& top, const std::string& path) {
+  Entry at = top;
+  std::size_t begin = 0;
+  while (begin < path.size()) {
+    std::size_t end = path.find_first_of(".[", begin);
+    if (end == std::string::npos) end = path.size();
+    if (end > begin) {
+      const Entry next = at[path.substr(begin, end - begin).c_str()];
+      if (!next.defined()) return at;
+      at = next;
+    }
+    if (end < path.size() && path[end] == '[') {
+      const std::size_t close = path.find(']', end);
+      const std::size_t i = std::stoul(path.substr(end + 1, close - end - 1));
+      if (!at.is_sequence() || i >= at.sequence_size()) return at;
+      at = at.at(i);
+      end = close + 1;
+    }
+    begin = end + 1;
+  }
+  return at;
+}
+
+// What the loader has not said with its own words is said by Problem::IsValid, whose message starts
+// with the key path; it is reported at that key's line.
+void fail_if_problem_invalid(const Entry& top, const Problem& p) {
+  std::string why;
+  if (p.IsValid(&why)) return;
+  const std::string path = why.substr(0, why.find(' '));
+  const Entry at = locate(top, path);
+  if (at.path() == path) at.fail(why.substr(path.size() + 1));
+  at.fail(why);
+}
 
 // Settings structs check themselves; their messages start with the field name, which is the key.
 template <class Settings>
@@ -193,9 +248,7 @@ void read_optimizer(const Entry& e, SomaOptions& o) {
   e.optional("beta", o.beta);
   e.optional("tournament", o.tournament);
   if (e["seed"].defined()) {
-    const long long s = e.required("seed").integer();
-    if (s < 0) e["seed"].fail("must be >= 0");
-    o.seed = static_cast<std::uint64_t>(s);
+    o.seed = static_cast<std::uint64_t>(e.required("seed").integer(0));
   }
   e.optional("threads", o.threads);
   e.optional("max_evaluations", o.max_evaluations);
@@ -231,7 +284,7 @@ Problem read_problem(const YAML::Node& root, const std::string& source) {
   const Entry top(root, "", &p.source, root.Mark().line >= 0 ? root.Mark().line + 1 : 1);
   if (!root.IsMap()) top.fail("the file must be a YAML mapping (see docs/problem-format.md)");
   top.expect_map({"robots", "obstacles", "min_distance", "epsilon", "epsilon0", "weights", "objective", "pmp",
-                  "direct", "optimizer", "integrator"});
+                  "direct", "optimizer", "integrator", "constraint_tolerance"});
 
   const Entry robots = top.required("robots");
   const std::size_t count = robots.sequence_size();
@@ -325,27 +378,76 @@ Problem read_problem(const YAML::Node& root, const std::string& source) {
   }
   if (top["optimizer"].defined()) read_optimizer(top.required("optimizer"), p.optimizer);
   if (top["integrator"].defined()) read_integrator(top.required("integrator"), p.integrator);
+  top.optional("constraint_tolerance", p.constraint_tolerance);
+  fail_if_problem_invalid(top, p);
   return p;
+}
+
+// What YAML allows but a problem file must not have, checked on the whole tree before any key is
+// read: nesting deeper than any problem needs, keys that are not plain scalars, and a key given
+// twice in one mapping (yaml-cpp would keep the first silently).
+void check_structure(const YAML::Node& node, const std::string& source, int depth) {
+  const int line = node.Mark().line + 1;
+  if (depth > limits::kMaxNestingDepth)
+    throw ProblemError(source, line, "", "nested deeper than " + std::to_string(limits::kMaxNestingDepth) +
+                                             " levels; a problem file needs at most 4");
+  if (node.IsSequence())
+    for (const auto& item : node) check_structure(item, source, depth + 1);
+  if (!node.IsMap()) return;
+  std::map<std::string, int> seen;
+  for (const auto& kv : node) {
+    const int key_line = kv.first.Mark().line + 1;
+    if (!kv.first.IsScalar())
+      throw ProblemError(source, key_line, "", "a key must be a plain name, not a list or a mapping");
+    const auto [it, fresh] = seen.emplace(kv.first.Scalar(), key_line);
+    if (!fresh)
+      throw ProblemError(source, key_line, kv.first.Scalar(),
+                         "duplicate key: given on line " + std::to_string(it->second) + " and again on line " +
+                             std::to_string(key_line));
+    check_structure(kv.second, source, depth + 1);
+  }
 }
 
 }  // namespace
 
 Problem load_problem_from_string(const std::string& yaml, const std::string& source) {
+  if (yaml.size() > static_cast<std::size_t>(limits::kMaxProblemFileBytes))
+    throw ProblemError(source, 1, "", "the text is " + std::to_string(yaml.size()) + " bytes; the limit is " +
+                                          std::to_string(limits::kMaxProblemFileBytes));
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
+  } catch (const YAML::DeepRecursion& e) {
+    throw ProblemError(source, e.mark.line + 1, "", "not valid YAML: nested too deeply for the parser");
   } catch (const YAML::ParserException& e) {
     throw ProblemError(source, e.mark.line + 1, "", "not valid YAML: " + e.msg);
   }
-  return read_problem(root, source);
+  check_structure(root, source, 0);
+  try {
+    return read_problem(root, source);
+  } catch (const YAML::Exception& e) {  // anything the checks above did not foresee still names the file
+    throw ProblemError(source, e.mark.line + 1, "", "cannot read: " + e.msg);
+  }
 }
 
 Problem load_problem(const std::string& path) {
-  std::ifstream in(path);
+  // Only a regular file of bounded size: a directory, a FIFO or /dev/zero would mislead, block or
+  // read without end.
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0)
+    throw ProblemError(path, 0, "", std::string("cannot open the file: ") + std::strerror(errno));
+  if (S_ISDIR(info.st_mode)) throw ProblemError(path, 0, "", "is a directory, not a problem file");
+  if (!S_ISREG(info.st_mode))
+    throw ProblemError(path, 0, "", "is not a regular file (a device, FIFO or socket); give a problem file");
+  if (info.st_size > limits::kMaxProblemFileBytes)
+    throw ProblemError(path, 0, "", "is " + std::to_string(info.st_size) + " bytes; the limit for a problem file is " +
+                                        std::to_string(limits::kMaxProblemFileBytes) + " bytes");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ProblemError(path, 0, "", "cannot open the file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return load_problem_from_string(buffer.str(), path);
+  std::string text(static_cast<std::size_t>(limits::kMaxProblemFileBytes) + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));  // a file that grew since stat is caught by the size check
+  return load_problem_from_string(text, path);
 }
 
 }  // namespace ocp_group

@@ -1,11 +1,39 @@
 #include "ocp_group/shooting_evaluator.hpp"
 
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
 
 #include "ocp_group/direct_evaluator.hpp"
 #include "ocp_group/indirect_evaluator.hpp"
 
 namespace ocp_group {
+
+ShootingEvaluator::ShootingEvaluator(const Problem& problem) : problem_(&problem) {
+  std::string why;
+  if (!problem.IsValid(&why)) throw std::invalid_argument("invalid problem: " + why);
+}
+
+bool ShootingEvaluator::IsAdmissible(std::span<const double> q, std::string* why) const {
+  const SearchSpace& space = search_space();
+  std::ostringstream err;
+  if (static_cast<int>(q.size()) != dimension()) {
+    err << "the " << to_string(method()) << " search vector of this problem has " << dimension() << " components, got "
+        << q.size();
+  } else {
+    const std::vector<std::string> names = parameter_names();
+    for (int i = 0; i < dimension() && err.tellp() == 0; ++i) {
+      const std::string name = i < static_cast<int>(names.size()) ? names[i] : std::to_string(i);
+      if (!std::isfinite(q[i]))
+        err << "component " << i + 1 << " (" << name << ") is " << q[i] << "; every component must be finite";
+      else if (q[i] < space.lower[i] || q[i] > space.upper[i])
+        err << "component " << i + 1 << " (" << name << ") is " << q[i] << ", outside the " << to_string(method())
+            << " search box [" << space.lower[i] << ", " << space.upper[i] << "]";
+    }
+  }
+  if (why) *why = err.str();
+  return err.tellp() == 0;
+}
 
 Evaluation ShootingEvaluator::finish(EvaluationStatus status, double t_f, const double* x,
                                      double obstacle_integral, double collision_integral,

@@ -70,10 +70,8 @@ Solution solve(const Problem& problem, Method method, const SomaProgress& progre
 Solution evaluate_vector(const Problem& problem, Method method, const Eigen::VectorXd& q) {
   const auto start = std::chrono::steady_clock::now();
   const auto evaluator = make_evaluator(problem, method);
-  if (q.size() != evaluator->dimension())
-    throw std::invalid_argument(std::string("the ") + to_string(method) + " search vector has " +
-                                std::to_string(evaluator->dimension()) + " components for this problem, got " +
-                                std::to_string(q.size()));
+  if (std::string why; !evaluator->IsAdmissible({q.data(), static_cast<std::size_t>(q.size())}, &why))
+    throw std::invalid_argument(why);
   Solution s;
   s.method = method;
   s.q = q;

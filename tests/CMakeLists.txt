@@ -12,6 +12,7 @@ add_executable(ocp_group_tests
   test_direct.cpp
   test_soma.cpp
   test_cli.cpp
+  test_validation.cpp
 )
 target_compile_options(ocp_group_tests PRIVATE ${OCP_WARNINGS})
 target_compile_definitions(ocp_group_tests PRIVATE

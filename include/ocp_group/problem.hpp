@@ -19,6 +19,8 @@ struct CostSettings {
   double epsilon = 0.01;   // early stop when Σδ < ε (40)
   double epsilon0 = 0.1;   // half width of the special-mode band |σ| < ε₀ (51)-(54)
   ObjectiveKind objective = ObjectiveKind::kTime;
+  // False with a message naming every bad value by its problem-file key.
+  bool IsValid(std::string* why) const;
 };
 
 struct PmpSettings {
@@ -27,6 +29,8 @@ struct PmpSettings {
   double shift_lower = -2.0, shift_upper = 1.0;  // q_T
   int generations = 256;
   // Special-mode values are searched within the control bounds.
+  double horizon() const { return t_plus + shift_upper; }  // the longest simulation
+  bool IsValid(std::string* why) const;
 };
 
 struct DirectSettings {
@@ -35,7 +39,9 @@ struct DirectSettings {
   double node_lower = -20.0, node_upper = 20.0;
   double shift_lower = -0.8, shift_upper = 0.8;  // q_T
   int generations = 1024;
-  int node_count() const;  // K = ⌊t⁺/Δt⌋ + 1
+  int node_count() const;  // K = ⌊t⁺/Δt⌋ + 1; meaningful only when IsValid()
+  double horizon() const { return t_plus + shift_upper; }
+  bool IsValid(std::string* why) const;
 };
 
 struct Problem {
@@ -46,6 +52,16 @@ struct Problem {
   DirectSettings direct;
   SomaOptions optimizer;
   IntegratorSettings integrator;
+  // `solved` needs every phase constraint kept on the verified trajectory within this fraction of
+  // its own size: penetration ≤ tolerance·r_i into obstacle i, robot distance ≥ (1 − tolerance)·d.
+  // See docs/method.md, "Constraint tolerance".
+  double constraint_tolerance = 0.05;
+
+  // Everything the loader checks, for a Problem built in code as well: the group (robots, names,
+  // obstacles, start and end clear of the constraints), every settings struct, and the bounds on
+  // work of work_limits.hpp. The message starts with the problem-file key path of the first bad
+  // value, e.g. "direct.dt: ...". The evaluators and solve() refuse an invalid problem.
+  bool IsValid(std::string* why) const;
 };
 
 const char* to_string(ObjectiveKind kind);

@@ -33,10 +33,14 @@ class ShootingEvaluator {
   virtual std::vector<std::string> trajectory_columns() const = 0;
 
   int dimension() const { return search_space().dimension(); }
+  // A vector given from outside (--evaluate): the right length, finite, inside the search box. The
+  // message names the first bad component by its parameter name.
+  bool IsAdmissible(std::span<const double> q, std::string* why) const;
   const Problem& problem() const { return *problem_; }
 
  protected:
-  explicit ShootingEvaluator(const Problem& problem) : problem_(&problem) {}
+  // Throws std::invalid_argument naming the first bad value if !problem.IsValid().
+  explicit ShootingEvaluator(const Problem& problem);
   // Fills t_f, Σδ, P_φ, P_χ, F, J and objective from the end of an integration.
   Evaluation finish(EvaluationStatus status, double t_f, const double* x, double obstacle_integral,
                     double collision_integral, const IntegrationStats& stats, std::string message) const;

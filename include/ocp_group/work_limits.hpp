@@ -1,0 +1,26 @@
+#pragma once
+// Bounds on the work one accepted problem can ask for (docs/problem-format.md, "Limits"). Every
+// setting that multiplies work is checked against these before anything runs, so every accepted
+// problem finishes in bounded time and memory, and a refusal names the limit.
+namespace ocp_group::limits {
+
+// t⁺ + the upper time shift: the longest simulation. The verification samples every 1e-3 s, so
+// this also bounds its rows to 1e6.
+inline constexpr double kMaxHorizon = 1000.0;
+// Integrator steps (RK4), early-stop checks and trajectory rows of one evaluation.
+inline constexpr double kMaxSamplesPerEvaluation = 1e6;
+// Nodes per control component of the direct method (K).
+inline constexpr double kMaxDirectNodes = 10000;
+// Walk steps per individual and generation (n_s).
+inline constexpr double kMaxStepsPerWalk = 1e6;
+inline constexpr int kMaxPopulation = 100000;
+// H + G·H·n_s: the evaluations of an unstopped run.
+inline constexpr double kMaxPlannedEvaluations = 1e15;
+// CVODE steps per evaluation.
+inline constexpr long kMaxCvodeSteps = 100000000;
+// A problem file larger than this is refused before it is read.
+inline constexpr long kMaxProblemFileBytes = 1 << 20;
+// YAML nesting depth of a problem file.
+inline constexpr int kMaxNestingDepth = 32;
+
+}  // namespace ocp_group::limits
