@@ -53,8 +53,10 @@ add_library(ocp_group_lib STATIC
   src/worker_pool.cpp
   src/modified_soma.cpp
   src/verification.cpp
+  src/constraint_check.cpp
   src/solve.cpp
   src/output.cpp
+  src/output_directory.cpp
 )
 add_library(ocp_group::ocp_group ALIAS ocp_group_lib)
 set_target_properties(ocp_group_lib PROPERTIES OUTPUT_NAME ocp_group EXPORT_NAME ocp_group)

@@ -4,11 +4,15 @@
 #include <fmt/core.h>
 
 #include <atomic>
+#include <charconv>
 #include <csignal>
 #include <filesystem>
+#include <limits>
+#include <memory>
 #include <sstream>
 
 #include "ocp_group/output.hpp"
+#include "ocp_group/output_directory.hpp"
 #include "ocp_group/problem_loader.hpp"
 #include "ocp_group/solve.hpp"
 #include "ocp_group/version.hpp"
@@ -19,13 +23,39 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 1;
 constexpr int kExitRuntimeError = 2;
-constexpr int kExitInterrupted = 130;
+constexpr int kExitSignalBase = 128;  // + the signal's number, as a shell reports a signal
 
-std::atomic<bool> g_interrupted{false};
+// The first of SIGINT, SIGTERM, SIGHUP stops the search; the best so far is still written whole.
+std::atomic<int> g_signal{0};
 
-extern "C" void on_sigint(int) {
-  g_interrupted.store(true);
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the program at once
+extern "C" void on_signal(int signo) {
+  int none = 0;
+  g_signal.compare_exchange_strong(none, signo);
+  std::signal(signo, SIG_DFL);  // the same signal again ends the program at once
+}
+
+const char* signal_name(int signo) {
+  switch (signo) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+  }
+  return "signal";
+}
+
+// A whole integer in [lo, hi], or an error naming the option: never cut to size.
+long long parse_integer(const char* option, const std::string& text, long long lo, long long hi) {
+  long long v = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (error != std::errc() || end != text.data() + text.size() || v < lo || v > hi)
+    throw std::invalid_argument(fmt::format("{}: must be an integer in [{}, {}], got '{}'", option, lo, hi, text));
+  return v;
+}
+
+// The status line of a result that is not solved, on stderr as well, so it is not missed in a log.
+void warn_unless_solved(const ocp_group::Solution& s, const std::string& dir) {
+  if (s.status == ocp_group::SolutionStatus::kConstraintsViolated)
+    fmt::print(stderr, "ocp_group: {}: {}: {}\n", dir, to_string(s.status), s.message);
 }
 
 std::vector<double> parse_vector(const std::string& text) {
@@ -44,7 +74,7 @@ std::vector<double> parse_vector(const std::string& text) {
       throw std::invalid_argument("--evaluate: '" + item + "' is not a number");
     out.push_back(v);
   }
-  if (out.empty()) throw std::invalid_argument("--evaluate: the vector is empty");
+  if (out.empty()) throw std::invalid_argument("--evaluate: the vector is empty; give q1,q2,... or leave the option out");
   return out;
 }
 
@@ -69,18 +99,18 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("ocp_group ") + kVersion);
   std::string method_name = "pmp", problem_path = default_problem(), out_dir = "out";
   std::string integrator_name, objective_name, evaluate_text;
+  std::string seed_text, max_evaluations_text;
   int runs = 1, threads = -1, generations = -1, restart_generations = -1;
-  long long seed = -1, max_evaluations = -1;
   bool quiet = false;
   app.add_option("--method", method_name, "pmp (indirect) or direct")->check(CLI::IsMember({"pmp", "direct"}));
   app.add_option("problem", problem_path, "problem file (YAML, docs/problem-format.md); default: the paper's problem")
       ->capture_default_str();
   app.add_option("--runs", runs, "independent runs (seeds S, S+1, ...); each in DIR/run-NN")->check(CLI::Range(1, 100000));
-  app.add_option("--seed", seed, "seed of the first run (default: the file's optimizer.seed)")->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", seed_text, "seed of the first run, 0 to 2^63 - 1 (default: the file's optimizer.seed)");
   app.add_option("--threads", threads, "worker threads (0: all hardware threads)")->check(CLI::Range(0, 1024));
   app.add_option("--out", out_dir, "output directory")->capture_default_str();
   app.add_option("--generations", generations, "generations (overrides the file)")->check(CLI::NonNegativeNumber);
-  app.add_option("--max-evaluations", max_evaluations, "evaluation budget (0: none)")->check(CLI::NonNegativeNumber);
+  app.add_option("--max-evaluations", max_evaluations_text, "evaluation budget (0: none)");
   app.add_option("--restart-generations", restart_generations,
                  "redraw all but the best after this many generations without improvement (0: off, the paper's SOMA)")
       ->check(CLI::NonNegativeNumber);
@@ -100,65 +130,96 @@ int main(int argc, char** argv) {
   Problem problem;
   std::vector<double> given;
   const Method method = method_name == "pmp" ? Method::kPmp : Method::kDirect;
+  const bool evaluating = app.count("--evaluate") > 0;  // an empty vector is an error, not a search
   try {
     problem = load_problem(problem_path);
-    if (seed >= 0) problem.optimizer.seed = static_cast<std::uint64_t>(seed);
+    constexpr long long kMax = std::numeric_limits<long long>::max();
+    if (!seed_text.empty()) problem.optimizer.seed = static_cast<std::uint64_t>(parse_integer("--seed", seed_text, 0, kMax));
+    if (runs > 1 && problem.optimizer.seed > static_cast<std::uint64_t>(kMax) - static_cast<std::uint64_t>(runs - 1))
+      throw std::invalid_argument(fmt::format("--seed: the seeds of {} runs must stay below 2^63", runs));
+    if (!max_evaluations_text.empty())
+      problem.optimizer.max_evaluations = parse_integer("--max-evaluations", max_evaluations_text, 0, kMax);
     if (threads >= 0) problem.optimizer.threads = threads;
-    if (max_evaluations >= 0) problem.optimizer.max_evaluations = max_evaluations;
     if (restart_generations >= 0) problem.optimizer.restart_generations = restart_generations;
     if (generations >= 0) (method == Method::kPmp ? problem.pmp.generations : problem.direct.generations) = generations;
     if (!integrator_name.empty())
       problem.integrator.kind = integrator_name == "cvode" ? IntegratorKind::kCvode : IntegratorKind::kRk4;
     if (!objective_name.empty())
       problem.cost.objective = objective_name == "time" ? ObjectiveKind::kTime : ObjectiveKind::kTerminal;
-    std::string why;
-    if (!problem.optimizer.IsValid(&why)) throw std::invalid_argument("optimizer settings: " + why);
-    if (!evaluate_text.empty()) {
+    // The command line's overrides are checked by the same rules as the file.
+    if (std::string why; !problem.IsValid(&why)) throw std::invalid_argument("with the command line's options: " + why);
+    if (evaluating) {
       given = parse_vector(evaluate_text);
       const auto evaluator = make_evaluator(problem, method);
-      if (static_cast<int>(given.size()) != evaluator->dimension())
-        throw std::invalid_argument(fmt::format("--evaluate: the {} vector of this problem has {} components, got {}",
-                                                to_string(method), evaluator->dimension(), given.size()));
+      if (std::string why; !evaluator->IsAdmissible(given, &why)) throw std::invalid_argument("--evaluate: " + why);
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "ocp_group: error: {}\n", e.what());
     return kExitBadInput;
   }
 
+  // The output directory is checked, and its staging directory made, before any work.
+  std::unique_ptr<OutputDirectory> output;
+  try {
+    output = std::make_unique<OutputDirectory>(out_dir);
+  } catch (const OutputDirectoryError& e) {
+    fmt::print(stderr, "ocp_group: error: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "ocp_group: error: {}\n", e.what());
+    return kExitRuntimeError;
+  }
+  const std::filesystem::path staging = output->staging();
+
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
-  std::signal(SIGINT, on_sigint);
+  for (int signo : {SIGINT, SIGTERM, SIGHUP}) std::signal(signo, on_signal);
+  // A signal that did not stop a search (it came during verification or writing) is still told.
+  auto signal_info = [](bool stopped_search) {
+    const int signo = g_signal.load();
+    if (signo == 0) return std::string();
+    return fmt::format("{} {}", signal_name(signo),
+                       stopped_search ? "stopped the search" : "arrived after the search; the result is complete");
+  };
   try {
-    if (!given.empty()) {
+    if (evaluating) {
       const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(given.data(), static_cast<Eigen::Index>(given.size()));
       const Solution s = evaluate_vector(problem, method, q);
-      write_run(out_dir, problem, s, {problem.optimizer.seed, 1, command_line});
+      write_run(staging, problem, s, {problem.optimizer.seed, 1, command_line, signal_info(false)});
+      output->publish();
       fmt::print("{}", s.FullReport());
+      warn_unless_solved(s, out_dir);
+      if (g_signal.load()) return kExitSignalBase + g_signal.load();
       return kExitOk;
     }
     std::vector<SeriesEntry> series;
     const int generations_planned = method == Method::kPmp ? problem.pmp.generations : problem.direct.generations;
     const std::uint64_t first_seed = problem.optimizer.seed;
-    for (int r = 0; r < runs && !g_interrupted.load(); ++r) {
+    for (int r = 0; r < runs && !g_signal.load(); ++r) {
       Problem run_problem = problem;
       run_problem.optimizer.seed = first_seed + static_cast<std::uint64_t>(r);
-      const std::string dir = runs > 1 ? fmt::format("{}/run-{:02d}", out_dir, r + 1) : out_dir;
+      const std::string name = runs > 1 ? fmt::format("run-{:02d}", r + 1) : std::string();
+      const std::string dir = runs > 1 ? fmt::format("{}/{}", out_dir, name) : out_dir;
       app::ProgressReporter progress(quiet, generations_planned,
                                      runs > 1 ? fmt::format("run {}/{}", r + 1, runs) : std::string(to_string(method)));
       const Solution s = solve(run_problem, method, [&](const GenerationRecord& rec, const Eigen::VectorXd&) {
         progress.update(rec);
-        return !g_interrupted.load();
+        return !g_signal.load();
       });
       progress.finish();
-      write_run(dir, run_problem, s, {run_problem.optimizer.seed, s.search.threads, command_line});
+      write_run(staging / name, run_problem, s,
+                {run_problem.optimizer.seed, s.search.threads, command_line, signal_info(s.interrupted)});
       fmt::print("{}{}", runs > 1 ? fmt::format("[{}] ", dir) : "", quiet ? s.BriefReport() + "\n" : s.FullReport());
+      warn_unless_solved(s, dir);
       series.push_back({dir, run_problem.optimizer.seed, s});
     }
-    if (runs > 1 && !series.empty())
-      write_file_atomically(std::filesystem::path(out_dir) / "series.yaml", series_yaml(method, series));
-    if (g_interrupted.load()) {
-      fmt::print(stderr, "ocp_group: interrupted; the best result so far is written to {}\n", out_dir);
-      return kExitInterrupted;
+    if (runs > 1 && !series.empty()) write_file_atomically(staging / "series.yaml", series_yaml(method, series));
+    output->publish();
+    if (const int signo = g_signal.load()) {
+      const bool stopped = !series.empty() && series.back().solution.interrupted;
+      fmt::print(stderr, "ocp_group: {}; {} written to {}\n", signal_info(stopped),
+                 stopped ? "the best result so far is" : "the results are", out_dir);
+      return kExitSignalBase + signo;
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "ocp_group: error: {}\n", e.what());

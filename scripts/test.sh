@@ -14,3 +14,6 @@ else
   scripts/build.sh
 fi
 ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" --timeout 600
+# ctest runs each case in its own process; once more all in one process, in random order, so that
+# no case depends on another's leftovers (Catch2 prints the seed to repeat a failure with --rng-seed).
+"$BUILD_DIR/tests/ocp_group_tests" --order rand --rng-seed time

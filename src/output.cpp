@@ -1,9 +1,12 @@
 #include "ocp_group/output.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -17,22 +20,34 @@ namespace ocp_group {
 void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
   std::filesystem::path tmp = path;
   tmp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << content;
-    out.flush();
-    if (!out) {
-      std::filesystem::remove(tmp);
-      throw std::runtime_error("cannot write " + tmp.string());
+  // POSIX calls, so a failure names its cause (a full disk says "No space left on device").
+  auto fail = [&](const std::string& what, int error) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot " + what + " " + path.string() + ": " + std::strerror(error));
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) fail("create", errno);
+  if (!write_all(fd, content)) {
+    const int error = errno;
+    ::close(fd);
+    fail("write", error);
+  }
+  if (::close(fd) != 0) fail("write", errno);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) fail("rename into place", errno);
+}
+
+bool write_all(int fd, std::string_view content) {
+  while (!content.empty()) {
+    const ssize_t n = ::write(fd, content.data(), content.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = ENOSPC;
+      return false;
     }
+    content.remove_prefix(static_cast<std::size_t>(n));
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
-  }
+  return true;
 }
 
 namespace {
@@ -84,6 +99,7 @@ void emit_problem(YAML::Emitter& e, const Problem& p) {
     << p.cost.a << YAML::Key << "b" << YAML::Value << p.cost.b << YAML::Key << "c" << YAML::Value << p.cost.c
     << YAML::EndMap;
   e << YAML::Key << "objective" << YAML::Value << to_string(p.cost.objective);
+  e << YAML::Key << "constraint_tolerance" << YAML::Value << p.constraint_tolerance;
   e << YAML::Key << "pmp" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "t_plus" << YAML::Value << p.pmp.t_plus;
   e << YAML::Key << "psi_bounds" << YAML::Value;
@@ -140,6 +156,26 @@ void emit_evaluation_fields(YAML::Emitter& e, double t_f, double J, double F, do
   e << YAML::Key << "P_chi" << YAML::Value << p_chi;
 }
 
+// The worst excursion of each phase constraint on the verified samples, with who, where and when.
+void emit_constraints(YAML::Emitter& e, const Group& g, const ConstraintCheck& c) {
+  e << YAML::Key << "constraints" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "tolerance" << YAML::Value << c.tolerance;
+  e << YAML::Key << "kept" << YAML::Value << !c.violated();
+  if (c.obstacle.found)
+    e << YAML::Key << "deepest_obstacle_cut" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "robot"
+      << YAML::Value << g.robot(c.obstacle.robot).name << YAML::Key << "obstacle" << YAML::Value << c.obstacle.other
+      << YAML::Key << "clearance" << YAML::Value << c.obstacle.value << YAML::Key << "relative" << YAML::Value
+      << c.obstacle.relative << YAML::Key << "t" << YAML::Value << c.obstacle.t << YAML::Key << "violated"
+      << YAML::Value << c.obstacle_violated() << YAML::EndMap;
+  if (c.robots.found)
+    e << YAML::Key << "closest_robots" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "robots"
+      << YAML::Value << YAML::Flow << YAML::BeginSeq << g.robot(c.robots.robot).name << g.robot(c.robots.other).name
+      << YAML::EndSeq << YAML::Key << "distance" << YAML::Value << c.robots.value << YAML::Key << "relative"
+      << YAML::Value << c.robots.relative << YAML::Key << "t" << YAML::Value << c.robots.t << YAML::Key
+      << "violated" << YAML::Value << c.robots_violated() << YAML::EndMap;
+  e << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string problem_yaml(const Problem& problem) {
@@ -190,6 +226,7 @@ std::string summary_yaml(const Problem& problem, const Solution& s, const RunInf
   e << YAML::Key << "status" << YAML::Value << to_string(s.status);
   e << YAML::Key << "message" << YAML::Value << s.message;
   e << YAML::Key << "interrupted" << YAML::Value << s.interrupted;
+  e << YAML::Key << "signal" << YAML::Value << (info.signal.empty() ? std::string("none") : info.signal);
   e << YAML::Key << "integration_status" << YAML::Value << to_string(s.evaluation.status);
   e << YAML::Key << "integration" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "integrator"
     << YAML::Value << to_string(problem.integrator.kind) << YAML::Key << "steps" << YAML::Value
@@ -221,6 +258,7 @@ std::string summary_yaml(const Problem& problem, const Solution& s, const RunInf
   e << YAML::Key << "min_robot_distance" << YAML::Value;
   number(e, v.min_robot_distance);
   e << YAML::Key << "required_robot_distance" << YAML::Value << problem.group.min_distance();
+  emit_constraints(e, problem.group, v.constraints);
   if (s.method == Method::kPmp) {
     e << YAML::Key << "hamiltonian_drift" << YAML::Value;
     number(e, v.hamiltonian_drift);
@@ -245,6 +283,7 @@ void write_run(const std::filesystem::path& dir, const Problem& problem, const S
   const std::string summary = summary_yaml(problem, solution, info);
   write_file_atomically(dir / "trajectory.csv", trajectory);
   if (solution.searched) write_file_atomically(dir / "log.csv", log);
+  else std::filesystem::remove(dir / "log.csv");  // an earlier search's log does not belong to this result
   write_file_atomically(dir / "summary.yaml", summary);
 }
 

@@ -13,6 +13,7 @@ const char* to_string(SolutionStatus status) {
   switch (status) {
     case SolutionStatus::kSolved: return "solved";
     case SolutionStatus::kTargetMissed: return "target_missed";
+    case SolutionStatus::kConstraintsViolated: return "constraints_violated";
     case SolutionStatus::kUnverified: return "unverified";
     case SolutionStatus::kFailed: return "failed";
   }
@@ -40,9 +41,14 @@ void finish_solution(const ShootingEvaluator& evaluator, Solution& s) {
   } else if (s.evaluation.sum_delta >= eps) {
     s.status = SolutionStatus::kTargetMissed;
     s.message = "the targets are not reached: sum of terminal errors " + std::to_string(s.evaluation.sum_delta);
+    if (s.verification.constraints.violated())
+      s.message += "; also " + s.verification.constraints.describe(evaluator.problem().group);
+  } else if (s.verification.constraints.violated()) {
+    s.status = SolutionStatus::kConstraintsViolated;
+    s.message = s.verification.constraints.describe(evaluator.problem().group);
   } else {
     s.status = SolutionStatus::kSolved;
-    s.message = "targets reached; independent simulation agrees";
+    s.message = "targets reached; independent simulation agrees; phase constraints kept within tolerance";
   }
 }
 
@@ -82,7 +88,9 @@ Solution evaluate_vector(const Problem& problem, Method method, const Eigen::Vec
 
 std::string Solution::BriefReport() const {
   std::ostringstream o;
-  o << to_string(method) << ": " << to_string(status) << ", J = " << evaluation.J << ", t_f = " << evaluation.t_f
+  o << to_string(method) << ": " << to_string(status);
+  if (status == SolutionStatus::kConstraintsViolated) o << " (" << message << ")";
+  o << ", J = " << evaluation.J << ", t_f = " << evaluation.t_f
     << ", F = " << evaluation.F << ", sum delta = " << evaluation.sum_delta;
   if (verification.simulated) o << "; verified J = " << verification.J;
   if (searched) o << "; " << search.evaluations << " evaluations in " << search.wall_seconds << " s";

@@ -84,6 +84,7 @@ Verification verify(const ShootingEvaluator& evaluator, std::span<const double> 
   v.p_chi = p.cost.b * z[n + 1];
   v.F = p.cost.c * v.terminal_error + v.p_phi + v.p_chi;
   v.J = v.t_f + v.F;
+  v.constraints = check_constraints(g, v.trajectory, p.constraint_tolerance);
   for (const auto& row : v.trajectory.rows) {
     const double* x = row.data() + 1;
     for (int j = 0; j < g.robot_count(); ++j) {

@@ -1,18 +1,34 @@
 #include "ocp_group/worker_pool.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace ocp_group {
 
-WorkerPool::WorkerPool(int threads) : threads_(threads < 1 ? 1 : threads) {
-  for (int w = 1; w < threads_; ++w) helpers_.emplace_back([this, w] { work(w); });
+WorkerPool::WorkerPool(int threads, const ThreadStarter& start) : threads_(threads < 1 ? 1 : threads) {
+  for (int w = 1; w < threads_; ++w) {
+    try {
+      helpers_.push_back(start ? start([this, w] { work(w); }) : std::thread([this, w] { work(w); }));
+    } catch (const std::exception& e) {
+      // The helpers already started must end before the exception leaves: a joinable thread in a
+      // destroyed vector would terminate the program, and a waiting one would never return.
+      stop_helpers();
+      throw std::runtime_error("cannot start worker thread " + std::to_string(w + 1) + " of " +
+                               std::to_string(threads_) + ": " + e.what() + " (try fewer --threads)");
+    }
+  }
 }
 
-WorkerPool::~WorkerPool() {
+WorkerPool::~WorkerPool() { stop_helpers(); }
+
+void WorkerPool::stop_helpers() {
   {
     std::lock_guard lock(mutex_);
     stop_ = true;
   }
   wake_.notify_all();
-  for (std::thread& t : helpers_) t.join();
+  for (std::thread& t : helpers_)
+    if (t.joinable()) t.join();
 }
 
 void WorkerPool::drain(int worker) {

@@ -195,8 +195,9 @@ struct Exploder {  // ẋ = 1/(1 − x): blows up at x = 1, to provoke non-finit
 }  // namespace
 
 TEST_CASE("a non-finite state ends the evaluation with a status", "[indirect]") {
-  register_model<Exploder>();
-  auto model = ModelRegistry::instance().find("test_exploder");
+  // Built directly, not registered: the registry is global, and tests that iterate over it (every
+  // registered model must be well behaved) would meet this one in whatever order the cases run.
+  const std::shared_ptr<const RobotModel> model = std::make_shared<const ModelAdapter<Exploder>>();
   for (IntegratorKind kind : {IntegratorKind::kCvode, IntegratorKind::kRk4}) {
     Problem p;
     p.group = Group({{"e", model, Eigen::Vector2d(0, 0), Eigen::Vector2d(5, 5), Eigen::VectorXd::Constant(1, -1),

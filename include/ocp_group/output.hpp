@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ocp_group/problem.hpp"
@@ -15,9 +16,13 @@ struct RunInfo {
   std::uint64_t seed = 0;
   int threads = 1;
   std::string command_line;
+  std::string signal;  // a signal the run received and what it did, e.g. "SIGTERM stopped the search"; empty: none
 };
 
+// Throws std::runtime_error naming the file and the system's reason (e.g. "No space left on device").
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+// Writes all of content to fd, retrying short writes; false with errno set on failure.
+bool write_all(int fd, std::string_view content);
 
 // The problem in the problem-file format (docs/problem-format.md); load_problem reads it back.
 std::string problem_yaml(const Problem& problem);

@@ -11,8 +11,10 @@
 namespace ocp_group {
 
 enum class SolutionStatus {
-  kSolved,         // targets reached (Σδ < ε) and the independent simulation agrees
+  kSolved,         // targets reached (Σδ < ε), the independent simulation agrees, constraints kept
   kTargetMissed,   // the best vector ends with Σδ ≥ ε
+  kConstraintsViolated,  // targets reached, but the verified trajectory breaks a phase constraint
+                         // by more than Problem::constraint_tolerance (the message says where)
   kUnverified,     // the independent simulation disagrees with the search, or failed
   kFailed,         // the best vector's own integration failed
 };

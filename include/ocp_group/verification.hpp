@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ocp_group/constraint_check.hpp"
 #include "ocp_group/evaluation.hpp"
 #include "ocp_group/shooting_evaluator.hpp"
 
@@ -32,6 +33,7 @@ struct Verification {
   double min_obstacle_clearance = std::numeric_limits<double>::infinity();  // < 0: penetration
   double min_robot_distance = std::numeric_limits<double>::infinity();      // compare with d
   double hamiltonian_drift = std::numeric_limits<double>::quiet_NaN();      // PMP only: max H − min H
+  ConstraintCheck constraints;  // on the dense samples, with the problem's constraint_tolerance
   std::vector<std::string> discrepancies;
   Trajectory trajectory;  // [t, x, u] at the dense samples
   bool consistent() const { return simulated && discrepancies.empty(); }

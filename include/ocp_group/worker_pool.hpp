@@ -12,7 +12,11 @@ namespace ocp_group {
 
 class WorkerPool {
  public:
-  explicit WorkerPool(int threads);
+  // Starts a thread for a helper's loop; tests replace it to see a failure to start one.
+  using ThreadStarter = std::function<std::thread(std::function<void()>)>;
+  // Throws std::runtime_error, after stopping the helpers already started, if a thread cannot be
+  // created (std::thread's std::system_error, e.g. under a process limit).
+  explicit WorkerPool(int threads, const ThreadStarter& start = {});
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
@@ -25,6 +29,7 @@ class WorkerPool {
  private:
   void work(int worker);
   void drain(int worker);
+  void stop_helpers();
 
   int threads_;
   std::vector<std::thread> helpers_;
