@@ -13,6 +13,8 @@ add_executable(ocp_group_tests
   test_soma.cpp
   test_cli.cpp
   test_validation.cpp
+  test_hostile_input.cpp
+  test_faults.cpp
 )
 target_compile_options(ocp_group_tests PRIVATE ${OCP_WARNINGS})
 target_compile_definitions(ocp_group_tests PRIVATE

@@ -13,45 +13,22 @@
 #include <sstream>
 #include <thread>
 
+#include "cli_helpers.hpp"
 #include "test_helpers.hpp"
 
 extern char** environ;
 
 namespace fs = std::filesystem;
 using ocp_group::test::source_path;
+using namespace ocp_group::test::cli;
 
 namespace {
 
-const std::string kExe = OCP_GROUP_EXE;
 const std::string kPaperDirect =
     "15.0129,17.4687,17.6772,2.2532,12.5488,9.0041,0.3886,19.9999,19.3899,19.01849,-8.8472,-15.2669,10.5164,"
     "19.9044,16.5724,18.0328,17.5597,18.3563,16.8607,8.2100,-18.7127,4.3724,-8.9377,-0.7936,10.6309,18.9660,"
     "18.4597,18.9742,17.2781,14.6362,18.4152,-13.7367,-2.8521,17.0837,18.1753,17.5278,9.4618,19.5178,17.6007,"
     "11.3479,-0.6898,-5.4015,19.9215,9.6850,0.6628";
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("ocp_group_test_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(d);
-  return d;
-}
-
-struct Run {
-  int code;
-  std::string out, err;
-};
-
-Run run(const std::string& args, const fs::path& scratch) {
-  fs::create_directories(scratch);
-  const std::string o = (scratch / "stdout.txt").string(), e = (scratch / "stderr.txt").string();
-  const int status = std::system((kExe + " " + args + " > " + o + " 2> " + e + " < /dev/null").c_str());
-  auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
-}
 
 std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
   std::ifstream in(p);
