@@ -175,11 +175,13 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
   for (int signo : {SIGINT, SIGTERM, SIGHUP}) std::signal(signo, on_signal);
   // A signal that did not stop a search (it came during verification or writing) is still told.
-  auto signal_info = [](bool stopped_search) {
+  auto signal_info = [&](bool stopped_search) {
     const int signo = g_signal.load();
     if (signo == 0) return std::string();
-    return fmt::format("{} {}", signal_name(signo),
-                       stopped_search ? "stopped the search" : "arrived after the search; the result is complete");
+    const char* what = stopped_search ? "stopped the search"
+                       : evaluating   ? "arrived during the evaluation; the result is complete"
+                                      : "arrived after the search; the result is complete";
+    return fmt::format("{} {}", signal_name(signo), what);
   };
   try {
     if (evaluating) {

@@ -203,3 +203,47 @@ TEST_CASE("robots passing through each other are constraints_violated, not solve
   REQUIRE(c["closest_robots"]["t"].as<double>() == Approx(0.5).margin(1e-3));
   fs::remove_all(dir);
 }
+
+TEST_CASE("a signal after the search is reported and the complete result kept", "[cli][hostile]") {
+  const fs::path dir = fresh_dir("late_signal"), out = dir / "out";
+  fs::create_directories(dir);
+  int err_pipe[2];
+  REQUIRE(::pipe(err_pipe) == 0);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
+  posix_spawn_file_actions_addclose(&actions, err_pipe[0]);
+  std::vector<std::string> args = {kExe, source_path("tests/problems/long_verification.yaml"), "--threads", "1",
+                                   "--out", out.string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  REQUIRE(posix_spawn(&pid, kExe.c_str(), &actions, nullptr, argv.data(), environ) == 0);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(err_pipe[1]);
+  // The progress line of the last generation: the search is over, the verification begins.
+  std::string seen;
+  char buffer[256];
+  while (seen.find("generation 0/0") == std::string::npos) {
+    const ssize_t n = ::read(err_pipe[0], buffer, sizeof buffer);
+    REQUIRE(n > 0);
+    seen.append(buffer, static_cast<std::size_t>(n));
+  }
+  // Let the search return first (the reader may have been woken before the writer went on).
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  REQUIRE(::kill(pid, SIGTERM) == 0);
+  while (::read(err_pipe[0], buffer, sizeof buffer) > 0) {
+  }
+  ::close(err_pipe[0]);
+  int status = 0;
+  REQUIRE(::waitpid(pid, &status, 0) == pid);
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 128 + SIGTERM);
+  const YAML::Node s = YAML::LoadFile((out / "summary.yaml").string());
+  REQUIRE_FALSE(s["interrupted"].as<bool>());
+  REQUIRE(s["stop_reason"].as<std::string>() == "generations");
+  REQUIRE_THAT(s["signal"].as<std::string>(), Catch::StartsWith("SIGTERM arrived after the search"));
+  fs::remove_all(dir);
+}
