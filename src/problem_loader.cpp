@@ -386,25 +386,28 @@ Problem read_problem(const YAML::Node& root, const std::string& source) {
 // What YAML allows but a problem file must not have, checked on the whole tree before any key is
 // read: nesting deeper than any problem needs, keys that are not plain scalars, and a key given
 // twice in one mapping (yaml-cpp would keep the first silently).
-void check_structure(const YAML::Node& node, const std::string& source, int depth) {
+void check_structure(const YAML::Node& node, const std::string& source, const std::string& path, int depth) {
   const int line = node.Mark().line + 1;
   if (depth > limits::kMaxNestingDepth)
-    throw ProblemError(source, line, "", "nested deeper than " + std::to_string(limits::kMaxNestingDepth) +
+    throw ProblemError(source, line, path, "nested deeper than " + std::to_string(limits::kMaxNestingDepth) +
                                              " levels; a problem file needs at most 4");
-  if (node.IsSequence())
-    for (const auto& item : node) check_structure(item, source, depth + 1);
+  if (node.IsSequence()) {
+    std::size_t i = 0;
+    for (const auto& item : node) check_structure(item, source, path + "[" + std::to_string(i++) + "]", depth + 1);
+  }
   if (!node.IsMap()) return;
   std::map<std::string, int> seen;
   for (const auto& kv : node) {
     const int key_line = kv.first.Mark().line + 1;
     if (!kv.first.IsScalar())
-      throw ProblemError(source, key_line, "", "a key must be a plain name, not a list or a mapping");
+      throw ProblemError(source, key_line, path, "a key must be a plain name, not a list or a mapping");
+    const std::string key_path = path.empty() ? kv.first.Scalar() : path + "." + kv.first.Scalar();
     const auto [it, fresh] = seen.emplace(kv.first.Scalar(), key_line);
     if (!fresh)
-      throw ProblemError(source, key_line, kv.first.Scalar(),
+      throw ProblemError(source, key_line, key_path,
                          "duplicate key: given on line " + std::to_string(it->second) + " and again on line " +
                              std::to_string(key_line));
-    check_structure(kv.second, source, depth + 1);
+    check_structure(kv.second, source, key_path, depth + 1);
   }
 }
 
@@ -422,7 +425,7 @@ Problem load_problem_from_string(const std::string& yaml, const std::string& sou
   } catch (const YAML::ParserException& e) {
     throw ProblemError(source, e.mark.line + 1, "", "not valid YAML: " + e.msg);
   }
-  check_structure(root, source, 0);
+  check_structure(root, source, "", 0);
   try {
     return read_problem(root, source);
   } catch (const YAML::Exception& e) {  // anything the checks above did not foresee still names the file

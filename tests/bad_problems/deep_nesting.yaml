@@ -1,4 +1,4 @@
-# expect-path: 
+# expect-path: extra[0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0][0]
 # expect-text: nested deeper than 32 levels
 robots:
   - name: r1

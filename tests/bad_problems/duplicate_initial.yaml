@@ -1,4 +1,4 @@
-# expect-path: initial
+# expect-path: robots[0].initial
 # expect-text: duplicate key
 robots:
   - name: r1
