@@ -1,5 +1,6 @@
 // IsValid of Problem and its settings structs: the one place the rules of docs/problem-format.md
 // live, so the loader, the evaluators and solve() refuse the same problems.
+#include <cctype>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -11,14 +12,13 @@ namespace ocp_group {
 
 namespace {
 
-// Collects "key: rule" items; the first becomes the message's head, so it starts with a key path.
+// Collects "key rule" items separated by "; ", so the message starts with the first bad key's path.
 class Complaints {
  public:
-  explicit Complaints(std::string prefix = "") : prefix_(std::move(prefix)) {}
   std::ostringstream& add(const std::string& key) {
     if (!first_) out_ << "; ";
     first_ = false;
-    out_ << prefix_ << key << " ";
+    out_ << key << " ";
     return out_;
   }
   bool finish(std::string* why) const {
@@ -27,7 +27,6 @@ class Complaints {
   }
 
  private:
-  std::string prefix_;
   std::ostringstream out_;
   bool first_ = true;
 };
