@@ -386,14 +386,19 @@ Problem read_problem(const YAML::Node& root, const std::string& source) {
 // What YAML allows but a problem file must not have, checked on the whole tree before any key is
 // read: nesting deeper than any problem needs, keys that are not plain scalars, and a key given
 // twice in one mapping (yaml-cpp would keep the first silently).
-void check_structure(const YAML::Node& node, const std::string& source, const std::string& path, int depth) {
+// `budget` counts the nodes visited: aliases can make a small file a tree of billions of nodes.
+void check_structure(const YAML::Node& node, const std::string& source, const std::string& path, int depth,
+                     long& budget) {
   const int line = node.Mark().line + 1;
+  if (--budget < 0)
+    throw ProblemError(source, line, "", "the file expands to more than " + std::to_string(limits::kMaxYamlNodes) +
+                                               " YAML nodes (through aliases?)");
   if (depth > limits::kMaxNestingDepth)
     throw ProblemError(source, line, path, "nested deeper than " + std::to_string(limits::kMaxNestingDepth) +
                                              " levels; a problem file needs at most 4");
   if (node.IsSequence()) {
     std::size_t i = 0;
-    for (const auto& item : node) check_structure(item, source, path + "[" + std::to_string(i++) + "]", depth + 1);
+    for (const auto& item : node) check_structure(item, source, path + "[" + std::to_string(i++) + "]", depth + 1, budget);
   }
   if (!node.IsMap()) return;
   std::map<std::string, int> seen;
@@ -407,7 +412,7 @@ void check_structure(const YAML::Node& node, const std::string& source, const st
       throw ProblemError(source, key_line, key_path,
                          "duplicate key: given on line " + std::to_string(it->second) + " and again on line " +
                              std::to_string(key_line));
-    check_structure(kv.second, source, key_path, depth + 1);
+    check_structure(kv.second, source, key_path, depth + 1, budget);
   }
 }
 
@@ -425,7 +430,8 @@ Problem load_problem_from_string(const std::string& yaml, const std::string& sou
   } catch (const YAML::ParserException& e) {
     throw ProblemError(source, e.mark.line + 1, "", "not valid YAML: " + e.msg);
   }
-  check_structure(root, source, "", 0);
+  long budget = limits::kMaxYamlNodes;
+  check_structure(root, source, "", 0, budget);
   try {
     return read_problem(root, source);
   } catch (const YAML::Exception& e) {  // anything the checks above did not foresee still names the file

@@ -20,7 +20,8 @@ inline constexpr double kMaxPlannedEvaluations = 1e15;
 inline constexpr long kMaxCvodeSteps = 100000000;
 // A problem file larger than this is refused before it is read.
 inline constexpr long kMaxProblemFileBytes = 1 << 20;
-// YAML nesting depth of a problem file.
+// YAML nesting depth of a problem file, and its nodes counted with aliases expanded.
 inline constexpr int kMaxNestingDepth = 32;
+inline constexpr long kMaxYamlNodes = 1000000;
 
 }  // namespace ocp_group::limits
