@@ -60,8 +60,8 @@ void check_group(const Group& g, Complaints& c) {
     if (r.initial.size() != n || !finite(r.initial)) c.add(at + "initial") << "must be " << n << " finite numbers";
     if (r.target.size() != n || !finite(r.target)) c.add(at + "target") << "must be " << n << " finite numbers";
     if (r.control_lower.size() != m || r.control_upper.size() != m || !finite(r.control_lower) ||
-        !finite(r.control_upper)) {
-      c.add(at + "control_lower") << "and control_upper must be " << m << " finite numbers each";
+        !finite(r.control_upper) || !finite(r.control_upper - r.control_lower)) {
+      c.add(at + "control_lower") << "and control_upper must be " << m << " finite numbers each, a finite width apart";
     } else {
       for (int i = 0; i < m; ++i)
         if (!(r.control_lower[i] < r.control_upper[i]))
@@ -145,8 +145,8 @@ bool CostSettings::IsValid(std::string* why) const {
 bool PmpSettings::IsValid(std::string* why) const {
   Complaints bad;
   check_horizon(t_plus, shift_lower, shift_upper, bad);
-  if (!(psi_lower < psi_upper && std::isfinite(psi_lower) && std::isfinite(psi_upper)))
-    bad.add("psi_bounds") << "must be finite with lower < upper, got [" << psi_lower << ", " << psi_upper << "]";
+  if (!(psi_lower < psi_upper && std::isfinite(psi_upper - psi_lower)))
+    bad.add("psi_bounds") << "must be finite with lower < upper and a finite width, got [" << psi_lower << ", " << psi_upper << "]";
   if (generations < 0) bad.add("generations") << "must be >= 0, got " << generations;
   return bad.finish(why);
 }
@@ -168,8 +168,8 @@ bool DirectSettings::IsValid(std::string* why) const {
   } else if (const double k = std::floor(t_plus / dt + 1e-9) + 1.0; !(k <= limits::kMaxDirectNodes)) {
     bad.add("dt") << "gives " << k << " nodes per control, t_plus / dt + 1 (limit " << limits::kMaxDirectNodes << ")";
   }
-  if (!(node_lower < node_upper && std::isfinite(node_lower) && std::isfinite(node_upper)))
-    bad.add("node_bounds") << "must be finite with lower < upper, got [" << node_lower << ", " << node_upper << "]";
+  if (!(node_lower < node_upper && std::isfinite(node_upper - node_lower)))
+    bad.add("node_bounds") << "must be finite with lower < upper and a finite width, got [" << node_lower << ", " << node_upper << "]";
   if (generations < 0) bad.add("generations") << "must be >= 0, got " << generations;
   return bad.finish(why);
 }

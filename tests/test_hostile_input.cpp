@@ -69,6 +69,7 @@ TEST_CASE("bad command lines exit 1 naming the fault, before any work and writin
       {"a FIFO as the problem", (dir / "fifo").string() + o, "is not a regular file"},
       {"/dev/zero as the problem", "/dev/zero" + o, "is not a regular file"},
       {"a huge problem file", (dir / "big.yaml").string() + o, "the limit for a problem file is 1048576 bytes"},
+      {"empty --out", problem + " --out ''", "--out must name a directory"},
       {"--out holding foreign files", problem + " --out " + (dir / "foreign").string(), "not an ocp_group run"},
   };
   for (const Case& c : cases) {
