@@ -200,6 +200,12 @@ bool Problem::IsValid(std::string* why) const {
   if (!section(optimizer.IsValid(&part), "optimizer.")) return false;
   if (!section(integrator.IsValid(&part), "integrator.")) return false;
   Complaints work;
+  const double m = this->group.control_size(), n = this->group.state_size();
+  for (const auto& [method, dimension] :
+       {std::pair{"pmp", n + 1 + m}, std::pair{"direct", m * (std::floor(direct.t_plus / direct.dt + 1e-9) + 1) + 1}})
+    if (const double numbers = optimizer.population * dimension; !(numbers <= limits::kMaxPopulationNumbers))
+      work.add("optimizer.population") << "times the " << method << " search dimension " << dimension << " is "
+                                       << numbers << " numbers to hold (limit " << limits::kMaxPopulationNumbers << ")";
   check_integrator_work(integrator, pmp.horizon(), "pmp", work);
   check_integrator_work(integrator, direct.horizon(), "direct", work);
   if (!(constraint_tolerance >= 0.0 && constraint_tolerance < 1.0))

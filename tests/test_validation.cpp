@@ -56,6 +56,12 @@ TEST_CASE("a problem built in code gets the loader's refusal, naming the key and
        },
        "integrator.output_dt gives"},
       {"tournament above population", [](Problem& p) { p.optimizer.tournament = 2147483647; }, "optimizer.tournament"},
+      {"population times search dimension",
+       [](Problem& p) {
+         p.optimizer.population = 100000;
+         p.direct.dt = 0.001;
+       },
+       "numbers to hold (limit"},
       {"negative epsilon", [](Problem& p) { p.cost.epsilon = -5; }, "epsilon must be > 0"},
       {"NaN weight", [](Problem& p) { p.cost.b = std::nan(""); }, "weights.b"},
       {"robot name with a comma", [](Problem& p) { auto robots = p.group.robots();

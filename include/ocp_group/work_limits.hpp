@@ -14,6 +14,8 @@ inline constexpr double kMaxDirectNodes = 10000;
 // Walk steps per individual and generation (n_s).
 inline constexpr double kMaxStepsPerWalk = 1e6;
 inline constexpr int kMaxPopulation = 100000;
+// population × search dimension: the numbers the optimizer holds (three copies of each).
+inline constexpr double kMaxPopulationNumbers = 1e7;
 // H + G·H·n_s: the evaluations of an unstopped run.
 inline constexpr double kMaxPlannedEvaluations = 1e15;
 // CVODE steps per evaluation.
