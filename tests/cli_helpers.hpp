@@ -43,7 +43,8 @@ inline Run run(const std::string& args, const fs::path& scratch) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
 }
 
-// Starts the command with these arguments (no shell, stdout to /dev/null) and returns its process id.
+// Starts the command with these arguments (no shell, stdout and stderr to /dev/null) and returns its
+// process id.
 inline pid_t spawn(std::vector<std::string> args) {
   args.insert(args.begin(), kExe);
   std::vector<char*> argv;
@@ -52,6 +53,7 @@ inline pid_t spawn(std::vector<std::string> args) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
   pid_t pid = 0;
   const int error = posix_spawn(&pid, kExe.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);

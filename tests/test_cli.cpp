@@ -2,7 +2,6 @@
 // exit code 1 and nothing written, --evaluate replays, series, and Ctrl-C keeps the best so far.
 #include <catch2/catch.hpp>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -16,7 +15,6 @@
 #include "cli_helpers.hpp"
 #include "test_helpers.hpp"
 
-extern char** environ;
 
 namespace fs = std::filesystem;
 using ocp_group::test::source_path;
@@ -187,12 +185,8 @@ TEST_CASE("SIGINT stops the search and still writes the best result so far", "[c
   const fs::path dir = fresh_dir("sigint"), out = dir / "out";
   fs::create_directories(dir);
   const std::string out_s = out.string(), problem = source_path("data/paper_two_robots.yaml");
-  std::vector<std::string> args = {kExe, "--method", "pmp", problem, "--generations", "100000", "--quiet", "--out", out_s};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  REQUIRE(posix_spawn(&pid, kExe.c_str(), nullptr, nullptr, argv.data(), environ) == 0);
+  const pid_t pid = spawn({"--method", "pmp", problem, "--generations", "100000", "--quiet", "--out", out_s});
+  REQUIRE(pid > 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   REQUIRE(::kill(pid, SIGINT) == 0);
   int status = 0;
