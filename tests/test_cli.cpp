@@ -15,7 +15,6 @@
 #include "cli_helpers.hpp"
 #include "test_helpers.hpp"
 
-
 namespace fs = std::filesystem;
 using ocp_group::test::source_path;
 using namespace ocp_group::test::cli;
