@@ -65,6 +65,12 @@ OutputDirectory::OutputDirectory(const fs::path& target) {
                                  "its output directory whole, so give a directory below it");
   check_replaceable(target_);
   const fs::path parent = target_.parent_path();
+  // A mount point cannot be renamed: say so now rather than after the work.
+  struct stat target_info {}, parent_info {};
+  if (::stat(target_.c_str(), &target_info) == 0 && ::stat(parent.c_str(), &parent_info) == 0 &&
+      target_info.st_dev != parent_info.st_dev)
+    throw OutputDirectoryError("--out " + target_.string() + " is a mount point, which a run cannot replace; give a "
+                               "directory below it");
   fs::create_directories(parent, ec);
   if (ec) throw std::runtime_error("cannot create the output directory's parent " + parent.string() + ": " + ec.message());
   std::string prefix = ".";
