@@ -51,6 +51,7 @@ add_library(ocp_group_lib STATIC
   src/search_space.cpp
   src/shooting_evaluator.cpp
   src/problem.cpp
+  src/problem_validation.cpp
   src/example_problems.cpp
   src/problem_loader.cpp
   src/integrator.cpp
@@ -66,8 +67,10 @@ add_library(ocp_group_lib STATIC
   src/route_class.cpp
   src/time_scale.cpp
   src/route_refinement.cpp
+  src/constraint_check.cpp
   src/solve.cpp
   src/output.cpp
+  src/output_directory.cpp
 )
 add_library(ocp_group::ocp_group ALIAS ocp_group_lib)
 set_target_properties(ocp_group_lib PROPERTIES OUTPUT_NAME ocp_group EXPORT_NAME ocp_group)

@@ -98,7 +98,7 @@ using Ipopt::Number;
 // (the sensitivities serve the gradient and the Jacobian) and cached until the point changes.
 class TranscriptionNlp final : public Ipopt::TNLP {
  public:
-  TranscriptionNlp(const ShootingTranscription& tr, const Eigen::VectorXd& z0, const std::atomic<bool>* stop)
+  TranscriptionNlp(const ShootingTranscription& tr, const Eigen::VectorXd& z0, const StopRequest& stop)
       : tr_(tr), z0_(z0), stop_(stop) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
@@ -169,7 +169,7 @@ class TranscriptionNlp final : public Ipopt::TNLP {
                              Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
-    return !(stop_ && stop_->load());
+    return !(stop_ && stop_());
   }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*, Index m,
                          const Number* g, const Number* lambda, Number obj, const Ipopt::IpoptData*,
@@ -201,7 +201,7 @@ class TranscriptionNlp final : public Ipopt::TNLP {
 
   const ShootingTranscription& tr_;
   Eigen::VectorXd z0_;
-  const std::atomic<bool>* stop_;
+  StopRequest stop_;
   bool valid_ = false;
   double f_ = 0.0;
   Eigen::VectorXd grad_, g_;
@@ -244,7 +244,7 @@ std::mutex& ipopt_mutex() {
 }  // namespace
 
 RefinementStart solve_transcription(const ShootingTranscription& tr, const Eigen::VectorXd& z0,
-                                    const RefineSettings& settings, const std::atomic<bool>* stop) {
+                                    const RefineSettings& settings, const StopRequest& stop) {
   const auto start = std::chrono::steady_clock::now();
   RefinementStart out;
   out.margin = tr.settings().margin;

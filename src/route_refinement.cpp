@@ -37,7 +37,7 @@ TranscriptionSettings around(const TranscriptionSettings& base, const Trajectory
 }
 
 RefinedStart refine_one(const Problem& p, const RefinementCandidate& candidate, const RefineSettings& settings,
-                        WorkerPool* pool, const std::atomic<bool>* stop) {
+                        WorkerPool* pool, const StopRequest& stop) {
   RefinedStart out;
   const Trajectory& searched = candidate.trajectory;
   TranscriptionSettings ts = around(settings.transcription, searched);
@@ -63,9 +63,10 @@ RefinedStart refine_one(const Problem& p, const RefinementCandidate& candidate, 
     const Verification& v = out.verification;
     const bool reached = v.simulated && v.terminal_error < p.cost.epsilon;
     const double violation = worst_violation(p, v);
-    out.feasible = reached && (ts.mode == ConstraintMode::kSoft || violation <= 0.0);
+    // Soft: the penalties may trade a little clearance for time, within the problem's tolerance.
+    out.feasible = reached && (ts.mode == ConstraintMode::kSoft ? !v.constraints.violated() : violation <= 0.0);
     const bool retry = ts.mode == ConstraintMode::kHard && reached && violation > 0.0 && out.nlp.converged &&
-                       round < settings.margin_rounds && !(stop && stop->load());
+                       round < settings.margin_rounds && !(stop && stop());
     if (!retry) break;
     // The continuous trajectory dips between the checked points: ask for more room and solve again
     // from where this solve ended.
@@ -122,7 +123,7 @@ std::vector<RefinementCandidate> straight_line_candidates(const Problem& p, doub
 }
 
 RefinementReport refine_candidates(const Problem& problem, const std::vector<RefinementCandidate>& candidates,
-                                   const RefineSettings& settings, const std::atomic<bool>* stop) {
+                                   const RefineSettings& settings, const StopRequest& stop) {
   const auto start = std::chrono::steady_clock::now();
   RefinementReport report;
   report.ran = true;
@@ -130,7 +131,7 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
   report.intervals = settings.transcription.intervals;
   WorkerPool pool(std::max(1, problem.optimizer.resolved_threads()));
   for (const RefinementCandidate& c : candidates) {
-    if (stop && stop->load()) break;
+    if (stop && stop()) break;
     report.starts.push_back(refine_one(problem, c, settings, &pool, stop));
   }
   const bool hard = settings.transcription.mode == ConstraintMode::kHard;

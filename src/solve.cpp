@@ -16,6 +16,7 @@ const char* to_string(SolutionStatus status) {
     case SolutionStatus::kLocallyOptimal: return "locally_optimal";
     case SolutionStatus::kSolved: return "solved";
     case SolutionStatus::kTargetMissed: return "target_missed";
+    case SolutionStatus::kConstraintsViolated: return "constraints_violated";
     case SolutionStatus::kUnverified: return "unverified";
     case SolutionStatus::kFailed: return "failed";
   }
@@ -43,9 +44,14 @@ void finish_solution(const ShootingEvaluator& evaluator, Solution& s) {
   } else if (s.evaluation.sum_delta >= eps) {
     s.status = SolutionStatus::kTargetMissed;
     s.message = "the targets are not reached: sum of terminal errors " + std::to_string(s.evaluation.sum_delta);
+    if (s.verification.constraints.violated())
+      s.message += "; also " + s.verification.constraints.describe(evaluator.problem().group);
+  } else if (s.verification.constraints.violated()) {
+    s.status = SolutionStatus::kConstraintsViolated;
+    s.message = s.verification.constraints.describe(evaluator.problem().group);
   } else {
     s.status = SolutionStatus::kSolved;
-    s.message = "targets reached; independent simulation agrees";
+    s.message = "targets reached; independent simulation agrees; phase constraints kept within tolerance";
   }
 }
 
@@ -99,6 +105,9 @@ void adopt_refined(const Problem& problem, Solution& s) {
     s.status = SolutionStatus::kUnverified;
     msg << "; the independent simulation differs";
     for (const auto& d : w.verification.discrepancies) msg << "; " << d;
+  } else if (w.verification.constraints.violated()) {
+    s.status = SolutionStatus::kConstraintsViolated;
+    msg << "; " << w.verification.constraints.describe(problem.group);
   } else if (w.nlp.converged) {
     s.status = SolutionStatus::kLocallyOptimal;
     msg << "; locally optimal, targets reached" << (hard ? ", clearances kept" : "") << ", independent simulation agrees";
@@ -111,7 +120,7 @@ void adopt_refined(const Problem& problem, Solution& s) {
 
 }  // namespace
 
-Solution solve(const Problem& problem, Method method, const SomaProgress& progress, const std::atomic<bool>* stop) {
+Solution solve(const Problem& problem, Method method, const SomaProgress& progress, const StopRequest& stop) {
   const auto start = std::chrono::steady_clock::now();
   const auto evaluator = make_evaluator(problem, method);
   SomaOptions options = problem.optimizer;
@@ -133,7 +142,7 @@ Solution solve(const Problem& problem, Method method, const SomaProgress& progre
   s.failed_evaluations = objective.failures();
   s.q = s.search.best;
   finish_solution(*evaluator, s);
-  if (refine && !s.interrupted && !(stop && stop->load())) {
+  if (refine && !s.interrupted && !(stop && stop())) {
     std::vector<RefinementCandidate> candidates =
         candidates_from_archive(*evaluator, archive.archive().best(problem.refine.starts));
     if (problem.refine.geometric_starts)
@@ -149,10 +158,8 @@ Solution solve(const Problem& problem, Method method, const SomaProgress& progre
 Solution evaluate_vector(const Problem& problem, Method method, const Eigen::VectorXd& q) {
   const auto start = std::chrono::steady_clock::now();
   const auto evaluator = make_evaluator(problem, method);
-  if (q.size() != evaluator->dimension())
-    throw std::invalid_argument(std::string("the ") + to_string(method) + " search vector has " +
-                                std::to_string(evaluator->dimension()) + " components for this problem, got " +
-                                std::to_string(q.size()));
+  if (std::string why; !evaluator->IsAdmissible({q.data(), static_cast<std::size_t>(q.size())}, &why))
+    throw std::invalid_argument(why);
   Solution s;
   s.method = method;
   s.q = q;
@@ -163,7 +170,9 @@ Solution evaluate_vector(const Problem& problem, Method method, const Eigen::Vec
 
 std::string Solution::BriefReport() const {
   std::ostringstream o;
-  o << to_string(method) << ": " << to_string(status) << ", J = " << evaluation.J << ", t_f = " << evaluation.t_f
+  o << to_string(method) << ": " << to_string(status);
+  if (status == SolutionStatus::kConstraintsViolated) o << " (" << message << ")";
+  o << ", J = " << evaluation.J << ", t_f = " << evaluation.t_f
     << ", F = " << evaluation.F << ", sum delta = " << evaluation.sum_delta;
   if (verification.simulated) o << "; verified J = " << verification.J;
   if (searched) o << "; " << search.evaluations << " evaluations in " << search.wall_seconds << " s";

@@ -1,9 +1,13 @@
 #pragma once
 // Settings of the refinement stage (refinement.hpp) and of its transcription
 // (shooting_transcription.hpp), kept apart so that Problem can hold them.
+#include <functional>
 #include <string>
 
 namespace ocp_group {
+
+// Polled while the refinement runs (every IPOPT iteration): true ends it early. Empty: never.
+using StopRequest = std::function<bool()>;
 
 enum class ConstraintMode { kSoft, kHard };
 const char* to_string(ConstraintMode mode);

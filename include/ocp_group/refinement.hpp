@@ -3,7 +3,7 @@
 // multiple-shooting transcription (shooting_transcription.hpp). The search chooses the route (which
 // side of each obstacle, who yields); the NLP converges inside it.
 #include <Eigen/Dense>
-#include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,7 +35,7 @@ struct RefinementStart {
 // Solves the NLP from z0. `stop` (may be null) is polled every iteration: true ends the solve.
 // IPOPT's linear solver (MUMPS) is not thread-safe, so concurrent calls are serialised inside.
 RefinementStart solve_transcription(const ShootingTranscription& transcription, const Eigen::VectorXd& z0,
-                                    const RefineSettings& settings, const std::atomic<bool>* stop = nullptr);
+                                    const RefineSettings& settings, const StopRequest& stop = {});
 
 // The group's piecewise-constant controls of a solution z as a trajectory to replay: one row
 // [t_k, X_k, U_k] per node (the last node repeats the last control).

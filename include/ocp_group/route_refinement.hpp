@@ -2,7 +2,7 @@
 // The hybrid solve's second stage: the best search vector of each of several route classes is
 // turned into a trajectory, converged by the NLP (refinement.hpp) and checked by the independent
 // simulation; the best verified start wins.
-#include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -51,6 +51,6 @@ std::vector<std::string> state_control_columns(const Group& group);
 
 // Refines each candidate in order and picks the best feasible one.
 RefinementReport refine_candidates(const Problem& problem, const std::vector<RefinementCandidate>& candidates,
-                                   const RefineSettings& settings, const std::atomic<bool>* stop = nullptr);
+                                   const RefineSettings& settings, const StopRequest& stop = {});
 
 }  // namespace ocp_group

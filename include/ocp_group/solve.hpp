@@ -2,7 +2,7 @@
 // One run of a method on a problem: search (or evaluate a given vector), record the trajectory,
 // verify independently. This is what the ocp_group command does for each run.
 #include <Eigen/Dense>
-#include <atomic>
+#include <functional>
 #include <string>
 
 #include "ocp_group/modified_soma.hpp"
@@ -13,9 +13,11 @@
 namespace ocp_group {
 
 enum class SolutionStatus {
-  kLocallyOptimal, // refined: the NLP converged to a local optimum, targets reached, verified
-  kSolved,         // targets reached (Σδ < ε) and the independent simulation agrees
+  kLocallyOptimal, // refined: the NLP converged, targets reached, verified, constraints kept
+  kSolved,         // targets reached (Σδ < ε), the independent simulation agrees, constraints kept
   kTargetMissed,   // the best vector ends with Σδ ≥ ε
+  kConstraintsViolated,  // targets reached, but the verified trajectory breaks a phase constraint
+                         // by more than Problem::constraint_tolerance (the message says where)
   kUnverified,     // the independent simulation disagrees with the search, or failed
   kFailed,         // the best vector's own integration failed
 };
@@ -47,7 +49,7 @@ struct Solution {
 // problem.refine.enabled the search keeps the best vector of every route class it meets, and the
 // best problem.refine.starts of them are refined by the NLP; `stop` (may be null) ends the NLP early.
 Solution solve(const Problem& problem, Method method, const SomaProgress& progress = {},
-               const std::atomic<bool>* stop = nullptr);
+               const StopRequest& stop = {});
 Solution evaluate_vector(const Problem& problem, Method method, const Eigen::VectorXd& q);
 
 }  // namespace ocp_group
