@@ -107,6 +107,50 @@ TEST_CASE("state_costate and switching equal their automatic-differentiation for
   }
 }
 
+TEST_CASE("second derivatives of psi'f by nested autodiff match differences of the Jacobians", "[models]") {
+  std::mt19937_64 rng(17);
+  for (const std::string& name : ModelRegistry::instance().names()) {
+    DYNAMIC_SECTION(name) {
+      const auto model = ModelRegistry::instance().find(name);
+      const int n = model->state_size(), m = model->control_size();
+      for (int trial = 0; trial < 10; ++trial) {
+        const Eigen::VectorXd x = random_vector(rng, n, 5.0), u = random_vector(rng, m, 10.0),
+                              psi = random_vector(rng, n, 1.0);
+        ModelSecondOrder d;
+        model->hamiltonian_second_order(x.data(), u.data(), psi.data(), d);
+        Eigen::MatrixXd A, B;
+        model->jacobians(x.data(), u.data(), A, B);
+        Eigen::VectorXd f(n);
+        model->dynamics(x.data(), u.data(), f.data());
+        REQUIRE((d.f - f).norm() < 1e-14);
+        REQUIRE((d.A - A).norm() < 1e-14);
+        REQUIRE((d.B - B).norm() < 1e-14);
+        // ∂h/∂x = Aᵀψ differenced in x and u (central differences, error ≈ 1e-10 at h = 1e-6).
+        const double h = 1e-6;
+        const auto grad_x = [&](const Eigen::VectorXd& xs, const Eigen::VectorXd& us) {
+          Eigen::MatrixXd As, Bs;
+          model->jacobians(xs.data(), us.data(), As, Bs);
+          return Eigen::VectorXd(As.transpose() * psi);
+        };
+        for (int k = 0; k < n; ++k) {
+          Eigen::VectorXd xp = x, xm = x;
+          xp[k] += h;
+          xm[k] -= h;
+          const Eigen::VectorXd fd = (grad_x(xp, u) - grad_x(xm, u)) / (2 * h);
+          for (int r = 0; r < n; ++r) REQUIRE(d.h_xx(r, k) == Approx(fd[r]).margin(1e-7));
+        }
+        for (int k = 0; k < m; ++k) {
+          Eigen::VectorXd up = u, um = u;
+          up[k] += h;
+          um[k] -= h;
+          const Eigen::VectorXd fd = (grad_x(x, up) - grad_x(x, um)) / (2 * h);
+          for (int r = 0; r < n; ++r) REQUIRE(d.h_xu(r, k) == Approx(fd[r]).margin(1e-7));
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("the differential drive's closed forms are SPEC §3", "[models]") {
   const auto dd = ModelRegistry::instance().find("differential_drive");
   const double x[3] = {1.0, 2.0, 0.7}, u[2] = {3.0, -5.0}, psi[3] = {0.3, -0.4, 0.5};

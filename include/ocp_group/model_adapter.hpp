@@ -10,7 +10,8 @@
 // and optionally the closed forms
 //   static void state_costate(const double* x, const double* u, const double* psi, double* dx, double* dpsi);
 //   static void switching(const double* x, const double* psi, double* sigma);
-// Jacobians come from Eigen's forward-mode AutoDiffScalar applied to the templated dynamics.
+// Jacobians come from Eigen's forward-mode AutoDiffScalar applied to the templated dynamics; second
+// derivatives from the same scalar nested in itself.
 #include "ocp_group/robot_model.hpp"  // brings Eigen/Dense, which AutoDiff needs first
 
 #include <unsupported/Eigen/AutoDiff>
@@ -91,6 +92,40 @@ class ModelAdapter final : public RobotModel {
     const ControlVec zero = ControlVec::Zero();
     const Eigen::Matrix<double, N, C> B = control_jacobian(x, zero.data());
     Eigen::Map<ControlVec>{sigma} = M::kSwitchingGain * B.transpose() * Eigen::Map<const StateVec>(psi);
+  }
+
+  void hamiltonian_second_order(const double* x, const double* u, const double* psi,
+                                ModelSecondOrder& out) const override {
+    constexpr int K = N + C;  // derivatives with respect to (x, u)
+    using Inner = Eigen::AutoDiffScalar<Eigen::Matrix<double, K, 1>>;
+    using Outer = Eigen::AutoDiffScalar<Eigen::Matrix<Inner, K, 1>>;
+    const auto seed = [](double v, int i) {
+      Outer s;
+      s.value() = Inner(v, K, i);
+      for (int k = 0; k < K; ++k) s.derivatives()[k] = Inner(k == i ? 1.0 : 0.0, Eigen::Matrix<double, K, 1>::Zero());
+      return s;
+    };
+    Eigen::Matrix<Outer, N, 1> xa, fa;
+    Eigen::Matrix<Outer, C, 1> ua;
+    for (int i = 0; i < N; ++i) xa[i] = seed(x[i], i);
+    for (int i = 0; i < C; ++i) ua[i] = seed(u[i], N + i);
+    M::dynamics(xa, ua, fa);
+    out.f.resize(N);
+    out.A.resize(N, N);
+    out.B.resize(N, C);
+    out.h_xx.setZero(N, N);
+    out.h_xu.setZero(N, C);
+    for (int r = 0; r < N; ++r) {
+      out.f[r] = fa[r].value().value();
+      const Eigen::Matrix<double, K, 1>& grad = fa[r].value().derivatives();
+      out.A.row(r) = grad.template head<N>().transpose();
+      out.B.row(r) = grad.template tail<C>().transpose();
+      for (int k = 0; k < N; ++k) {
+        const Eigen::Matrix<double, K, 1>& hess_row = fa[r].derivatives()[k].derivatives();
+        out.h_xx.row(k) += psi[r] * hess_row.template head<N>().transpose();
+        out.h_xu.row(k) += psi[r] * hess_row.template tail<C>().transpose();
+      }
+    }
   }
 
  private:

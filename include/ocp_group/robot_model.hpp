@@ -9,6 +9,13 @@
 
 namespace ocp_group {
 
+// Second-order data of a model's share of the Hamiltonian, h(x, u) = ψᵀf(x, u), at one (x, u, ψ):
+// f, A = ∂f/∂x, B = ∂f/∂u, h_xx = ∂²h/∂x², h_xu = ∂²h/∂x∂u. The smoothed extremal's Jacobian needs them.
+struct ModelSecondOrder {
+  Eigen::VectorXd f;
+  Eigen::MatrixXd A, B, h_xx, h_xu;
+};
+
 class RobotModel {
  public:
   virtual ~RobotModel() = default;
@@ -38,6 +45,9 @@ class RobotModel {
   virtual void state_costate_autodiff(const double* x, const double* u, const double* psi, double* dx,
                                       double* dpsi) const = 0;
   virtual void switching_autodiff(const double* x, const double* psi, double* sigma) const = 0;
+  // ModelSecondOrder at (x, u, ψ) by nested automatic differentiation.
+  virtual void hamiltonian_second_order(const double* x, const double* u, const double* psi,
+                                        ModelSecondOrder& out) const = 0;
 };
 
 }  // namespace ocp_group
