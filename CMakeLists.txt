@@ -52,6 +52,9 @@ add_library(ocp_group_lib STATIC
   src/worker_pool.cpp
   src/modified_soma.cpp
   src/verification.cpp
+  src/smoothed_hamiltonian.cpp
+  src/multiple_shooting.cpp
+  src/indirect_shooting.cpp
   src/solve.cpp
   src/output.cpp
 )
