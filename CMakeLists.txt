@@ -55,6 +55,7 @@ add_library(ocp_group_lib STATIC
   src/smoothed_hamiltonian.cpp
   src/multiple_shooting.cpp
   src/indirect_shooting.cpp
+  src/extremal_continuation.cpp
   src/solve.cpp
   src/output.cpp
 )
