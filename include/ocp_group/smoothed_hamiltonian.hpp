@@ -22,11 +22,8 @@ class SmoothedHamiltonian {
   const Group& group() const { return *group_; }
   int state_size() const { return n_; }
   int control_size() const { return m_; }
-  double epsilon() const { return epsilon_; }
-  double penalty_a() const { return a_; }
-  double penalty_b() const { return b_; }
 
-  // σ = Bᵀψ and the smoothed control u at z = (x, ψ).
+  // σ = Bᵀψ (for the differential drive ½(W ± ψ_θ)) and the smoothed control u at z = (x, ψ).
   void control(const double* z, double* u, double* sigma) const;
   double value(const double* z) const;
   // dz = (f(x, u), −∂H/∂x).
