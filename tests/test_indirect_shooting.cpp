@@ -412,4 +412,27 @@ TEST_CASE("the paper's problem reaches its smoothed extremal by homotopy", "[sho
   REQUIRE(e.collision_penalty > 1e-3);  // … while the robots touch
   REQUIRE((e.node_states.back() - paper_problem().group.target_state()).norm() < 1e-10);
   REQUIRE(e.iterations <= 10);  // the last step, from ε = 10^-2.5
+
+  // A direct solution's accuracy, emulated: 51 samples of this extremal with errors of 1e-3 in the
+  // states and t_f and 5e-5 (0.1 %) in the costates. The study needed 6 iterations from its NLP.
+  ExtremalGuess coarse;
+  coarse.final_time = e.final_time * (1 + 1e-3);
+  for (int i = 0; i <= 50; ++i) {
+    const ExtremalSample& sample = e.trajectory[(e.trajectory.size() - 1) * i / 50];
+    Eigen::VectorXd x = sample.x, psi = sample.psi;
+    for (int c = 0; c < 6; ++c) {
+      x[c] += 1e-3 * std::sin(17.0 * i + c);
+      psi[c] += 5e-5 * std::cos(13.0 * i + c);
+    }
+    coarse.times.push_back(sample.t);
+    coarse.states.push_back(x);
+    coarse.costates.push_back(psi);
+  }
+  IndirectShootingSettings s;
+  s.epsilon = 1e-3;
+  s.substeps = 200;
+  const IndirectShootingResult again = solve_indirect_shooting(paper_problem().group, 2.0, 2.0, coarse, s);
+  REQUIRE(again.converged);
+  REQUIRE(again.iterations <= 8);
+  REQUIRE(again.objective == Approx(e.objective).margin(1e-9));
 }
