@@ -54,6 +54,7 @@ int newton(const MultipleShooting& system, const IndirectShootingSettings& s, Ei
   for (;; ++iterations) {
     system.residual_jacobian(w, r, jac);
     out.residual_norm = r.lpNorm<Eigen::Infinity>();
+    if (iterations == 0) out.initial_residual_norm = out.residual_norm;
     if (!std::isfinite(out.residual_norm)) {
       out.message = "the residual is not finite";
       return iterations;

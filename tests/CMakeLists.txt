@@ -10,6 +10,7 @@ add_executable(ocp_group_tests
   test_problem_loader.cpp
   test_indirect.cpp
   test_indirect_shooting.cpp
+  test_extremal_continuation.cpp
   test_direct.cpp
   test_soma.cpp
   test_cli.cpp

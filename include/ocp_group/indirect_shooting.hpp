@@ -43,7 +43,8 @@ struct ExtremalSample {
 struct IndirectShootingResult {
   bool converged = false;
   int iterations = 0;
-  double residual_norm = 0.0;  // max-norm of the shooting residual
+  double initial_residual_norm = 0.0;  // at the guess: how far it is from an extremal
+  double residual_norm = 0.0;          // max-norm of the shooting residual at the end
   double final_time = 0.0;
   std::vector<Eigen::VectorXd> node_states, node_costates;  // at t_k = k·t_f/M, k = 0 … M
   std::vector<ExtremalSample> trajectory;  // every RK4 substep, arc by arc
