@@ -11,7 +11,8 @@ MultipleShooting::MultipleShooting(const SmoothedHamiltonian& hamiltonian, int i
       substeps_(substeps),
       x0_(hamiltonian.group().initial_state()),
       xf_(hamiltonian.group().target_state()) {
-  if (intervals < 1 || substeps < 1) throw std::invalid_argument("MultipleShooting: intervals and substeps must be ≥ 1");
+  if (intervals < 1 || substeps < 1)
+    throw std::invalid_argument("MultipleShooting: intervals and substeps must be at least 1");
 }
 
 Eigen::VectorXd MultipleShooting::pack(const std::vector<Eigen::VectorXd>& nodes, double final_time) const {
@@ -69,7 +70,8 @@ void MultipleShooting::integrate_arc_sensitivity(Eigen::VectorXd& z, double fina
   Y.leftCols(d).setIdentity();
   Eigen::VectorXd f(d), zs(d), dz(d);
   Eigen::MatrixXd jac(d, d), Ys(d, d + 1), dY(d, d + 1), K(d, d + 1);
-  const auto stage = [&](const Eigen::VectorXd& zi, const Eigen::MatrixXd& Yi, Eigen::VectorXd& k, Eigen::MatrixXd& Ki) {
+  const auto stage = [&](const Eigen::VectorXd& zi, const Eigen::MatrixXd& Yi, Eigen::VectorXd& k,
+                         Eigen::MatrixXd& Ki) {
     h_->flow_jacobian(zi.data(), f.data(), jac);
     k = final_time * f;
     Ki.noalias() = final_time * jac * Yi;

@@ -94,7 +94,8 @@ ContinuationResult paper_problem_by_homotopy() {
     x.segment<2>(3) -= across;
   }
   const double a = paper.cost.a, b = paper.cost.b;
-  if (follow([&](double l) { return ShootingProblem{shifted(1.2 * (1 - l), 0.0), a, b, s}; }, apart, {0.2, 1e-2, 1.5}) &&
+  if (follow([&](double l) { return ShootingProblem{shifted(1.2 * (1 - l), 0.0), a, b, s}; }, apart,
+             {0.2, 1e-2, 1.5}) &&
       follow([&](double l) { return ShootingProblem{shifted(0.0, l), a, b, s}; }, guess_from(stage.extremal),
              {0.1, 1e-3, 1.5}) &&
       follow(
