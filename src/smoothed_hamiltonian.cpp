@@ -23,7 +23,9 @@ SmoothedHamiltonian::SmoothedHamiltonian(const Group& group, double a, double b,
   const Eigen::VectorXd lo = group.control_lower(), hi = group.control_upper();
   centre_ = 0.5 * (hi + lo);
   radius_ = 0.5 * (hi - lo);
-  scratch_.resize(group.robot_count());
+  second_order_.resize(group.robot_count());
+  state_jac_.resize(group.robot_count());
+  control_jac_.resize(group.robot_count());
   u_.resize(m_);
   sigma_.resize(m_);
 }
@@ -31,12 +33,12 @@ SmoothedHamiltonian::SmoothedHamiltonian(const Group& group, double a, double b,
 void SmoothedHamiltonian::control(const double* z, double* u, double* sigma) const {
   const Group& g = *group_;
   const double* psi = z + n_;
-  Eigen::MatrixXd A, B;
   for (int j = 0; j < g.robot_count(); ++j) {
     const int o = g.state_offset(j), c = g.control_offset(j);
     const RobotModel& model = *g.robot(j).model;
     // Control-affine: B does not depend on u.
-    model.jacobians(z + o, centre_.data() + c, A, B);
+    const Eigen::MatrixXd& B = control_jac_[j];
+    model.jacobians(z + o, centre_.data() + c, state_jac_[j], control_jac_[j]);
     Eigen::Map<Eigen::VectorXd>(sigma + c, B.cols()) =
         B.transpose() * Eigen::Map<const Eigen::VectorXd>(psi + o, B.rows());
   }
@@ -96,27 +98,31 @@ void SmoothedHamiltonian::flow_jacobian(const double* z, double* dz, Eigen::Matr
     const int o = g.state_offset(j), c = g.control_offset(j);
     const RobotModel& model = *g.robot(j).model;
     const int nj = model.state_size(), mj = model.control_size();
-    ModelSecondOrder& d = scratch_[j];
+    ModelSecondOrder& d = second_order_[j];
     model.hamiltonian_second_order(z + o, u_.data() + c, z + n + o, d);
     // ∂u/∂z = D ∂σ/∂z with D = r(1 − tanh²)/ε, ∂σ/∂x = h_xuᵀ, ∂σ/∂ψ = Bᵀ.
-    Eigen::VectorXd D(mj);
+    gain_.resize(mj);
     for (int i = 0; i < mj; ++i) {
       const double t = std::tanh(sigma_[c + i] / epsilon_);
-      D[i] = radius_[c + i] * (1.0 - t * t) / epsilon_;
+      gain_[i] = radius_[c + i] * (1.0 - t * t) / epsilon_;
     }
-    const Eigen::MatrixXd BD = d.B * D.asDiagonal(), HD = d.h_xu * D.asDiagonal();
+    control_gain_.noalias() = d.B * gain_.asDiagonal();
+    costate_gain_.noalias() = d.h_xu * gain_.asDiagonal();
     const Eigen::Map<const Eigen::VectorXd> psi(z + n + o, nj);
     Eigen::Map<Eigen::VectorXd>(dz + o, nj) = d.f;
-    Eigen::Map<Eigen::VectorXd>(dz + n + o, nj) = -d.A.transpose() * psi;
-    jacobian.block(o, o, nj, nj) = d.A + BD * d.h_xu.transpose();
-    jacobian.block(o, n + o, nj, nj) = BD * d.B.transpose();
-    jacobian.block(n + o, o, nj, nj) = -d.h_xx - HD * d.h_xu.transpose();
-    jacobian.block(n + o, n + o, nj, nj) = -d.A.transpose() - HD * d.B.transpose();
+    Eigen::Map<Eigen::VectorXd>(dz + n + o, nj).noalias() = -d.A.transpose() * psi;
+    jacobian.block(o, o, nj, nj) = d.A;
+    jacobian.block(o, o, nj, nj).noalias() += control_gain_ * d.h_xu.transpose();
+    jacobian.block(o, n + o, nj, nj).noalias() = control_gain_ * d.B.transpose();
+    jacobian.block(n + o, o, nj, nj) = -d.h_xx;
+    jacobian.block(n + o, o, nj, nj).noalias() -= costate_gain_ * d.h_xu.transpose();
+    jacobian.block(n + o, n + o, nj, nj) = -d.A.transpose();
+    jacobian.block(n + o, n + o, nj, nj).noalias() -= costate_gain_ * d.B.transpose();
   }
   g.penalties(z, a_, b_, dz + n, nullptr, nullptr);
-  Eigen::MatrixXd hess = Eigen::MatrixXd::Zero(n, n);
-  penalty_hessian(z, hess);
-  jacobian.block(n, 0, n, n) += hess;
+  penalty_hessian_.setZero(n, n);
+  penalty_hessian(z, penalty_hessian_);
+  jacobian.block(n, 0, n, n) += penalty_hessian_;
 }
 
 void SmoothedHamiltonian::penalty_hessian(const double* x, Eigen::MatrixXd& hess) const {

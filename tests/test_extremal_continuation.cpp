@@ -6,6 +6,7 @@
 #include "ocp_group/example_problems.hpp"
 #include "ocp_group/extremal_continuation.hpp"
 #include "ocp_group/model_registry.hpp"
+#include "test_helpers.hpp"
 
 using namespace ocp_group;
 
@@ -116,6 +117,10 @@ ContinuationResult paper_problem_by_homotopy() {
 }  // namespace
 
 TEST_CASE("the paper's problem reaches its smoothed extremal by homotopy", "[shooting][paper]") {
+  if (test::sanitized()) {  // about 3 minutes there; the other shooting tests run the same code
+    WARN("skipped under the sanitizers");
+    return;
+  }
   const ContinuationResult r = paper_problem_by_homotopy();
   INFO(r.message);
   REQUIRE(r.converged);

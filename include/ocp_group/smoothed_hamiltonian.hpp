@@ -43,8 +43,11 @@ class SmoothedHamiltonian {
   double a_, b_, epsilon_;
   int n_, m_;
   Eigen::VectorXd centre_, radius_;
-  mutable std::vector<ModelSecondOrder> scratch_;
-  mutable Eigen::VectorXd u_, sigma_;
+  // Scratch, so that the integrators' inner loop does not allocate.
+  mutable std::vector<ModelSecondOrder> second_order_;
+  mutable std::vector<Eigen::MatrixXd> state_jac_, control_jac_;
+  mutable Eigen::VectorXd u_, sigma_, gain_;
+  mutable Eigen::MatrixXd control_gain_, costate_gain_, penalty_hessian_;
 };
 
 }  // namespace ocp_group
