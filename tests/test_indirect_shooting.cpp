@@ -252,6 +252,23 @@ TEST_CASE("indirect shooting finds the minimum-time double integrator's extremal
   }
 }
 
+TEST_CASE("single shooting (M = 1) and multiple shooting find the same extremal", "[shooting]") {
+  const Group g = double_integrator_group();
+  IndirectShootingSettings s;
+  s.epsilon = 1e-2;
+  s.intervals = 1;
+  s.substeps = 2000;
+  const IndirectShootingResult single = solve_indirect_shooting(g, 0.0, 0.0, perturbed_double_integrator_guess(), s);
+  s.intervals = 20;
+  s.substeps = 100;
+  const IndirectShootingResult multiple = solve_indirect_shooting(g, 0.0, 0.0, perturbed_double_integrator_guess(), s);
+  REQUIRE(single.converged);
+  REQUIRE(multiple.converged);
+  REQUIRE(single.node_states.size() == 2);
+  REQUIRE(single.final_time == Approx(multiple.final_time).margin(1e-12));  // same RK4 step: same discrete map
+  REQUIRE((single.node_costates[0] - multiple.node_costates[0]).norm() < 1e-10);
+}
+
 TEST_CASE("two differential-drive robots with the collision penalty active converge to a smoothed extremal",
           "[shooting]") {
   const Group g = side_by_side_group();
