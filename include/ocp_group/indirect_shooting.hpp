@@ -36,7 +36,7 @@ struct IndirectShootingSettings {
 struct ExtremalSample {
   double t = 0.0;
   Eigen::VectorXd x, u, psi;
-  Eigen::VectorXd sigma;  // ∂H/∂u
+  Eigen::VectorXd sigma;  // ∂H/∂u, without the search's switching gain: ½(W ± ψ_θ) for the differential drive
   double hamiltonian = 0.0;  // H_ε
 };
 
