@@ -68,6 +68,10 @@ add_library(ocp_group_lib STATIC
   src/time_scale.cpp
   src/route_refinement.cpp
   src/constraint_check.cpp
+  src/smoothed_hamiltonian.cpp
+  src/multiple_shooting.cpp
+  src/indirect_shooting.cpp
+  src/extremal_continuation.cpp
   src/solve.cpp
   src/output.cpp
   src/output_directory.cpp
