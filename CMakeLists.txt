@@ -72,6 +72,7 @@ add_library(ocp_group_lib STATIC
   src/multiple_shooting.cpp
   src/indirect_shooting.cpp
   src/extremal_continuation.cpp
+  src/extremal_stage.cpp
   src/solve.cpp
   src/output.cpp
   src/output_directory.cpp

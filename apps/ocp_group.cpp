@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   CLI::App app{"ocp_group: minimum-time controls for a group of robots (indirect PMP or direct method, modified SOMA)"};
   app.set_version_flag("--version", std::string("ocp_group ") + kVersion);
   std::string method_name = "pmp", problem_path = default_problem(), out_dir = "out";
-  std::string integrator_name, objective_name, evaluate_text, refine_name, constraints_name;
+  std::string integrator_name, objective_name, evaluate_text, refine_name, constraints_name, extremal_name;
   std::string seed_text, max_evaluations_text;
   int intervals = -1, starts = -1;
   double margin = -1.0;
@@ -125,6 +125,9 @@ int main(int argc, char** argv) {
   app.add_option("--constraints", constraints_name,
                  "refinement objective: soft (the paper's penalised J, default) or hard (min t_f with phi <= 0, chi <= 0)")
       ->check(CLI::IsMember({"soft", "hard"}));
+  app.add_option("--extremal", extremal_name,
+                 "PMP extremal by indirect shooting after the refinement: auto (for --method pmp), always, never")
+      ->check(CLI::IsMember({"auto", "always", "never"}));
   app.add_option("--margin", margin, "hard constraints: extra clearance beyond the radii and d")->check(CLI::Range(0.0, 1e3));
   app.add_option("--intervals", intervals, "refinement: multiple-shooting intervals N")->check(CLI::Range(2, 5000));
   app.add_option("--starts", starts, "refinement: distinct routes refined")->check(CLI::Range(1, 64));
@@ -163,6 +166,10 @@ int main(int argc, char** argv) {
     if (!constraints_name.empty())
       problem.refine.transcription.mode = constraints_name == "hard" ? ConstraintMode::kHard : ConstraintMode::kSoft;
     if (margin >= 0.0) problem.refine.transcription.margin = margin;
+    if (!extremal_name.empty())
+      problem.refine.extremal = extremal_name == "auto"     ? ExtremalUse::kAuto
+                                : extremal_name == "always" ? ExtremalUse::kAlways
+                                                            : ExtremalUse::kNever;
     if (intervals > 0) problem.refine.transcription.intervals = intervals;
     if (starts > 0) problem.refine.starts = starts;
     // The command line's overrides are checked by the same rules as the file.

@@ -16,6 +16,20 @@ void HeldControl::at(double t, double* u) const {
   std::copy(values_[k].begin(), values_[k].end(), u);
 }
 
+InterpolatedControl::InterpolatedControl(std::vector<double> times, std::vector<std::vector<double>> values)
+    : times_(std::move(times)), values_(std::move(values)) {}
+
+void InterpolatedControl::at(double t, double* u) const {
+  const std::size_t k = std::upper_bound(times_.begin(), times_.end(), t) - times_.begin();
+  if (k == 0 || k == times_.size()) {
+    const auto& v = values_[k == 0 ? 0 : times_.size() - 1];
+    std::copy(v.begin(), v.end(), u);
+    return;
+  }
+  const double w = (t - times_[k - 1]) / (times_[k] - times_[k - 1]);
+  for (std::size_t i = 0; i < values_[k].size(); ++i) u[i] = values_[k - 1][i] + w * (values_[k][i] - values_[k - 1][i]);
+}
+
 ControlledStateSystem::ControlledStateSystem(const Problem& problem, const ControlSignal& control)
     : problem_(problem), control_(control), n_(problem.group.state_size()), u_(problem.group.control_size()) {}
 

@@ -157,6 +157,10 @@ void emit_problem(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "tolerance" << YAML::Value << r.tolerance;
   e << YAML::Key << "max_seconds" << YAML::Value << r.max_seconds;
   e << YAML::Key << "margin_rounds" << YAML::Value << r.margin_rounds;
+  e << YAML::Key << "extremal" << YAML::Value << to_string(r.extremal);
+  e << YAML::Key << "extremal_epsilon" << YAML::Value << r.extremal_epsilon;
+  e << YAML::Key << "extremal_intervals" << YAML::Value << r.extremal_intervals;
+  e << YAML::Key << "extremal_substeps" << YAML::Value << r.extremal_substeps;
   e << YAML::EndMap;
   e << YAML::EndMap;
 }
@@ -205,6 +209,37 @@ void emit_refinement(YAML::Emitter& e, const Solution& s) {
     e << YAML::EndMap;
   }
   e << YAML::EndSeq;
+  e << YAML::EndMap;
+}
+
+// The PMP stage: the shooting residual, H_ε drift, ε, M, and the comparison with the NLP.
+void emit_extremal(YAML::Emitter& e, const Solution& s) {
+  const ExtremalReport& x = s.extremal;
+  const IndirectShootingResult& r = x.result;
+  e << YAML::Key << "extremal" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "method" << YAML::Value
+    << "indirect multiple shooting of the smoothed penalty Hamiltonian, u = c + r tanh(sigma/eps), damped Newton, "
+       "started from the NLP's states and multipliers";
+  e << YAML::Key << "adopted" << YAML::Value << s.extremal_adopted;
+  e << YAML::Key << "converged" << YAML::Value << r.converged;
+  e << YAML::Key << "epsilon" << YAML::Value << x.settings.epsilon;
+  e << YAML::Key << "intervals" << YAML::Value << x.settings.intervals;
+  e << YAML::Key << "substeps" << YAML::Value << x.settings.substeps;
+  e << YAML::Key << "newton_iterations" << YAML::Value << r.iterations;
+  e << YAML::Key << "initial_residual" << YAML::Value << r.initial_residual_norm;
+  e << YAML::Key << "residual" << YAML::Value << r.residual_norm;
+  e << YAML::Key << "hamiltonian_drift" << YAML::Value << r.hamiltonian_drift;
+  e << YAML::Key << "J" << YAML::Value << r.objective;
+  e << YAML::Key << "t_f" << YAML::Value << r.final_time;
+  e << YAML::Key << "verified_J" << YAML::Value << x.verification.J;
+  e << YAML::Key << "nlp_J" << YAML::Value << x.nlp_J;
+  e << YAML::Key << "J_difference_to_nlp" << YAML::Value << r.objective - x.nlp_J;
+  e << YAML::Key << "max_state_distance_to_nlp" << YAML::Value << x.max_state_distance;
+  e << YAML::Key << "singular_fraction" << YAML::Value << r.singular_fraction;
+  e << YAML::Key << "nlp_sign_agreement" << YAML::Value << x.sign_agreement;
+  e << YAML::Key << "nlp_bang_samples" << YAML::Value << x.bang_samples;
+  e << YAML::Key << "seconds" << YAML::Value << x.seconds;
+  e << YAML::Key << "message" << YAML::Value << x.message;
   e << YAML::EndMap;
 }
 
@@ -294,6 +329,7 @@ std::string summary_yaml(const Problem& problem, const Solution& s, const RunInf
     e << YAML::Key << "restarts" << YAML::Value << s.search.restarts;
   }
   if (s.refinement.ran) emit_refinement(e, s);
+  if (s.extremal.ran) emit_extremal(e, s);
   e << YAML::Key << "wall_seconds" << YAML::Value << s.wall_seconds;
   e << YAML::Key << "seed" << YAML::Value << info.seed;
   e << YAML::Key << "threads" << YAML::Value << info.threads;

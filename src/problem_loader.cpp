@@ -220,7 +220,8 @@ void fail_if_invalid(const Entry& section, const Settings& settings) {
 
 void read_refine(const Entry& e, RefineSettings& r) {
   e.expect_map({"enabled", "constraints", "intervals", "substeps", "margin", "starts", "geometric_starts",
-                "search_generations", "max_iterations", "tolerance", "max_seconds", "margin_rounds"});
+                "search_generations", "max_iterations", "tolerance", "max_seconds", "margin_rounds", "extremal",
+                "extremal_epsilon", "extremal_intervals", "extremal_substeps"});
   auto flag = [&](const char* key, bool& out) {
     if (!e[key].defined()) return;
     const Entry f = e.required(key);
@@ -236,6 +237,16 @@ void read_refine(const Entry& e, RefineSettings& r) {
     else if (c.text() == "hard") r.transcription.mode = ConstraintMode::kHard;
     else c.fail("unknown constraints '" + c.text() + "'; allowed: soft, hard");
   }
+  if (e["extremal"].defined()) {
+    const Entry x = e.required("extremal");
+    if (x.text() == "auto") r.extremal = ExtremalUse::kAuto;
+    else if (x.text() == "always") r.extremal = ExtremalUse::kAlways;
+    else if (x.text() == "never") r.extremal = ExtremalUse::kNever;
+    else x.fail("unknown extremal '" + x.text() + "'; allowed: auto, always, never");
+  }
+  e.optional("extremal_epsilon", r.extremal_epsilon);
+  e.optional("extremal_intervals", r.extremal_intervals);
+  e.optional("extremal_substeps", r.extremal_substeps);
   e.optional("intervals", r.transcription.intervals);
   e.optional("substeps", r.transcription.substeps);
   e.optional("margin", r.transcription.margin);

@@ -11,6 +11,15 @@
 
 namespace ocp_group {
 
+const char* to_string(ExtremalUse use) {
+  switch (use) {
+    case ExtremalUse::kAuto: return "auto";
+    case ExtremalUse::kAlways: return "always";
+    case ExtremalUse::kNever: return "never";
+  }
+  return "unknown";
+}
+
 bool RefineSettings::IsValid(std::string* why) const {
   std::ostringstream err;
   std::string t;
@@ -22,6 +31,12 @@ bool RefineSettings::IsValid(std::string* why) const {
   if (!(max_seconds > 0.0 && max_seconds <= 86400.0))
     err << "max_seconds must be in (0, 86400], got " << max_seconds << "; ";
   if (search_generations < 0) err << "search_generations must be >= 0 (0: the method's), got " << search_generations << "; ";
+  if (!(extremal_epsilon >= 1e-8 && extremal_epsilon <= 1.0))
+    err << "extremal_epsilon must be in [1e-8, 1], got " << extremal_epsilon << "; ";
+  if (extremal_intervals < 1 || extremal_intervals > 2000)
+    err << "extremal_intervals must be in [1, 2000], got " << extremal_intervals << "; ";
+  if (extremal_substeps < 1 || extremal_substeps > 100000)
+    err << "extremal_substeps must be in [1, 100000], got " << extremal_substeps << "; ";
   if (margin_rounds < 0 || margin_rounds > 10) err << "margin_rounds must be in [0, 10], got " << margin_rounds << "; ";
   const std::string s = err.str();
   if (why) *why = s.empty() ? "" : s.substr(0, s.size() - 2);

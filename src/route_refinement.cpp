@@ -49,6 +49,7 @@ RefinedStart refine_one(const Problem& p, const RefinementCandidate& candidate, 
     out.nlp = solve_transcription(tr, z0, settings, stop);
     out.nlp.route = candidate.route;
     out.nlp.search_value = candidate.search_value;
+    out.transcription = ts;
     if (out.nlp.z.size() != tr.variable_count()) out.nlp.z = z0;
     out.trajectory = trajectory_of(tr, out.nlp.z);
     Evaluation nlp_value;

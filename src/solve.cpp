@@ -118,6 +118,34 @@ void adopt_refined(const Problem& problem, Solution& s) {
   s.message = msg.str();
 }
 
+// The converged extremal becomes the result of --method pmp: a PMP extremal of the smoothed penalty
+// Hamiltonian with its costates and switching functions.
+void adopt_extremal(const Problem& problem, const ShootingEvaluator& evaluator, Solution& s) {
+  const ExtremalReport& x = s.extremal;
+  s.extremal_adopted = true;
+  s.evaluation = Evaluation{};
+  s.evaluation.status = EvaluationStatus::kEarlyStop;
+  s.evaluation.t_f = x.result.final_time;
+  s.evaluation.p_phi = x.result.obstacle_penalty;
+  s.evaluation.p_chi = x.result.collision_penalty;
+  s.evaluation.F = s.evaluation.p_phi + s.evaluation.p_chi;
+  s.evaluation.J = x.result.objective;
+  s.evaluation.objective = problem.cost.objective == ObjectiveKind::kTime ? s.evaluation.J : s.evaluation.F;
+  s.verification = x.verification;
+  s.verification.hamiltonian_drift = x.result.hamiltonian_drift;
+  s.trajectory = trajectory_of(x.result, problem.group.state_size(), problem.group.control_size());
+  s.trajectory_columns = evaluator.trajectory_columns();
+  s.trajectory_columns.push_back("H_eps");  // trajectory_of appends H_ε to every row
+  s.status = SolutionStatus::kLocallyOptimal;
+  s.message = "PMP extremal of the smoothed penalty Hamiltonian by indirect multiple shooting from the NLP's "
+              "multipliers: " + x.message + "; targets reached, independent simulation agrees";
+}
+
+bool wants_extremal(const Problem& p, Method method) {
+  if (p.refine.transcription.mode != ConstraintMode::kSoft) return false;  // the penalty Hamiltonian is the soft J's
+  return p.refine.extremal == ExtremalUse::kAlways || (p.refine.extremal == ExtremalUse::kAuto && method == Method::kPmp);
+}
+
 }  // namespace
 
 Solution solve(const Problem& problem, Method method, const SomaProgress& progress, const StopRequest& stop) {
@@ -150,6 +178,15 @@ Solution solve(const Problem& problem, Method method, const SomaProgress& progre
     s.refinement = refine_candidates(problem, candidates, problem.refine, stop);
     s.refinement.routes_seen = archive.archive().size();
     if (s.refinement.winner >= 0) adopt_refined(problem, s);
+    if (s.refined && s.status == SolutionStatus::kLocallyOptimal && wants_extremal(problem, method) && !(stop && stop())) {
+      IndirectShootingSettings is;
+      is.epsilon = problem.refine.extremal_epsilon;
+      is.intervals = problem.refine.extremal_intervals;
+      is.substeps = problem.refine.extremal_substeps;
+      s.extremal = certify_extremal(problem, s.refinement.starts[s.refinement.winner], is);
+      if (method == Method::kPmp && s.extremal.converged() && !s.extremal.verification.constraints.violated())
+        adopt_extremal(problem, *evaluator, s);
+    }
   }
   s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;

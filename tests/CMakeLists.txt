@@ -15,6 +15,7 @@ add_executable(ocp_group_tests
   test_soma.cpp
   test_cli.cpp
   test_refinement.cpp
+  test_extremal_stage.cpp
   test_validation.cpp
   test_hostile_input.cpp
   test_faults.cpp

@@ -30,6 +30,19 @@ class HeldControl final : public ControlSignal {
   std::vector<double> breakpoints_;
 };
 
+// A continuous control given by samples, linear between them: the replay of a smooth control law
+// (the smoothed extremal's), for which holding each sample would add an O(Δt) error.
+class InterpolatedControl final : public ControlSignal {
+ public:
+  InterpolatedControl(std::vector<double> times, std::vector<std::vector<double>> values);
+  void at(double t, double* u) const override;
+  std::span<const double> breakpoints() const override { return {}; }
+
+ private:
+  std::vector<double> times_;
+  std::vector<std::vector<double>> values_;
+};
+
 // z = [x (n), ∫Σμ²(φ), ∫Σμ²(χ)].
 class ControlledStateSystem final : public HybridSystem {
  public:

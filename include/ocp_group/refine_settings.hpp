@@ -23,6 +23,10 @@ struct TranscriptionSettings {
   bool IsValid(std::string* why) const;
 };
 
+// When the refined result is converged further into a PMP extremal (extremal_stage.hpp).
+enum class ExtremalUse { kAuto, kAlways, kNever };  // auto: for --method pmp
+const char* to_string(ExtremalUse use);
+
 struct RefineSettings {
   bool enabled = true;          // false: the paper's pure search (--refine none)
   int starts = 4;               // distinct routes of the search refined, best first
@@ -37,6 +41,13 @@ struct RefineSettings {
   // Hard mode: when the verified clearance is negative, the margin grows by the violation (plus the
   // current margin) and the start is solved again, at most this many times.
   int margin_rounds = 3;
+  // The indirect stage (soft constraints only): smoothing ε of the control law, shooting arcs M.
+  ExtremalUse extremal = ExtremalUse::kAuto;
+  double extremal_epsilon = 1e-3;
+  int extremal_intervals = 40;
+  // RK4 steps per arc: the penalties' kinks cost RK4 its order, and 200 keep H_ε's drift below 1e-6
+  // on the paper's problem (50 give 3e-5).
+  int extremal_substeps = 200;
 
   bool IsValid(std::string* why) const;
 };

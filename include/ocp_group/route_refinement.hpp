@@ -15,6 +15,7 @@ namespace ocp_group {
 
 struct RefinedStart {
   RefinementStart nlp;
+  TranscriptionSettings transcription;  // of the final solve
   Verification verification;   // CVODE replay of the NLP's controls
   bool feasible = false;       // targets reached; hard mode: clearances kept as well
   Trajectory trajectory;       // the NLP's nodes [t, X_k, U_k]

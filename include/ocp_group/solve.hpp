@@ -7,6 +7,7 @@
 
 #include "ocp_group/modified_soma.hpp"
 #include "ocp_group/problem.hpp"
+#include "ocp_group/extremal_stage.hpp"
 #include "ocp_group/route_refinement.hpp"
 #include "ocp_group/verification.hpp"
 
@@ -38,6 +39,8 @@ struct Solution {
   SomaResult search;
   RefinementReport refinement;  // ran only for searches with problem.refine.enabled
   bool refined = false;         // the result is the refinement's winner, not the search's best
+  ExtremalReport extremal;      // the PMP stage after the refinement (refine.extremal)
+  bool extremal_adopted = false;  // the result is that extremal
   long long failed_evaluations = 0;
   double wall_seconds = 0.0;
 
