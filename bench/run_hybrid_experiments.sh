@@ -7,7 +7,7 @@
 #
 # Series (seeds 1..N, 2 threads, every run verified by CVODE at rtol 1e-10):
 #   direct-soft, direct-hard, pmp-soft   the paper's problem
-#   layout-*                             the other problems in data/, 2 seeds each
+#   layout-*                             the other problems in data/, 1–2 seeds each
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=10
@@ -30,8 +30,11 @@ series() {  # name runs problem [options]
 series direct-soft $runs data/paper_two_robots.yaml --method direct
 series direct-hard $runs data/paper_two_robots.yaml --method direct --constraints hard
 series pmp-soft $runs data/paper_two_robots.yaml --method pmp
-for f in single_robot three_robot_crossing four_robot_swap eight_robot_circle; do
+for f in single_robot three_robot_crossing; do
   series "layout-$f" 2 "data/$f.yaml" --method direct
+done
+for f in four_robot_swap eight_robot_circle; do
+  series "layout-$f" 1 "data/$f.yaml" --method direct
 done
 /usr/bin/python3 bench/hybrid_report.py "$out" docs/results.md docs/figures
 echo "wrote docs/results.md" >&2

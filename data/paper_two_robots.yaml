@@ -44,8 +44,8 @@ optimizer:             # the paper's modified SOMA
   threads: 0           # 0: all hardware threads
 integrator:
   # RK4 with sample-and-hold control searches as well as CVODE at a tenth of the cost on this problem
-  # (docs/results.md); every result is verified by CVODE at rtol 1e-10 either way. The library's own
-  # default, for a file without this key, is cvode.
+  # (docs/paper-experiments.md); every result is verified by CVODE at rtol 1e-10 either way. It is
+  # also the library's default.
   type: rk4
   rtol: 1.0e-6
   atol: 1.0e-8
