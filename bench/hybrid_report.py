@@ -11,6 +11,8 @@ import sys
 
 import yaml
 
+from results_report import load_series as load  # noqa: E402  (same run-directory layout)
+
 J_STAR, J_TARGET = 1.7445, 1.762          # soft optimum (independent reference) and the 1 % target
 TF_HARD_STAR, TF_HARD_TARGET = 1.779, 1.797
 BOUNDS = {  # independent lower bounds of t_f: each robot alone in free space (docs/results.md)
@@ -19,21 +21,6 @@ BOUNDS = {  # independent lower bounds of t_f: each robot alone in free space (d
     "layout-four_robot_swap": ("each alone, (14.142 + π/2)/10", 1.571292),
     "layout-eight_robot_circle": ("each alone, (16 + π)/10 for the vertical pair", 1.914159),
 }
-
-
-def load(root, name):
-    d = os.path.join(root, name)
-    runs = []
-    if not os.path.isdir(d):
-        return runs
-    for r in sorted(os.listdir(d)):
-        p = os.path.join(d, r, "summary.yaml")
-        if os.path.isfile(p):
-            with open(p) as f:
-                s = yaml.safe_load(f)
-            s["_dir"] = os.path.join(d, r)
-            runs.append(s)
-    return runs
 
 
 def winner_route(s):

@@ -68,13 +68,7 @@ ExtremalReport certify_extremal(const Problem& p, const RefinedStart& start, con
   const IndirectShootingResult& r = report.result;
   if (!r.trajectory.empty()) {
     // Replay of the extremal's controls, held between its (dense) samples.
-    Evaluation e;
-    e.status = EvaluationStatus::kEarlyStop;
-    e.t_f = r.final_time;
-    e.p_phi = r.obstacle_penalty;
-    e.p_chi = r.collision_penalty;
-    e.F = e.p_phi + e.p_chi;
-    e.J = r.objective;
+    const Evaluation e = reached_evaluation(p, r.final_time, r.obstacle_penalty, r.collision_penalty);
     // The smoothed control is continuous: replay it linear between the samples (distinct times only).
     std::vector<double> times;
     std::vector<std::vector<double>> values;

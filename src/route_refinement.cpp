@@ -17,6 +17,18 @@ std::vector<std::string> state_control_columns(const Group& group) {
   return cols;
 }
 
+Evaluation reached_evaluation(const Problem& problem, double t_f, double p_phi, double p_chi) {
+  Evaluation e;
+  e.status = EvaluationStatus::kEarlyStop;
+  e.t_f = t_f;
+  e.p_phi = p_phi;
+  e.p_chi = p_chi;
+  e.F = p_phi + p_chi;
+  e.J = t_f + e.F;
+  e.objective = problem.cost.objective == ObjectiveKind::kTime ? e.J : e.F;
+  return e;
+}
+
 namespace {
 
 // Clearances the hard mode must keep; the soft mode trades them against time by its weights.
@@ -52,13 +64,7 @@ RefinedStart refine_one(const Problem& p, const RefinementCandidate& candidate, 
     out.transcription = ts;
     if (out.nlp.z.size() != tr.variable_count()) out.nlp.z = z0;
     out.trajectory = trajectory_of(tr, out.nlp.z);
-    Evaluation nlp_value;
-    nlp_value.status = EvaluationStatus::kEarlyStop;
-    nlp_value.t_f = out.nlp.t_f;
-    nlp_value.p_phi = out.nlp.p_phi;
-    nlp_value.p_chi = out.nlp.p_chi;
-    nlp_value.F = out.nlp.p_phi + out.nlp.p_chi;
-    nlp_value.J = out.nlp.J;
+    const Evaluation nlp_value = reached_evaluation(p, out.nlp.t_f, out.nlp.p_phi, out.nlp.p_chi);
     const auto control = recorded_controls(out.trajectory);
     out.verification = verify_controls(p, *control, nlp_value);
     const Verification& v = out.verification;

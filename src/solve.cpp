@@ -86,14 +86,7 @@ class ArchiveObserver {
 void adopt_refined(const Problem& problem, Solution& s) {
   const RefinedStart& w = s.refinement.starts[s.refinement.winner];
   s.refined = true;
-  s.evaluation = Evaluation{};
-  s.evaluation.status = EvaluationStatus::kEarlyStop;
-  s.evaluation.t_f = w.nlp.t_f;
-  s.evaluation.p_phi = w.nlp.p_phi;
-  s.evaluation.p_chi = w.nlp.p_chi;
-  s.evaluation.F = w.nlp.p_phi + w.nlp.p_chi;
-  s.evaluation.J = w.nlp.J;
-  s.evaluation.objective = problem.cost.objective == ObjectiveKind::kTime ? s.evaluation.J : s.evaluation.F;
+  s.evaluation = reached_evaluation(problem, w.nlp.t_f, w.nlp.p_phi, w.nlp.p_chi);
   s.verification = w.verification;
   s.trajectory = w.verification.trajectory;
   s.trajectory_columns = state_control_columns(problem.group);
@@ -123,14 +116,7 @@ void adopt_refined(const Problem& problem, Solution& s) {
 void adopt_extremal(const Problem& problem, const ShootingEvaluator& evaluator, Solution& s) {
   const ExtremalReport& x = s.extremal;
   s.extremal_adopted = true;
-  s.evaluation = Evaluation{};
-  s.evaluation.status = EvaluationStatus::kEarlyStop;
-  s.evaluation.t_f = x.result.final_time;
-  s.evaluation.p_phi = x.result.obstacle_penalty;
-  s.evaluation.p_chi = x.result.collision_penalty;
-  s.evaluation.F = s.evaluation.p_phi + s.evaluation.p_chi;
-  s.evaluation.J = x.result.objective;
-  s.evaluation.objective = problem.cost.objective == ObjectiveKind::kTime ? s.evaluation.J : s.evaluation.F;
+  s.evaluation = reached_evaluation(problem, x.result.final_time, x.result.obstacle_penalty, x.result.collision_penalty);
   s.verification = x.verification;
   s.verification.hamiltonian_drift = x.result.hamiltonian_drift;
   s.trajectory = trajectory_of(x.result, problem.group.state_size(), problem.group.control_size());

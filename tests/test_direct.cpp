@@ -9,15 +9,6 @@
 
 using namespace ocp_group;
 
-namespace {
-// Sec. 7 of the paper, with "8,2100" read as 8.2100 (SPEC §4).
-const std::vector<double> kPaperDirect = {
-    15.0129, 17.4687, 17.6772, 2.2532,   12.5488,  9.0041,  0.3886,  19.9999, 19.3899, 19.01849, -8.8472,
-    -15.2669, 10.5164, 19.9044, 16.5724, 18.0328,  17.5597, 18.3563, 16.8607, 8.2100,  -18.7127, 4.3724,
-    -8.9377, -0.7936, 10.6309,  18.9660, 18.4597,  18.9742, 17.2781, 14.6362, 18.4152, -13.7367, -2.8521,
-    17.0837, 18.1753, 17.5278,  9.4618,  19.5178,  17.6007, 11.3479, -0.6898, -5.4015, 19.9215,  9.6850,
-    0.6628};
-}  // namespace
 
 TEST_CASE("the paper's direct vector replays to t_f = 2.040", "[direct]") {
   Problem p = load_problem(test::source_path("data/paper_two_robots.yaml"));
@@ -29,7 +20,7 @@ TEST_CASE("the paper's direct vector replays to t_f = 2.040", "[direct]") {
       REQUIRE(ev.dimension() == 45);
       REQUIRE(ev.node_count() == 11);
       auto s = ev.make_scratch();
-      const Evaluation e = ev.evaluate(kPaperDirect, *s);
+      const Evaluation e = ev.evaluate(test::kPaperDirect, *s);
       INFO("t_f " << e.t_f << " sum_delta " << e.sum_delta << " F " << e.F << " " << e.message);
       REQUIRE(e.status == EvaluationStatus::kEarlyStop);
       REQUIRE(e.t_f == Approx(2.040).margin(0.005));

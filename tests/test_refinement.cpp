@@ -164,19 +164,13 @@ TEST_CASE("single robot in free space refines to the rotate-drive-rotate minimum
 }
 
 TEST_CASE("the paper's direct solution refines into its basin's local optimum, soft and hard", "[refine]") {
-  const std::vector<double> kPaperDirect = {
-      15.0129, 17.4687, 17.6772, 2.2532,   12.5488,  9.0041,  0.3886,  19.9999, 19.3899, 19.01849, -8.8472,
-      -15.2669, 10.5164, 19.9044, 16.5724, 18.0328,  17.5597, 18.3563, 16.8607, 8.2100,  -18.7127, 4.3724,
-      -8.9377, -0.7936, 10.6309,  18.9660, 18.4597,  18.9742, 17.2781, 14.6362, 18.4152, -13.7367, -2.8521,
-      17.0837, 18.1753, 17.5278,  9.4618,  19.5178,  17.6007, 11.3479, -0.6898, -5.4015, 19.9215,  9.6850,
-      0.6628};
   for (ConstraintMode mode : {ConstraintMode::kSoft, ConstraintMode::kHard}) {
     DYNAMIC_SECTION(to_string(mode)) {
       Problem p = paper_problem();
       p.integrator.kind = IntegratorKind::kRk4;
       p.refine.transcription.mode = mode;
       const DirectEvaluator ev(p);
-      RouteArchive::Entry start{"paper", 2.04975, Eigen::Map<const Eigen::VectorXd>(kPaperDirect.data(), 45)};
+      RouteArchive::Entry start{"paper", 2.04975, Eigen::Map<const Eigen::VectorXd>(test::kPaperDirect.data(), 45)};
       const RefinementReport r = refine_candidates(p, candidates_from_archive(ev, {start}), p.refine);
       REQUIRE(r.starts.size() == 1);
       const RefinedStart& s = r.starts[0];

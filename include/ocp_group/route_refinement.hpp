@@ -47,6 +47,10 @@ std::vector<RefinementCandidate> candidates_from_archive(const ShootingEvaluator
 // through itself without a collision, for any number of robots.
 std::vector<RefinementCandidate> straight_line_candidates(const Problem& problem, double t_f);
 
+// The Evaluation of a result that reaches its targets exactly (an NLP or extremal solution): t_f, the
+// penalty integrals, F = P_φ + P_χ, J = t_f + F and the objective the problem minimises.
+Evaluation reached_evaluation(const Problem& problem, double t_f, double p_phi, double p_chi);
+
 // Column names of a [t, x, u] trajectory row after t: "<robot>_<state>", then "<robot>_<control>".
 std::vector<std::string> state_control_columns(const Group& group);
 
