@@ -50,12 +50,23 @@ add_library(ocp_group_lib STATIC
   src/indirect_evaluator.cpp
   src/direct_evaluator.cpp
   src/worker_pool.cpp
+  src/batch_kernel.cpp
+  src/lanes/lanes_sse2.cpp
+  src/lanes/lanes_avx2.cpp
+  src/lanes/lanes_avx512.cpp
   src/modified_soma.cpp
   src/verification.cpp
   src/solve.cpp
   src/output.cpp
 )
 add_library(ocp_group::ocp_group ALIAS ocp_group_lib)
+# The lane kernels: one copy per instruction set, picked at run time (src/batch_kernel.cpp), so the
+# binary runs on any x86-64. Each uses its own namespace and no library header (lane_problem.hpp).
+set(OCP_LANE_FLAGS -fno-math-errno -ffp-contract=fast)
+set_source_files_properties(src/lanes/lanes_sse2.cpp PROPERTIES COMPILE_OPTIONS "${OCP_LANE_FLAGS}")
+set_source_files_properties(src/lanes/lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "${OCP_LANE_FLAGS};-mavx2;-mfma")
+set_source_files_properties(src/lanes/lanes_avx512.cpp PROPERTIES
+  COMPILE_OPTIONS "${OCP_LANE_FLAGS};-mavx512f;-mavx2;-mfma;-mprefer-vector-width=512")
 set_target_properties(ocp_group_lib PROPERTIES OUTPUT_NAME ocp_group EXPORT_NAME ocp_group)
 target_include_directories(ocp_group_lib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -31,6 +31,7 @@ DirectEvaluator::DirectEvaluator(const Problem& problem)
   space_.lower[d - 1] = problem.direct.shift_lower;
   space_.upper[d - 1] = problem.direct.shift_upper;
   for (int k = 1; k < nodes_; ++k) node_times_.push_back(k * problem.direct.dt);
+  enable_batch_kernel();
 }
 
 void DirectEvaluator::control_at(std::span<const double> q, double t, double* u) const {
@@ -77,7 +78,9 @@ std::vector<std::string> DirectEvaluator::trajectory_columns() const {
 }
 
 std::unique_ptr<EvaluatorScratch> DirectEvaluator::make_scratch(const IntegratorSettings* settings) const {
-  return std::make_unique<DirectScratch>(problem(), *this, settings ? *settings : problem().integrator);
+  auto s = std::make_unique<DirectScratch>(problem(), *this, settings ? *settings : problem().integrator);
+  s->problem_integrator = settings == nullptr;
+  return s;
 }
 
 Evaluation DirectEvaluator::evaluate(std::span<const double> q, EvaluatorScratch& scratch_base,

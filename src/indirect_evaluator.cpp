@@ -120,6 +120,7 @@ IndirectEvaluator::IndirectEvaluator(const Problem& problem)
   space_.upper.tail(m) = g.control_upper();
   space_.sphere_begin = 0;
   space_.sphere_size = n;
+  enable_batch_kernel();
 }
 
 std::vector<std::string> IndirectEvaluator::parameter_names() const {
@@ -148,7 +149,9 @@ std::vector<std::string> IndirectEvaluator::trajectory_columns() const {
 }
 
 std::unique_ptr<EvaluatorScratch> IndirectEvaluator::make_scratch(const IntegratorSettings* settings) const {
-  return std::make_unique<IndirectScratch>(problem(), hamiltonian_, settings ? *settings : problem().integrator);
+  auto s = std::make_unique<IndirectScratch>(problem(), hamiltonian_, settings ? *settings : problem().integrator);
+  s->problem_integrator = settings == nullptr;
+  return s;
 }
 
 Evaluation IndirectEvaluator::evaluate(std::span<const double> q, EvaluatorScratch& scratch_base,

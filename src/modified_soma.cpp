@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -30,6 +31,12 @@ int SomaOptions::resolved_threads() const {
   return hw == 0 ? 1 : static_cast<int>(hw);
 }
 
+int SomaOptions::resolved_batch() const {
+  if (batch > 0) return batch;
+  const int t = resolved_threads();
+  return (population + t - 1) / t;
+}
+
 bool SomaOptions::IsValid(std::string* why) const {
   std::ostringstream err;
   if (population < 2) err << "population must be >= 2, got " << population << "; ";
@@ -50,6 +57,7 @@ bool SomaOptions::IsValid(std::string* why) const {
   if (stall_generations < 0) err << "stall_generations must be >= 0 (0 = off), got " << stall_generations << "; ";
   if (restart_generations < 0)
     err << "restart_generations must be >= 0 (0 = off), got " << restart_generations << "; ";
+  if (batch < 0) err << "batch must be >= 0 (0 = population / threads), got " << batch << "; ";
   const std::string s = err.str();
   if (why) *why = s.empty() ? "" : s.substr(0, s.size() - 2);
   return s.empty();
@@ -84,9 +92,25 @@ class Stream {
   std::mt19937_64 engine_;
 };
 
-double safe_value(const Objective& objective, std::span<const double> q, Objective::Scratch* scratch) {
-  const double v = objective.value(q, scratch);
-  return std::isnan(v) ? std::numeric_limits<double>::infinity() : v;
+// One task's buffers: a batch of points laid out one after the other, and their values.
+struct BatchBuffers {
+  std::vector<double> points;
+  std::vector<double> values;
+  std::vector<int> members;  // which individual each point belongs to
+  void resize(int count, int d) {
+    points.resize(static_cast<std::size_t>(count) * d);
+    values.resize(count);
+    members.resize(count);
+  }
+  double* point(int i, int d) { return points.data() + static_cast<std::size_t>(i) * d; }
+};
+
+// The values of the first `count` points of b; NaN ranks last.
+void evaluate_batch(const Objective& objective, BatchBuffers& b, int count, int d, Objective::Scratch* scratch) {
+  objective.values({b.points.data(), static_cast<std::size_t>(count) * d}, {b.values.data(), static_cast<std::size_t>(count)},
+                   scratch);
+  for (int i = 0; i < count; ++i)
+    if (std::isnan(b.values[i])) b.values[i] = std::numeric_limits<double>::infinity();
 }
 
 double median_of(std::vector<double> v) {
@@ -130,24 +154,42 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
   Rows q(H, Eigen::VectorXd(d)), hist(H, Eigen::VectorXd::Zero(d));
   std::vector<double> f(H);
 
+  // The individuals go in tasks of B, each task one batch per evaluation round; which task or
+  // thread an individual lands in changes nothing, as every draw comes from its own stream.
+  const int B = std::min(o.resolved_batch(), H), tasks = (H + B - 1) / B;
+  std::vector<BatchBuffers> buffers(pool.size());
+  for (BatchBuffers& b : buffers) b.resize(B, d);
+
   // Initial population (18)-(19): uniform in the box, sphere block normalised. A restart draws the
   // same way from streams of its own (individual index offset by H per restart).
-  auto draw = [&](int j, int worker, int generation, int stream) {
+  auto draw = [&](int j, int generation, int stream) {
     Stream rng(o.seed, generation, stream);
     for (int i = 0; i < d; ++i) q[j][i] = space.lower[i] + rng.uniform() * (space.upper[i] - space.lower[i]);
     space.project(q[j].data());
     hist[j].setZero();
-    f[j] = safe_value(objective, {q[j].data(), static_cast<std::size_t>(d)}, scratch[worker].get());
   };
-  pool.run(H, [&](int j, int worker) {
-    if (j < static_cast<int>(initial.size())) {
-      q[j] = initial[j];
-      space.project(q[j].data());
-      f[j] = safe_value(objective, {q[j].data(), static_cast<std::size_t>(d)}, scratch[worker].get());
-    } else {
-      draw(j, worker, 0, j);
+  // Draws (or takes from `initial`) the individuals of task c that `redraw` selects and evaluates them.
+  auto populate = [&](int c, int worker, int generation, int stream_offset, const std::function<bool(int)>& redraw) {
+    BatchBuffers& b = buffers[worker];
+    int count = 0;
+    const int j1 = std::min(H, (c + 1) * B);
+    for (int j = c * B; j < j1; ++j) {
+      if (!redraw(j)) continue;
+      if (generation == 0 && j < static_cast<int>(initial.size())) {
+        q[j] = initial[j];
+        space.project(q[j].data());
+      } else {
+        draw(j, generation, stream_offset + j);
+      }
+      std::copy(q[j].data(), q[j].data() + d, b.point(count, d));
+      b.members[count++] = j;
     }
-  });
+    if (count > 0) {
+      evaluate_batch(objective, b, count, d, scratch[worker].get());
+      for (int i = 0; i < count; ++i) f[b.members[i]] = b.values[i];
+    }
+  };
+  pool.run(tasks, [&](int c, int worker) { populate(c, worker, 0, 0, [](int) { return true; }); });
   result.evaluations = H;
   int restarts = 0;
   double restart_reference = std::numeric_limits<double>::infinity();
@@ -176,6 +218,8 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
 
   Rows q_next(H, Eigen::VectorXd(d));
   std::vector<double> f_next(H);
+  std::vector<std::vector<Stream>> streams(pool.size());
+  for (auto& v : streams) v.reserve(B);
   for (int g = 1; keep_going && g <= o.generations; ++g) {
     if (o.max_evaluations > 0 && result.evaluations + static_cast<long long>(H) * ns > o.max_evaluations) {
       result.stop = SomaStop::kEvaluationBudget;
@@ -185,42 +229,54 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
         (o.max_evaluations == 0 || result.evaluations + static_cast<long long>(H) * (ns + 1) <= o.max_evaluations)) {
       const int keep = best_index();
       ++restarts;
-      pool.run(H, [&](int j, int worker) {
-        if (j != keep) draw(j, worker, g, H * restarts + j);
-      });
+      pool.run(tasks, [&](int c, int worker) { populate(c, worker, g, H * restarts, [&](int j) { return j != keep; }); });
       result.evaluations += H - 1;
       since_improvement = 0;
       restart_reference = f[keep];
     }
     // Everything an individual reads of the others comes from the population as it stood here.
     const int leader = best_index();
-    pool.run(H, [&](int j, int worker) {
-      Stream rng(o.seed, g, j);
-      // j*: the best of K+1 uniformly drawn individuals (24).
-      int star = rng.index(H);
-      for (int l = 0; l < o.tournament; ++l) {
-        const int c = rng.index(H);
-        if (f[c] < f[star]) star = c;
+    // The walks of a task advance together: step k of every individual is one batch.
+    pool.run(tasks, [&](int c, int worker) {
+      BatchBuffers& b = buffers[worker];
+      const int j0 = c * B, count = std::min(H, j0 + B) - j0;
+      std::vector<Stream>& rngs = streams[worker];
+      rngs.clear();
+      for (int i = 0; i < count; ++i) {
+        const int j = j0 + i;
+        Stream& rng = rngs.emplace_back(o.seed, g, j);
+        // j*: the best of K+1 uniformly drawn individuals (24).
+        int star = rng.index(H);
+        for (int l = 0; l < o.tournament; ++l) {
+          const int cand = rng.index(H);
+          if (f[cand] < f[star]) star = cand;
+        }
+        Eigen::VectorXd& h = hist[j];
+        for (int x = 0; x < d; ++x) h[x] = o.alpha * h[x] + rng.uniform() * o.beta * (q[star][x] - q[j][x]);  // (25)
+        q_next[j] = q[j];
+        f_next[j] = f[j];
       }
-      Eigen::VectorXd& h = hist[j];
-      for (int i = 0; i < d; ++i) h[i] = o.alpha * h[i] + rng.uniform() * o.beta * (q[star][i] - q[j][i]);  // (25)
-      Eigen::VectorXd cur = q[j], trial(d);
-      double fc = f[j];
       for (int k = 1; k <= ns; ++k) {
         const double t = k * o.step;
-        for (int i = 0; i < d; ++i) {  // (26)
-          const double pull = rng.uniform() < o.prt ? t * (q[leader][i] - cur[i]) : 0.0;
-          trial[i] = cur[i] + h[i] + pull;
+        for (int i = 0; i < count; ++i) {
+          const int j = j0 + i;
+          const Eigen::VectorXd& cur = q_next[j];
+          double* trial = b.point(i, d);
+          for (int x = 0; x < d; ++x) {  // (26)
+            const double pull = rngs[i].uniform() < o.prt ? t * (q[leader][x] - cur[x]) : 0.0;
+            trial[x] = cur[x] + hist[j][x] + pull;
+          }
+          space.project(trial);  // (27)-(28)
         }
-        space.project(trial.data());  // (27)-(28)
-        const double ft = safe_value(objective, {trial.data(), static_cast<std::size_t>(d)}, scratch[worker].get());
-        if (ft <= fc) {  // (30)-(31): accept at once; the walk goes on from here
-          cur = trial;
-          fc = ft;
+        evaluate_batch(objective, b, count, d, scratch[worker].get());
+        for (int i = 0; i < count; ++i) {
+          const int j = j0 + i;
+          if (b.values[i] <= f_next[j]) {  // (30)-(31): accept at once; the walk goes on from here
+            q_next[j] = Eigen::Map<const Eigen::VectorXd>(b.point(i, d), d);
+            f_next[j] = b.values[i];
+          }
         }
       }
-      q_next[j] = cur;
-      f_next[j] = fc;
     });
     std::swap(q, q_next);
     std::swap(f, f_next);

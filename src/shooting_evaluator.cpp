@@ -26,6 +26,17 @@ Evaluation ShootingEvaluator::finish(EvaluationStatus status, double t_f, const 
   return e;
 }
 
+void ShootingEvaluator::evaluate_batch(std::span<const double> qs, std::span<Evaluation> out,
+                                       EvaluatorScratch& scratch) const {
+  const std::size_t d = dimension();
+  if (batch_kernel_ && scratch.problem_integrator) {
+    if (!scratch.batch) scratch.batch = batch_kernel_->make_workspace();
+    batch_kernel_->evaluate(qs, out, *scratch.batch);
+    return;
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(qs.subspan(i * d, d), scratch);
+}
+
 std::unique_ptr<ShootingEvaluator> make_evaluator(const Problem& problem, Method method) {
   if (method == Method::kPmp) return std::make_unique<IndirectEvaluator>(problem);
   return std::make_unique<DirectEvaluator>(problem);

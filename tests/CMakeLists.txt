@@ -11,6 +11,7 @@ add_executable(ocp_group_tests
   test_indirect.cpp
   test_direct.cpp
   test_soma.cpp
+  test_batch_kernel.cpp
   test_cli.cpp
 )
 target_compile_options(ocp_group_tests PRIVATE ${OCP_WARNINGS})

@@ -30,17 +30,20 @@ double rastrigin(std::span<const double> q) {
 
 }  // namespace
 
-TEST_CASE("same seed gives an identical log and result for 1 2 and 8 threads", "[soma]") {
+TEST_CASE("same seed gives an identical log and result for 1 2 and 8 threads and any batch", "[soma]") {
   SomaOptions o;
   o.generations = 15;
   o.seed = 42;
+  o.restart_generations = 3;  // restarts are batched too
   const FunctionObjective f(rastrigin);
   const SearchSpace s = box(6, -5.12, 5.12, 2);
   std::vector<SomaResult> results;
-  for (int threads : {1, 2, 8}) {
-    o.threads = threads;
-    results.push_back(ModifiedSoma(o).evolve(f, s));
-  }
+  for (int threads : {1, 2, 8})
+    for (int batch : {0, 1, 5, 32}) {
+      o.threads = threads;
+      o.batch = batch;
+      results.push_back(ModifiedSoma(o).evolve(f, s));
+    }
   for (const SomaResult& r : results) {
     REQUIRE(r.best == results[0].best);
     REQUIRE(r.best_value == results[0].best_value);
@@ -52,7 +55,7 @@ TEST_CASE("same seed gives an identical log and result for 1 2 and 8 threads", "
       REQUIRE(r.log[g].evaluations == results[0].log[g].evaluations);
     }
   }
-  REQUIRE(results[2].threads == 8);
+  REQUIRE(results.back().threads == 8);
 }
 
 TEST_CASE("the indirect objective is reproducible across thread counts", "[soma][threads]") {
@@ -69,6 +72,31 @@ TEST_CASE("the indirect objective is reproducible across thread counts", "[soma]
   const SomaResult b = ModifiedSoma(o).evolve(obj, ev.search_space());
   REQUIRE(a.best == b.best);
   REQUIRE(a.best_value == b.best_value);
+}
+
+TEST_CASE("the batch kernel's search is bit-identical across threads and batch sizes", "[soma][threads][batch]") {
+  for (Method method : {Method::kPmp, Method::kDirect}) {
+    Problem p = paper_problem();
+    p.integrator.kind = IntegratorKind::kRk4;
+    const auto ev = make_evaluator(p, method);
+    REQUIRE(ev->batch_kernel());
+    const EvaluatorObjective obj(*ev);
+    SomaOptions o;
+    o.generations = 3;
+    o.seed = 11;
+    std::vector<SomaResult> runs;
+    for (int threads : {1, 2})
+      for (int batch : {0, 1, 3, 8, 32}) {
+        o.threads = threads;
+        o.batch = batch;
+        runs.push_back(ModifiedSoma(o).evolve(obj, ev->search_space()));
+      }
+    for (const SomaResult& r : runs) {
+      REQUIRE(r.best == runs[0].best);
+      REQUIRE(r.best_value == runs[0].best_value);
+      for (std::size_t g = 0; g < r.log.size(); ++g) REQUIRE(r.log[g].median == runs[0].log[g].median);
+    }
+  }
 }
 
 TEST_CASE("different seeds give different runs", "[soma]") {
@@ -104,6 +132,7 @@ TEST_CASE("every bad parameter is refused with its name", "[soma]") {
       {[](SomaOptions& o) { o.max_evaluations = 10; }, "max_evaluations"},  // below the population
       {[](SomaOptions& o) { o.stall_generations = -1; }, "stall_generations"},
       {[](SomaOptions& o) { o.restart_generations = -2; }, "restart_generations"},
+      {[](SomaOptions& o) { o.batch = -1; }, "batch"},
       {[](SomaOptions& o) { o.target_value = std::nan(""); }, "target_value"},
   };
   for (const auto& [spoil, name] : bad) {

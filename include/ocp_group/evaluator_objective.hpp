@@ -2,6 +2,7 @@
 // A ShootingEvaluator seen as an optimizer Objective: one evaluator scratch (CVODE memory) per
 // thread, and a count of the evaluations whose integration failed.
 #include <atomic>
+#include <vector>
 
 #include "ocp_group/modified_soma.hpp"
 #include "ocp_group/shooting_evaluator.hpp"
@@ -22,11 +23,24 @@ class EvaluatorObjective final : public Objective {
     if (is_failure(e.status)) failures_.fetch_add(1, std::memory_order_relaxed);
     return e.objective;
   }
+  // The batch kernel where the problem has one; a point's value does not depend on its batch.
+  void values(std::span<const double> batch, std::span<double> out, Scratch* scratch) const override {
+    auto& h = *static_cast<Holder*>(scratch);
+    h.evaluations.resize(out.size());  // grows to the largest batch once
+    evaluator_.evaluate_batch(batch, h.evaluations, *h.scratch);
+    long long failed = 0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      out[i] = h.evaluations[i].objective;
+      failed += is_failure(h.evaluations[i].status);
+    }
+    if (failed) failures_.fetch_add(failed, std::memory_order_relaxed);
+  }
   long long failures() const { return failures_.load(); }
 
  private:
   struct Holder final : Scratch {
     std::unique_ptr<EvaluatorScratch> scratch;
+    std::vector<Evaluation> evaluations;
   };
   const ShootingEvaluator& evaluator_;
   mutable std::atomic<long long> failures_{0};

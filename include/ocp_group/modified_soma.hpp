@@ -24,6 +24,13 @@ class Objective {
   virtual ~Objective() = default;
   virtual std::unique_ptr<Scratch> make_scratch() const { return nullptr; }
   virtual double value(std::span<const double> q, Scratch* scratch) const = 0;
+  // The values of out.size() points stored one after the other in batch (pagmo's batch_fitness):
+  // an objective that evaluates several points at once (SIMD lanes) overrides it. Each value must
+  // be what value() gives for that point alone, whatever else is in the batch.
+  virtual void values(std::span<const double> batch, std::span<double> out, Scratch* scratch) const {
+    const std::size_t d = out.empty() ? 0 : batch.size() / out.size();
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = value(batch.subspan(i * d, d), scratch);
+  }
 };
 
 // An Objective from a plain function, for tests and small examples.

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "ocp_group/batch_kernel.hpp"
 #include "ocp_group/evaluation.hpp"
 #include "ocp_group/integrator_settings.hpp"
 #include "ocp_group/problem.hpp"
@@ -16,6 +17,9 @@ namespace ocp_group {
 class EvaluatorScratch {
  public:
   virtual ~EvaluatorScratch() = default;
+  // The batch kernel serves only a scratch that integrates with the problem's own settings.
+  bool problem_integrator = true;
+  std::unique_ptr<BatchWorkspace> batch;  // created on the first evaluate_batch
 };
 
 class ShootingEvaluator {
@@ -29,20 +33,29 @@ class ShootingEvaluator {
   // Never throws for a numerical failure: the status says what happened and objective is kFailureValue.
   virtual Evaluation evaluate(std::span<const double> q, EvaluatorScratch& scratch,
                               Trajectory* trajectory = nullptr) const = 0;
+  // Evaluates out.size() vectors stored one after the other in qs: by the batch kernel where the
+  // problem has one (batch_kernel.hpp), else one by one with evaluate().
+  void evaluate_batch(std::span<const double> qs, std::span<Evaluation> out, EvaluatorScratch& scratch) const;
+  // The lane kernel of the search (null: the scalar path only).
+  const BatchKernel* batch_kernel() const { return batch_kernel_.get(); }
   // Columns of a trajectory row after t (see Trajectory).
   virtual std::vector<std::string> trajectory_columns() const = 0;
 
   int dimension() const { return search_space().dimension(); }
   const Problem& problem() const { return *problem_; }
 
- protected:
-  explicit ShootingEvaluator(const Problem& problem) : problem_(&problem) {}
-  // Fills t_f, Σδ, P_φ, P_χ, F, J and objective from the end of an integration.
+  // Fills t_f, Σδ, P_φ, P_χ, F, J and objective from the end of an integration (of either path).
   Evaluation finish(EvaluationStatus status, double t_f, const double* x, double obstacle_integral,
                     double collision_integral, const IntegrationStats& stats, std::string message) const;
 
+ protected:
+  explicit ShootingEvaluator(const Problem& problem) : problem_(&problem) {}
+  // Called by a derived constructor once its search space is set.
+  void enable_batch_kernel() { batch_kernel_ = BatchKernel::make(*this, problem_->integrator); }
+
  private:
   const Problem* problem_;
+  std::unique_ptr<BatchKernel> batch_kernel_;
 };
 
 std::unique_ptr<ShootingEvaluator> make_evaluator(const Problem& problem, Method method);

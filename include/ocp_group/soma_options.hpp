@@ -25,12 +25,16 @@ struct SomaOptions {
   // the best is drawn anew and the historical vectors are cleared, so a collapsed population can
   // explore again within the same budget.
   int restart_generations = 0;
+  // Individuals whose walks go in one task: step k of each is evaluated as one batch (SIMD lanes).
+  // 0: the population split evenly over the threads. Results do not depend on it.
+  int batch = 0;
 
   // Walk steps per individual and generation: #{k ≥ 1 : kδ < P_length}.
   int steps_per_walk() const;
   // H + G·H·n_s: the evaluations of a run that is not stopped early.
   long long planned_evaluations() const;
   int resolved_threads() const;
+  int resolved_batch() const;
   // False with a message naming every bad value.
   bool IsValid(std::string* why) const;
 };

@@ -1,0 +1,235 @@
+#include "ocp_group/batch_kernel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "lanes/lane_kernels.hpp"
+#include "ocp_group/direct_evaluator.hpp"
+#include "ocp_group/model_adapter.hpp"
+#include "ocp_group/models/differential_drive.hpp"
+#include "ocp_group/models/unicycle.hpp"
+#include "ocp_group/shooting_evaluator.hpp"
+
+namespace ocp_group {
+
+const char* to_string(SimdLevel level) {
+  switch (level) {
+    case SimdLevel::kSse2: return "sse2";
+    case SimdLevel::kAvx2: return "avx2";
+    case SimdLevel::kAvx512: return "avx512";
+  }
+  return "unknown";
+}
+
+bool simd_level_supported(SimdLevel level) {
+  switch (level) {
+    case SimdLevel::kSse2: return true;  // part of x86-64
+    case SimdLevel::kAvx2: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    case SimdLevel::kAvx512: return __builtin_cpu_supports("avx512f");
+  }
+  return false;
+}
+
+SimdLevel best_simd_level() {
+  static const SimdLevel best = simd_level_supported(SimdLevel::kAvx512) ? SimdLevel::kAvx512
+                                : simd_level_supported(SimdLevel::kAvx2) ? SimdLevel::kAvx2
+                                                                         : SimdLevel::kSse2;
+  return best;
+}
+
+namespace {
+
+// One instruction set's entry points.
+struct LaneEntry {
+  int (*lane_count)();
+  long (*workspace_doubles)(const lanes::LaneProblem&);
+  void (*evaluate)(const lanes::LaneProblem&, const double*, int, lanes::LaneOutcome*, double*, double*);
+  void (*sincos)(const double*, double*, double*, int);
+};
+
+LaneEntry entry(SimdLevel level) {
+  if (!simd_level_supported(level))
+    throw std::invalid_argument(std::string("this processor does not run ") + to_string(level));
+  switch (level) {
+    case SimdLevel::kAvx512:
+      return {lanes::avx512::lane_count, lanes::avx512::workspace_doubles, lanes::avx512::evaluate,
+              lanes::avx512::sincos};
+    case SimdLevel::kAvx2:
+      return {lanes::avx2::lane_count, lanes::avx2::workspace_doubles, lanes::avx2::evaluate, lanes::avx2::sincos};
+    case SimdLevel::kSse2: break;
+  }
+  return {lanes::sse2::lane_count, lanes::sse2::workspace_doubles, lanes::sse2::evaluate, lanes::sse2::sincos};
+}
+
+template <class M>
+bool all_robots_are(const Group& g) {
+  for (const Robot& r : g.robots())
+    if (!dynamic_cast<const ModelAdapter<M>*>(r.model.get())) return false;
+  return true;
+}
+
+struct Workspace final : BatchWorkspace {
+  std::vector<double> work;  // lane storage, 64-byte aligned inside
+  std::vector<lanes::LaneOutcome> outcomes;
+  std::vector<double> final_states;
+  std::unique_ptr<EvaluatorScratch> scalar;  // for a vector whose t_lim lies beyond the step grid
+};
+
+class HeadingKernel final : public BatchKernel {
+ public:
+  HeadingKernel(const ShootingEvaluator& evaluator, const IntegratorSettings& settings, lanes::HeadingModel model,
+                const BatchKernelOptions& options)
+      : evaluator_(evaluator),
+        level_(options.level.value_or(best_simd_level())),
+        entry_(entry(level_)) {
+    const Problem& pr = evaluator.problem();
+    const Group& g = pr.group;
+    const bool pmp = evaluator.method() == Method::kPmp;
+    x0_ = to_std(g.initial_state());
+    target_ = to_std(g.target_state());
+    lower_ = to_std(g.control_lower());
+    upper_ = to_std(g.control_upper());
+    for (const CircularObstacle& o : g.obstacles()) obstacles_.insert(obstacles_.end(), {o.x, o.y, o.radius});
+    std::vector<double> breakpoints;
+    if (!pmp) {
+      const auto& direct = dynamic_cast<const DirectEvaluator&>(evaluator);
+      breakpoints.assign(direct.node_times().begin(), direct.node_times().end());
+    }
+    t_max_ = pmp ? pr.pmp.t_plus + pr.pmp.shift_upper : pr.direct.t_plus + pr.direct.shift_upper;
+    build_grid(settings, breakpoints);
+
+    lanes::LaneProblem& p = problem_;
+    p.model = model;
+    p.scheme = pmp ? lanes::Scheme::kPmp : lanes::Scheme::kDirect;
+    p.robots = g.robot_count();
+    p.n = g.state_size();
+    p.m = g.control_size();
+    p.dimension = evaluator.dimension();
+    p.x0 = x0_.data();
+    p.target = target_.data();
+    p.lower = lower_.data();
+    p.upper = upper_.data();
+    p.obstacles = static_cast<int>(g.obstacles().size());
+    p.obstacle = obstacles_.data();
+    p.min_distance = g.min_distance();
+    p.a = pr.cost.a;
+    p.b = pr.cost.b;
+    p.epsilon = pr.cost.epsilon;
+    p.epsilon0 = pr.cost.epsilon0;
+    p.t_plus = pmp ? pr.pmp.t_plus : pr.direct.t_plus;
+    p.nodes = pr.direct.node_count();
+    p.node_dt = pr.direct.dt;
+    p.steps = static_cast<int>(h_.size());
+    p.h = h_.data();
+    p.check = check_.data();
+    p.continuous_stop = settings.stop_check_dt == 0.0;
+    p.exact_trig = options.exact_trig;
+  }
+
+  SimdLevel level() const override { return level_; }
+
+  std::unique_ptr<BatchWorkspace> make_workspace() const override {
+    auto w = std::make_unique<Workspace>();
+    w->work.resize(entry_.workspace_doubles(problem_) + 8);
+    return w;
+  }
+
+  void evaluate(std::span<const double> qs, std::span<Evaluation> out, BatchWorkspace& base) const override {
+    auto& w = static_cast<Workspace&>(base);
+    const int d = problem_.dimension, count = static_cast<int>(out.size());
+    if (qs.size() != static_cast<std::size_t>(count) * d)
+      throw std::invalid_argument("BatchKernel: the batch holds " + std::to_string(qs.size()) +
+                                  " numbers, expected " + std::to_string(count) + " vectors of " + std::to_string(d));
+    if (count == 0) return;
+    // A vector whose t_lim lies beyond the grid (outside the search box) goes the scalar way.
+    const std::size_t t_index = problem_.scheme == lanes::Scheme::kPmp ? problem_.n : d - 1;
+    for (int i = 0; i < count; ++i) {
+      if (problem_.t_plus + qs[i * d + t_index] > t_max_) {
+        if (!w.scalar) w.scalar = evaluator_.make_scratch();
+        for (int j = 0; j < count; ++j) {
+          if (problem_.t_plus + qs[j * d + t_index] > t_max_)
+            out[j] = evaluator_.evaluate(qs.subspan(j * d, d), *w.scalar);
+          else
+            evaluate(qs.subspan(j * d, d), out.subspan(j, 1), w);
+        }
+        return;
+      }
+    }
+    if (w.outcomes.size() < static_cast<std::size_t>(count)) {
+      w.outcomes.resize(count);
+      w.final_states.resize(static_cast<std::size_t>(count) * (problem_.n + 2));
+    }
+    double* work = w.work.data();
+    work += (64 - reinterpret_cast<std::uintptr_t>(work) % 64) % 64 / sizeof(double);
+    entry_.evaluate(problem_, qs.data(), count, w.outcomes.data(), w.final_states.data(), work);
+    const int n = problem_.n;
+    for (int i = 0; i < count; ++i) {
+      const lanes::LaneOutcome& o = w.outcomes[i];
+      const double* x = w.final_states.data() + static_cast<std::size_t>(i) * (n + 2);
+      IntegrationStats stats;
+      stats.steps = o.steps;
+      stats.rhs_evaluations = 4 * o.steps;
+      const auto status = static_cast<EvaluationStatus>(o.status);
+      out[i] = evaluator_.finish(status, o.t_final, x, x[n], x[n + 1], stats,
+                                 status == EvaluationStatus::kNonFinite ? "non-finite state in RK4 step" : "");
+    }
+  }
+
+ private:
+  static std::vector<double> to_std(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+  // The step grid of integrate_rk4 up to t_max, before any t_lim clamps it: the same arithmetic in
+  // the same order, so every lane steps through exactly the times the scalar path does.
+  void build_grid(const IntegratorSettings& s, const std::vector<double>& bps) {
+    constexpr double kTiny = 1e-12;
+    std::size_t bp = 0;
+    double t = 0.0;
+    const double grid = s.stop_check_dt;
+    while (true) {
+      while (bp < bps.size() && bps[bp] <= t + kTiny) ++bp;
+      double h = s.rk4_dt;
+      if (bp < bps.size()) h = std::min(h, bps[bp] - t);
+      bool check = true;
+      if (grid > 0.0) {
+        const double next_check = (std::floor(t / grid + 1e-9) + 1.0) * grid;
+        h = std::min(h, next_check - t);
+        check = std::abs(t + h - next_check) < kTiny;
+      }
+      h_.push_back(h);
+      check_.push_back(check ? 1 : 0);
+      if (t >= t_max_) break;  // one step past the longest t_lim
+      t += h;
+    }
+  }
+
+  const ShootingEvaluator& evaluator_;
+  SimdLevel level_;
+  LaneEntry entry_;
+  lanes::LaneProblem problem_;
+  double t_max_ = 0.0;
+  std::vector<double> x0_, target_, lower_, upper_, obstacles_, h_;
+  std::vector<unsigned char> check_;
+};
+
+}  // namespace
+
+void lane_sincos(SimdLevel level, const double* x, double* s, double* c, int count) {
+  entry(level).sincos(x, s, c, count);
+}
+
+int lane_count(SimdLevel level) { return entry(level).lane_count(); }
+
+std::unique_ptr<BatchKernel> BatchKernel::make(const ShootingEvaluator& evaluator, const IntegratorSettings& settings,
+                                               const BatchKernelOptions& options) {
+  if (settings.kind != IntegratorKind::kRk4) return nullptr;
+  const Group& g = evaluator.problem().group;
+  if (g.robot_count() == 0) return nullptr;
+  if (all_robots_are<models::DifferentialDrive>(g))
+    return std::make_unique<HeadingKernel>(evaluator, settings, lanes::HeadingModel::kDifferentialDrive, options);
+  if (all_robots_are<models::Unicycle>(g))
+    return std::make_unique<HeadingKernel>(evaluator, settings, lanes::HeadingModel::kUnicycle, options);
+  return nullptr;  // no lane kernel for this group: the scalar path
+}
+
+}  // namespace ocp_group

@@ -1,0 +1,465 @@
+// The RK4 shooting kernel over W search vectors at once, one per SIMD lane. Included by
+// lanes_<isa>.cpp with OCP_LANE_NS (the namespace of that instruction set) and OCP_LANES defined.
+//
+// It reproduces integrate_rk4 (src/integrator.cpp) on the IndirectSystem / ControlledStateSystem
+// right-hand sides operation by operation: sample and hold of the PMP modes at the step start, the
+// early stop on the step grid, the penalty integrals as two extra states. Branches become masks; a
+// lane whose vector has finished is refilled with the next one before the next step, so lanes never
+// wait for each other. Every lane runs the same instructions, so a vector's result does not depend
+// on its lane, its batch or its neighbours.
+#include "lane_kernels.hpp"
+
+namespace ocp_group::models {
+struct DifferentialDrive;
+struct Unicycle;
+}  // namespace ocp_group::models
+
+namespace ocp_group::lanes::OCP_LANE_NS {
+
+#include "lane_math.inc"
+
+// What the kernel needs of a heading model: (v, ω) from the controls, and the switching functions
+// σ = g (∂f/∂u)ᵀ ψ, both as in the model struct (include/ocp_group/models/).
+template <class Model>
+struct HeadingLanes;
+
+template <>
+struct HeadingLanes<models::DifferentialDrive> {
+  static void rates(V u0, V u1, V& v, V& w) {
+    v = 0.5 * (u0 + u1);
+    w = 0.5 * (u0 - u1);
+  }
+  static void switching(V c, V s, V px, V py, V pt, V& s0, V& s1) {
+    const V w = px * c + py * s;
+    s0 = w + pt;
+    s1 = w - pt;
+  }
+};
+
+template <>
+struct HeadingLanes<models::Unicycle> {
+  static void rates(V u0, V u1, V& v, V& w) {
+    v = u0;
+    w = u1;
+  }
+  static void switching(V c, V s, V px, V py, V pt, V& s0, V& s1) {
+    s0 = px * c + py * s;
+    s1 = pt;
+  }
+};
+
+// Lane storage carved from the caller's workspace (aligned to 64 bytes).
+struct Carver {
+  double* at;
+  V* take(int count) {
+    V* p = reinterpret_cast<V*>(at);
+    at += static_cast<long>(count) * W;
+    return p;
+  }
+};
+
+inline int state_size(const LaneProblem& p) { return p.scheme == Scheme::kPmp ? 2 * p.n + 2 : p.n + 2; }
+
+// Doubles of workspace one call needs (without the alignment slack).
+inline long work_doubles(const LaneProblem& p) {
+  const int zs = state_size(p);
+  return static_cast<long>(W) * (7 * zs + 8 * p.robots + 4 * p.m + 8);
+}
+
+// Σ_j μ²(φ) and Σ μ²(χ) at the stage positions, and (PMP) their gradient added to the costate rates,
+// in the order of Group::penalties.
+template <bool kGradient>
+inline void penalties(const LaneProblem& p, const V* zs, V* k, int psi, V& obstacle_sum, V& collision_sum) {
+  const V zero{};
+  V obstacles{}, collisions{};
+  const double four_a = 4.0 * p.a, four_b = 4.0 * p.b;
+  for (int j = 0; j < p.robots; ++j) {
+    const V xj = zs[3 * j], yj = zs[3 * j + 1];
+    for (int o = 0; o < p.obstacles; ++o) {
+      const double* ob = p.obstacle + 3 * o;
+      const V dx = ob[0] - xj, dy = ob[1] - yj;
+      const V phi = ob[2] * ob[2] - dx * dx - dy * dy;
+      const V mu = select(phi > 0.0, phi, zero);
+      obstacles += mu * mu;
+      if constexpr (kGradient) {
+        k[psi + 3 * j] += four_a * mu * dx;
+        k[psi + 3 * j + 1] += four_a * mu * dy;
+      }
+    }
+  }
+  const double d2 = p.min_distance * p.min_distance;
+  for (int j = 0; j < p.robots; ++j)
+    for (int i = j + 1; i < p.robots; ++i) {  // the M(M−1)/2 pairs, each once
+      const V dx = zs[3 * j] - zs[3 * i], dy = zs[3 * j + 1] - zs[3 * i + 1];
+      const V chi = d2 - dx * dx - dy * dy;
+      const V mu = select(chi > 0.0, chi, zero);
+      collisions += mu * mu;
+      if constexpr (kGradient) {
+        k[psi + 3 * j] -= four_b * mu * dx;
+        k[psi + 3 * j + 1] -= four_b * mu * dy;
+        k[psi + 3 * i] += four_b * mu * dx;
+        k[psi + 3 * i + 1] += four_b * mu * dy;
+      }
+    }
+  obstacle_sum = obstacles;
+  collision_sum = collisions;
+}
+
+// The PMP system z = [x, ψ, ∫Σμ²(φ), ∫Σμ²(χ)] with the modes held over a step.
+template <class Model>
+struct PmpLanes {
+  const LaneProblem& p;
+  V *special, *u, *v, *w;   // per lane: special values (m), held controls (m), rates (robots)
+  V *cos0, *sin0;           // (cos θ, sin θ) at the step start, carried from step to step
+  V *cos_half, *sin_half;   // at θ + ωh/2 (stages 2 and 3)
+  V *cos_full, *sin_full;   // at θ + ωh (stage 4)
+
+  PmpLanes(const LaneProblem& problem, Carver& c) : p(problem) {
+    special = c.take(p.m);
+    u = c.take(p.m);
+    v = c.take(p.robots);
+    w = c.take(p.robots);
+    cos0 = c.take(p.robots);
+    sin0 = c.take(p.robots);
+    cos_half = c.take(p.robots);
+    sin_half = c.take(p.robots);
+    cos_full = c.take(p.robots);
+    sin_full = c.take(p.robots);
+  }
+  int size() const { return 2 * p.n + 2; }
+  int integrals() const { return 2 * p.n; }
+
+  // Writes z(0) of vector q into lane l; returns t_lim.
+  double load(int l, const double* q, V* z) {
+    const int n = p.n;
+    double norm2 = 0.0;
+    for (int i = 0; i < n; ++i) norm2 += q[i] * q[i];
+    const double inv = norm2 > 0.0 ? 1.0 / __builtin_sqrt(norm2) : 0.0;  // (16): ψ(0) on the unit sphere
+    for (int i = 0; i < n; ++i) {
+      z[i][l] = p.x0[i];
+      z[n + i][l] = q[i] * inv;
+    }
+    z[2 * n][l] = 0.0;
+    z[2 * n + 1][l] = 0.0;
+    for (int i = 0; i < p.m; ++i) {
+      const double s = q[n + 1 + i];
+      special[i][l] = s < p.lower[i] ? p.lower[i] : (p.upper[i] < s ? p.upper[i] : s);
+    }
+    for (int j = 0; j < p.robots; ++j) {
+      cos0[j][l] = __builtin_cos(p.x0[3 * j + 2]);
+      sin0[j][l] = __builtin_sin(p.x0[3 * j + 2]);
+    }
+    return p.t_plus + q[n];
+  }
+
+  // Sample and hold: the modes from the state at the step start, then the stage angles' sines.
+  void begin_step(const V* z, V h) {
+    const int n = p.n;
+    const double e0 = p.epsilon0;
+    for (int j = 0; j < p.robots; ++j) {
+      if (!p.exact_trig) vsincos(z[3 * j + 2], sin0[j], cos0[j]);
+      V s0, s1;
+      Model::switching(cos0[j], sin0[j], z[n + 3 * j], z[n + 3 * j + 1], z[n + 3 * j + 2], s0, s1);
+      const V sigma[2] = {s0, s1};
+      for (int i = 0; i < 2; ++i) {
+        const int c = 2 * j + i;
+        u[c] = select(sigma[i] >= e0, splat(p.upper[c]), select(sigma[i] <= -e0, splat(p.lower[c]), special[c]));
+      }
+      Model::rates(u[2 * j], u[2 * j + 1], v[j], w[j]);
+      if (p.exact_trig) {
+        // θ̇ = ω is constant over the step, so the stage angles are θ₀ + ωh/2 and θ₀ + ωh exactly.
+        V sh, ch;
+        vsincos(0.5 * h * w[j], sh, ch);
+        cos_half[j] = cos0[j] * ch - sin0[j] * sh;
+        sin_half[j] = sin0[j] * ch + cos0[j] * sh;
+        const V cf = 1.0 - 2.0 * sh * sh, sf = 2.0 * sh * ch;
+        cos_full[j] = cos0[j] * cf - sin0[j] * sf;
+        sin_full[j] = sin0[j] * cf + cos0[j] * sf;
+      }
+    }
+  }
+  void end_step() {
+    if (!p.exact_trig) return;
+    for (int j = 0; j < p.robots; ++j) {
+      cos0[j] = cos_full[j];
+      sin0[j] = sin_full[j];
+    }
+  }
+
+  // k = f(zs) at stage 0 (start), 1 (the two midpoints) or 2 (end).
+  void rhs(int stage, V, const V* zs, V* k) {
+    const int n = p.n;
+    for (int j = 0; j < p.robots; ++j) {
+      V c, s;
+      if (!p.exact_trig) {
+        if (stage == 0) {
+          c = cos0[j];
+          s = sin0[j];
+        } else {
+          vsincos(zs[3 * j + 2], s, c);
+        }
+      } else {
+        c = stage == 0 ? cos0[j] : (stage == 1 ? cos_half[j] : cos_full[j]);
+        s = stage == 0 ? sin0[j] : (stage == 1 ? sin_half[j] : sin_full[j]);
+      }
+      const V vj = v[j];
+      k[3 * j] = vj * c;
+      k[3 * j + 1] = vj * s;
+      k[3 * j + 2] = w[j];
+      k[n + 3 * j] = V{};
+      k[n + 3 * j + 1] = V{};
+      k[n + 3 * j + 2] = vj * (zs[n + 3 * j] * s - zs[n + 3 * j + 1] * c);
+    }
+    penalties<true>(p, zs, k, n, k[2 * n], k[2 * n + 1]);
+  }
+};
+
+// The direct method's system z = [x, ∫Σμ²(φ), ∫Σμ²(χ)] under piecewise-linear clipped controls,
+// which vary within a step: θ is not affine there, so every stage takes its own sincos.
+template <class Model>
+struct DirectLanes {
+  const LaneProblem& p;
+  const double* q[W];  // each lane's search vector (the caller's batch outlives the call)
+  V* u;
+
+  DirectLanes(const LaneProblem& problem, Carver& c) : p(problem) {
+    u = c.take(p.m);
+    for (int l = 0; l < W; ++l) q[l] = nullptr;
+  }
+  int size() const { return p.n + 2; }
+  int integrals() const { return p.n; }
+
+  double load(int l, const double* vec, V* z) {
+    q[l] = vec;
+    for (int i = 0; i < p.n; ++i) z[i][l] = p.x0[i];
+    z[p.n][l] = 0.0;
+    z[p.n + 1][l] = 0.0;
+    return p.t_plus + vec[p.dimension - 1];
+  }
+  void begin_step(const V*, V) {}
+  void end_step() {}
+
+  // u(ts) as DirectEvaluator::control_at: linear between nodes, held after the last, clipped.
+  void controls(V ts) {
+    const int K = p.nodes;
+    const V r = ts / p.node_dt;
+    V kf = vfloor(r);
+    V s = r - kf;
+    const auto after = kf >= static_cast<double>(K - 1);
+    const auto before = kf < 0.0;
+    kf = select(after, splat(K - 1), select(before, V{}, kf));
+    s = select(after | before, V{}, s);
+    long idx[W];
+    for (int l = 0; l < W; ++l) idx[l] = kf[l] >= 0.0 && kf[l] < K ? static_cast<long>(kf[l]) : 0;  // NaN: idle lane
+    for (int c = 0; c < p.m; ++c) {
+      V a, b;
+      for (int l = 0; l < W; ++l) {
+        const double* nodes = q[l] ? q[l] + c * K : p.x0;  // an idle lane reads harmless numbers
+        const long k0 = q[l] ? idx[l] : 0;
+        a[l] = nodes[k0];
+        b[l] = nodes[q[l] && k0 + 1 < K ? k0 + 1 : k0];
+      }
+      const V raw = select(s == 0.0, a, a + (b - a) * s);
+      const double lo = p.lower[c], hi = p.upper[c];
+      u[c] = select(raw < lo, splat(lo), select(hi < raw, splat(hi), raw));
+    }
+  }
+
+  void rhs(int, V ts, const V* zs, V* k) {
+    controls(ts);
+    for (int j = 0; j < p.robots; ++j) {
+      V vj, wj, s, c;
+      Model::rates(u[2 * j], u[2 * j + 1], vj, wj);
+      vsincos(zs[3 * j + 2], s, c);
+      k[3 * j] = vj * c;
+      k[3 * j + 1] = vj * s;
+      k[3 * j + 2] = wj;
+    }
+    penalties<false>(p, zs, nullptr, 0, k[p.n], k[p.n + 1]);
+  }
+};
+
+// Σ_j ‖x^j − x^{j,f}‖ − ε, as Group::terminal_error_sum.
+inline V stop_function(const LaneProblem& p, const V* z) {
+  V sum{};
+  for (int j = 0; j < p.robots; ++j) {
+    V s{};
+    for (int i = 0; i < 3; ++i) {
+      const V e = z[3 * j + i] - p.target[3 * j + i];
+      s += e * e;
+    }
+    sum += vsqrt(s);
+  }
+  return sum - p.epsilon;
+}
+
+inline double stop_function_lane(const LaneProblem& p, const V* z, int l) {
+  double sum = 0.0;
+  for (int j = 0; j < p.robots; ++j) {
+    double s = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double e = z[3 * j + i][l] - p.target[3 * j + i];
+      s += e * e;
+    }
+    sum += __builtin_sqrt(s);
+  }
+  return sum - p.epsilon;
+}
+
+template <class System>
+void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* out, double* final_states,
+               double* work) {
+  constexpr double kTiny = 1e-12;  // as integrate_rk4
+  Carver carve{work};
+  System sys(p, carve);
+  const int zs = sys.size(), n = p.n, integrals = sys.integrals();
+  V* z = carve.take(zs);
+  V* z0 = carve.take(zs);
+  V* k1 = carve.take(zs);
+  V* k2 = carve.take(zs);
+  V* k3 = carve.take(zs);
+  V* k4 = carve.take(zs);
+  V* tmp = carve.take(zs);
+  for (int i = 0; i < zs; ++i) z[i] = V{};
+  V t{}, t_end{}, g0{};
+  int vec[W], step[W];
+  long steps[W];
+  bool busy[W];
+  for (int l = 0; l < W; ++l) {
+    vec[l] = -1;
+    step[l] = 0;
+    steps[l] = 0;
+    busy[l] = false;
+  }
+  int next = 0;
+
+  auto finish = [&](int l, int status, double t_final) {
+    const int i = vec[l];
+    out[i].status = status;
+    out[i].steps = steps[l];
+    out[i].t_final = t_final;
+    double* x = final_states + static_cast<long>(i) * (n + 2);
+    for (int c = 0; c < n; ++c) x[c] = z[c][l];
+    x[n] = z[integrals][l];
+    x[n + 1] = z[integrals + 1][l];
+    busy[l] = false;
+  };
+  // Puts the next vector that needs at least one step into lane l.
+  auto refill = [&](int l) {
+    while (next < count) {
+      vec[l] = next;
+      const double* q = qs + static_cast<long>(next) * p.dimension;
+      ++next;
+      const double te = sys.load(l, q, z);
+      steps[l] = 0;
+      step[l] = 0;
+      const double g = stop_function_lane(p, z, l);
+      if (g < 0.0) {
+        finish(l, kEarlyStop, 0.0);
+        continue;
+      }
+      if (!(0.0 < te - kTiny)) {
+        finish(l, kTimeLimit, te);
+        continue;
+      }
+      t[l] = 0.0;
+      t_end[l] = te;
+      g0[l] = g;
+      busy[l] = true;
+      return;
+    }
+  };
+
+  while (true) {
+    bool running = false;
+    for (int l = 0; l < W; ++l) {
+      if (!busy[l]) refill(l);
+      running |= busy[l];
+    }
+    if (!running) break;
+    V h_grid, check_grid;
+    for (int l = 0; l < W; ++l) {
+      const int k = step[l] < p.steps ? step[l] : p.steps - 1;
+      h_grid[l] = p.h[k];
+      check_grid[l] = p.check[k];
+    }
+    const V remaining = t_end - t;
+    const V h = select(remaining < h_grid, remaining, h_grid);
+    const auto check = (check_grid != 0.0) | (t + h >= t_end - kTiny);
+    if (p.continuous_stop)
+      for (int i = 0; i < zs; ++i) z0[i] = z[i];
+    sys.begin_step(z, h);
+    const V half = 0.5 * h, sixth = h / 6.0;
+    const V t_half = t + 0.5 * h, t_full = t + h;
+    sys.rhs(0, t, z, k1);
+    for (int i = 0; i < zs; ++i) tmp[i] = z[i] + half * k1[i];
+    sys.rhs(1, t_half, tmp, k2);
+    for (int i = 0; i < zs; ++i) tmp[i] = z[i] + half * k2[i];
+    sys.rhs(1, t_half, tmp, k3);
+    for (int i = 0; i < zs; ++i) tmp[i] = z[i] + h * k3[i];
+    sys.rhs(2, t_full, tmp, k4);
+    V finite_probe{};  // x·0 is NaN exactly when x is not finite
+    for (int i = 0; i < zs; ++i) {
+      z[i] += sixth * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+      finite_probe += z[i] * 0.0;
+    }
+    sys.end_step();
+    for (int l = 0; l < W; ++l) ++steps[l];
+    const auto bad = finite_probe != finite_probe;
+    const V g1 = select(check, stop_function(p, z), splat(1.0));
+    const auto early = (g1 < 0.0) & (bad == 0);
+    V t_final = t_full;
+    if (p.continuous_stop && any(early)) {
+      // Place the crossing of Σδ = ε by linear interpolation inside the step.
+      const V s = g0 / (g0 - g1);
+      for (int i = 0; i < zs; ++i) z[i] = select(early, z0[i] + s * (z[i] - z0[i]), z[i]);
+      t_final = select(early, t + s * h, t_full);
+    }
+    g0 = g1;
+    const V t_start = t;
+    t = t_full;
+    const auto time_up = (t < t_end - kTiny) == 0;
+    if (any(bad | early | time_up)) {
+      for (int l = 0; l < W; ++l) {
+        if (!busy[l]) continue;
+        if (bad[l]) finish(l, kNonFinite, t_start[l]);
+        else if (early[l]) finish(l, kEarlyStop, t_final[l]);
+        else if (time_up[l]) finish(l, kTimeLimit, t_end[l]);
+      }
+    }
+    for (int l = 0; l < W; ++l) ++step[l];
+  }
+}
+
+template <class Model>
+void run_model(const LaneProblem& p, const double* qs, int count, LaneOutcome* out, double* final_states,
+               double* work) {
+  if (p.scheme == Scheme::kPmp)
+    integrate<PmpLanes<Model>>(p, qs, count, out, final_states, work);
+  else
+    integrate<DirectLanes<Model>>(p, qs, count, out, final_states, work);
+}
+
+// The entry points of this instruction set (see lane_kernels.hpp).
+int lane_count() { return W; }
+long workspace_doubles(const LaneProblem& p) { return work_doubles(p); }
+void evaluate(const LaneProblem& p, const double* qs, int count, LaneOutcome* out, double* final_states,
+              double* work) {
+  if (p.model == HeadingModel::kDifferentialDrive)
+    run_model<HeadingLanes<models::DifferentialDrive>>(p, qs, count, out, final_states, work);
+  else
+    run_model<HeadingLanes<models::Unicycle>>(p, qs, count, out, final_states, work);
+}
+void sincos(const double* x, double* s, double* c, int count) {
+  for (int i = 0; i < count; i += W) {
+    V xv{}, sv, cv;
+    for (int l = 0; l < W && i + l < count; ++l) xv[l] = x[i + l];
+    vsincos(xv, sv, cv);
+    for (int l = 0; l < W && i + l < count; ++l) {
+      s[i + l] = sv[l];
+      c[i + l] = cv[l];
+    }
+  }
+}
+
+}  // namespace ocp_group::lanes::OCP_LANE_NS

@@ -1,0 +1,57 @@
+// Lane vectors and the few functions the kernels need on them. Included by lane_kernel.inc inside
+// the namespace of one instruction set; GCC/Clang vector extensions, no library headers.
+
+constexpr int W = OCP_LANES;
+typedef double V __attribute__((vector_size(8 * OCP_LANES)));
+typedef long long L __attribute__((vector_size(8 * OCP_LANES)));
+
+inline V splat(double x) { return V{} + x; }
+template <class Mask>
+inline V select(Mask m, V a, V b) { return m ? a : b; }
+template <class Mask>
+inline bool any(Mask m) {
+  bool r = false;
+  for (int l = 0; l < W; ++l) r |= m[l] != 0;
+  return r;
+}
+
+inline V vsqrt(V x) {
+  V r;
+  for (int l = 0; l < W; ++l) r[l] = __builtin_sqrt(x[l]);  // -fno-math-errno: one instruction
+  return r;
+}
+
+inline V vfloor(V x) {
+  V r;
+  for (int l = 0; l < W; ++l) r[l] = __builtin_floor(x[l]);
+  return r;
+}
+
+// sin x and cos x to about one ulp for |x| < 2^19 (Cody–Waite reduction by π/2 in three parts,
+// then the Taylor series to x¹⁷ and x¹⁸ on |r| ≤ π/4, whose first omitted terms are below 1e-19).
+inline void vsincos(V x, V& sin_out, V& cos_out) {
+  constexpr double kTwoOverPi = 0.63661977236758134308;
+  constexpr double kShifter = 0x1.8p52;  // adding it rounds to an integer, kept in the low bits
+  constexpr double kP1 = 1.57079632673412561417e+00;  // π/2 = P1 + P2 + P3, P1 and P2 with 33 bits
+  constexpr double kP2 = 6.07710050630396597660e-11;
+  constexpr double kP3 = 2.02226624879595063154e-21;
+  const V shifted = x * kTwoOverPi + kShifter;
+  const L quadrant = (L)shifted & 3;
+  const V q = shifted - kShifter;
+  const V r = ((x - q * kP1) - q * kP2) - q * kP3;
+  const V z = r * r;
+  constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040, s9 = 1.0 / 362880, s11 = -1.0 / 39916800,
+                   s13 = 1.0 / 6227020800, s15 = -1.0 / 1307674368000, s17 = 1.0 / 355687428096000;
+  constexpr double c4 = 1.0 / 24, c6 = -1.0 / 720, c8 = 1.0 / 40320, c10 = -1.0 / 3628800, c12 = 1.0 / 479001600,
+                   c14 = -1.0 / 87178291200, c16 = 1.0 / 20922789888000, c18 = -1.0 / 6402373705728000;
+  const V ps = s3 + z * (s5 + z * (s7 + z * (s9 + z * (s11 + z * (s13 + z * (s15 + z * s17))))));
+  const V pc = c4 + z * (c6 + z * (c8 + z * (c10 + z * (c12 + z * (c14 + z * (c16 + z * c18))))));
+  const V s = r + (r * z) * ps;
+  const V c = (1.0 - 0.5 * z) + (z * z) * pc;
+  const auto swap = (quadrant & 1) != 0;
+  const auto sin_negative = (quadrant & 2) != 0;
+  const auto cos_negative = ((quadrant + 1) & 2) != 0;
+  const V s1 = select(swap, c, s), c1 = select(swap, s, c);
+  sin_out = select(sin_negative, -s1, s1);
+  cos_out = select(cos_negative, -c1, c1);
+}

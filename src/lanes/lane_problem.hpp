@@ -1,0 +1,53 @@
+#pragma once
+// The plain data a lane kernel reads. batch_kernel.cpp builds it once per evaluator; the kernels,
+// compiled once per instruction set (lanes_*.cpp), read it. Only numbers and pointers, so those
+// translation units include no library header whose inline code could be merged across instruction
+// sets by the linker (and then run an AVX-512 copy on a machine without it).
+
+namespace ocp_group::lanes {
+
+// The models with a lane kernel: planar heading models, dx = v cos θ, dy = v sin θ, dθ = ω, where
+// (v, ω) are linear in the two controls.
+enum class HeadingModel : int { kDifferentialDrive, kUnicycle };
+enum class Scheme : int { kPmp, kDirect };
+
+// The same codes as EvaluationStatus.
+enum LaneStatus : int { kEarlyStop = 0, kTimeLimit = 1, kNonFinite = 4 };
+
+struct LaneProblem {
+  HeadingModel model = HeadingModel::kDifferentialDrive;
+  Scheme scheme = Scheme::kPmp;
+  int robots = 0;
+  int n = 0;          // state size, 3 per robot
+  int m = 0;          // control size, 2 per robot
+  int dimension = 0;  // of a search vector
+  const double* x0 = nullptr;      // n
+  const double* target = nullptr;  // n
+  const double* lower = nullptr;   // m control bounds
+  const double* upper = nullptr;
+  int obstacles = 0;
+  const double* obstacle = nullptr;  // x, y, r per obstacle
+  double min_distance = 0.0;
+  double a = 0.0, b = 0.0;  // penalty weights in the costate equation
+  double epsilon = 0.0;     // early stop Σδ < ε
+  double epsilon0 = 0.0;    // special-mode band
+  double t_plus = 0.0;      // t_lim = t_plus + q_T
+  int nodes = 0;            // direct: K
+  double node_dt = 0.0;     // direct: Δt
+  // The RK4 step grid, the same for every vector until its own t_lim clamps the last step:
+  // step k has length h[k] and tests the early stop if check[k] (or if it is the last).
+  int steps = 0;
+  const double* h = nullptr;
+  const unsigned char* check = nullptr;
+  bool continuous_stop = false;  // stop_check_dt = 0: the crossing is interpolated
+  bool exact_trig = true;        // carry (cos θ, sin θ) by angle addition (PMP only)
+};
+
+// What one evaluation ends with; the final z (x, then the two penalty integrals) goes to a buffer.
+struct LaneOutcome {
+  int status = 0;
+  long steps = 0;
+  double t_final = 0.0;
+};
+
+}  // namespace ocp_group::lanes
