@@ -62,7 +62,7 @@ add_library(ocp_group_lib STATIC
 add_library(ocp_group::ocp_group ALIAS ocp_group_lib)
 # The lane kernels: one copy per instruction set, picked at run time (src/batch_kernel.cpp), so the
 # binary runs on any x86-64. Each uses its own namespace and no library header (lane_problem.hpp).
-set(OCP_LANE_FLAGS -fno-math-errno -ffp-contract=fast)
+set(OCP_LANE_FLAGS -fno-math-errno -ffp-contract=fast --param=sra-max-scalarization-size-Ospeed=16384)
 set_source_files_properties(src/lanes/lanes_sse2.cpp PROPERTIES COMPILE_OPTIONS "${OCP_LANE_FLAGS}")
 set_source_files_properties(src/lanes/lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "${OCP_LANE_FLAGS};-mavx2;-mfma")
 set_source_files_properties(src/lanes/lanes_avx512.cpp PROPERTIES

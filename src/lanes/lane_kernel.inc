@@ -25,11 +25,11 @@ struct HeadingLanes;
 
 template <>
 struct HeadingLanes<models::DifferentialDrive> {
-  static void rates(V u0, V u1, V& v, V& w) {
+  OCP_INLINE static void rates(V u0, V u1, V& v, V& w) {
     v = 0.5 * (u0 + u1);
     w = 0.5 * (u0 - u1);
   }
-  static void switching(V c, V s, V px, V py, V pt, V& s0, V& s1) {
+  OCP_INLINE static void switching(V c, V s, V px, V py, V pt, V& s0, V& s1) {
     const V w = px * c + py * s;
     s0 = w + pt;
     s1 = w - pt;
@@ -38,11 +38,11 @@ struct HeadingLanes<models::DifferentialDrive> {
 
 template <>
 struct HeadingLanes<models::Unicycle> {
-  static void rates(V u0, V u1, V& v, V& w) {
+  OCP_INLINE static void rates(V u0, V u1, V& v, V& w) {
     v = u0;
     w = u1;
   }
-  static void switching(V c, V s, V px, V py, V pt, V& s0, V& s1) {
+  OCP_INLINE static void switching(V c, V s, V px, V py, V pt, V& s0, V& s1) {
     s0 = px * c + py * s;
     s1 = pt;
   }
@@ -58,26 +58,40 @@ struct Carver {
   }
 };
 
-inline int state_size(const LaneProblem& p) { return p.scheme == Scheme::kPmp ? 2 * p.n + 2 : p.n + 2; }
+// Lane storage: an array inside the object when its size is known at compile time (so that the
+// compiler can keep it in registers), else carved from the workspace.
+template <int N>
+struct Store {
+  V at[N];
+  V* data(Carver&, int) { return at; }
+};
+template <>
+struct Store<0> {
+  V* data(Carver& c, int count) { return c.take(count); }
+};
+
+OCP_INLINE int state_size(const LaneProblem& p) { return p.scheme == Scheme::kPmp ? 2 * p.n + 2 : p.n + 2; }
 
 // Doubles of workspace one call needs (without the alignment slack).
-inline long work_doubles(const LaneProblem& p) {
+OCP_INLINE long work_doubles(const LaneProblem& p) {
   const int zs = state_size(p);
   return static_cast<long>(W) * (7 * zs + 8 * p.robots + 4 * p.m + 8);
 }
 
 // Σ_j μ²(φ) and Σ μ²(χ) at the stage positions, and (PMP) their gradient added to the costate rates,
 // in the order of Group::penalties.
-template <bool kGradient>
-inline void penalties(const LaneProblem& p, const V* zs, V* k, int psi, V& obstacle_sum, V& collision_sum) {
+template <bool kGradient, int R>
+OCP_INLINE void penalties(const LaneProblem& p, const V* zs, V* k, int psi, V& obstacle_sum, V& collision_sum) {
+  const int robots = R > 0 ? R : p.robots;
   const V zero{};
   V obstacles{}, collisions{};
   const double four_a = 4.0 * p.a, four_b = 4.0 * p.b;
-  for (int j = 0; j < p.robots; ++j) {
-    const V xj = zs[3 * j], yj = zs[3 * j + 1];
-    for (int o = 0; o < p.obstacles; ++o) {
-      const double* ob = p.obstacle + 3 * o;
-      const V dx = ob[0] - xj, dy = ob[1] - yj;
+  // Obstacles outer, robots inner: with the group size fixed at compile time the inner loop unrolls
+  // and every state index is a constant (the states stay in registers).
+  for (int o = 0; o < p.obstacles; ++o) {
+    const double* ob = p.obstacle + 3 * o;
+    for (int j = 0; j < robots; ++j) {
+      const V dx = ob[0] - zs[3 * j], dy = ob[1] - zs[3 * j + 1];
       const V phi = ob[2] * ob[2] - dx * dx - dy * dy;
       const V mu = select(phi > 0.0, phi, zero);
       obstacles += mu * mu;
@@ -88,8 +102,8 @@ inline void penalties(const LaneProblem& p, const V* zs, V* k, int psi, V& obsta
     }
   }
   const double d2 = p.min_distance * p.min_distance;
-  for (int j = 0; j < p.robots; ++j)
-    for (int i = j + 1; i < p.robots; ++i) {  // the M(M−1)/2 pairs, each once
+  for (int j = 0; j < robots; ++j)
+    for (int i = j + 1; i < robots; ++i) {  // the M(M−1)/2 pairs, each once
       const V dx = zs[3 * j] - zs[3 * i], dy = zs[3 * j + 1] - zs[3 * i + 1];
       const V chi = d2 - dx * dx - dy * dy;
       const V mu = select(chi > 0.0, chi, zero);
@@ -106,57 +120,61 @@ inline void penalties(const LaneProblem& p, const V* zs, V* k, int psi, V& obsta
 }
 
 // The PMP system z = [x, ψ, ∫Σμ²(φ), ∫Σμ²(χ)] with the modes held over a step.
-template <class Model>
+template <class Model, int R>
 struct PmpLanes {
+  static constexpr int kSize = R > 0 ? 6 * R + 2 : 0;
   const LaneProblem& p;
+  const int robots;
+  Store<2 * R> special_, u_;
+  Store<R> v_, w_, cos0_, sin0_, cos_half_, sin_half_, cos_full_, sin_full_;
   V *special, *u, *v, *w;   // per lane: special values (m), held controls (m), rates (robots)
   V *cos0, *sin0;           // (cos θ, sin θ) at the step start, carried from step to step
   V *cos_half, *sin_half;   // at θ + ωh/2 (stages 2 and 3)
   V *cos_full, *sin_full;   // at θ + ωh (stage 4)
 
-  PmpLanes(const LaneProblem& problem, Carver& c) : p(problem) {
-    special = c.take(p.m);
-    u = c.take(p.m);
-    v = c.take(p.robots);
-    w = c.take(p.robots);
-    cos0 = c.take(p.robots);
-    sin0 = c.take(p.robots);
-    cos_half = c.take(p.robots);
-    sin_half = c.take(p.robots);
-    cos_full = c.take(p.robots);
-    sin_full = c.take(p.robots);
+  PmpLanes(const LaneProblem& problem, Carver& c) : p(problem), robots(R > 0 ? R : problem.robots) {
+    special = special_.data(c, p.m);
+    u = u_.data(c, p.m);
+    v = v_.data(c, robots);
+    w = w_.data(c, robots);
+    cos0 = cos0_.data(c, robots);
+    sin0 = sin0_.data(c, robots);
+    cos_half = cos_half_.data(c, robots);
+    sin_half = sin_half_.data(c, robots);
+    cos_full = cos_full_.data(c, robots);
+    sin_full = sin_full_.data(c, robots);
   }
-  int size() const { return 2 * p.n + 2; }
-  int integrals() const { return 2 * p.n; }
+  int size() const { return 6 * robots + 2; }
+  int integrals() const { return 6 * robots; }
 
   // Writes z(0) of vector q into lane l; returns t_lim.
-  double load(int l, const double* q, V* z) {
-    const int n = p.n;
+  OCP_INLINE double load(int l, const double* q, V* z) {
+    const int n = 3 * robots;
     double norm2 = 0.0;
     for (int i = 0; i < n; ++i) norm2 += q[i] * q[i];
     const double inv = norm2 > 0.0 ? 1.0 / __builtin_sqrt(norm2) : 0.0;  // (16): ψ(0) on the unit sphere
     for (int i = 0; i < n; ++i) {
-      z[i][l] = p.x0[i];
-      z[n + i][l] = q[i] * inv;
+      z[i] = put(z[i], l, p.x0[i]);
+      z[n + i] = put(z[n + i], l, q[i] * inv);
     }
-    z[2 * n][l] = 0.0;
-    z[2 * n + 1][l] = 0.0;
-    for (int i = 0; i < p.m; ++i) {
+    z[2 * n] = put(z[2 * n], l, 0.0);
+    z[2 * n + 1] = put(z[2 * n + 1], l, 0.0);
+    for (int i = 0; i < 2 * robots; ++i) {
       const double s = q[n + 1 + i];
-      special[i][l] = s < p.lower[i] ? p.lower[i] : (p.upper[i] < s ? p.upper[i] : s);
+      special[i] = put(special[i], l, s < p.lower[i] ? p.lower[i] : (p.upper[i] < s ? p.upper[i] : s));
     }
-    for (int j = 0; j < p.robots; ++j) {
-      cos0[j][l] = __builtin_cos(p.x0[3 * j + 2]);
-      sin0[j][l] = __builtin_sin(p.x0[3 * j + 2]);
+    for (int j = 0; j < robots; ++j) {
+      cos0[j] = put(cos0[j], l, __builtin_cos(p.x0[3 * j + 2]));
+      sin0[j] = put(sin0[j], l, __builtin_sin(p.x0[3 * j + 2]));
     }
     return p.t_plus + q[n];
   }
 
   // Sample and hold: the modes from the state at the step start, then the stage angles' sines.
-  void begin_step(const V* z, V h) {
-    const int n = p.n;
+  OCP_INLINE void begin_step(const V* z, V h) {
+    const int n = 3 * robots;
     const double e0 = p.epsilon0;
-    for (int j = 0; j < p.robots; ++j) {
+    for (int j = 0; j < robots; ++j) {
       if (!p.exact_trig) vsincos(z[3 * j + 2], sin0[j], cos0[j]);
       V s0, s1;
       Model::switching(cos0[j], sin0[j], z[n + 3 * j], z[n + 3 * j + 1], z[n + 3 * j + 2], s0, s1);
@@ -178,18 +196,18 @@ struct PmpLanes {
       }
     }
   }
-  void end_step() {
+  OCP_INLINE void end_step() {
     if (!p.exact_trig) return;
-    for (int j = 0; j < p.robots; ++j) {
+    for (int j = 0; j < robots; ++j) {
       cos0[j] = cos_full[j];
       sin0[j] = sin_full[j];
     }
   }
 
   // k = f(zs) at stage 0 (start), 1 (the two midpoints) or 2 (end).
-  void rhs(int stage, V, const V* zs, V* k) {
-    const int n = p.n;
-    for (int j = 0; j < p.robots; ++j) {
+  OCP_INLINE void rhs(int stage, V, const V* zs, V* k) {
+    const int n = 3 * robots;
+    for (int j = 0; j < robots; ++j) {
       V c, s;
       if (!p.exact_trig) {
         if (stage == 0) {
@@ -210,37 +228,41 @@ struct PmpLanes {
       k[n + 3 * j + 1] = V{};
       k[n + 3 * j + 2] = vj * (zs[n + 3 * j] * s - zs[n + 3 * j + 1] * c);
     }
-    penalties<true>(p, zs, k, n, k[2 * n], k[2 * n + 1]);
+    penalties<true, R>(p, zs, k, n, k[2 * n], k[2 * n + 1]);
   }
 };
 
 // The direct method's system z = [x, ∫Σμ²(φ), ∫Σμ²(χ)] under piecewise-linear clipped controls,
 // which vary within a step: θ is not affine there, so every stage takes its own sincos.
-template <class Model>
+template <class Model, int R>
 struct DirectLanes {
+  static constexpr int kSize = R > 0 ? 3 * R + 2 : 0;
   const LaneProblem& p;
+  const int robots;
   const double* q[W];  // each lane's search vector (the caller's batch outlives the call)
+  Store<2 * R> u_;
   V* u;
 
-  DirectLanes(const LaneProblem& problem, Carver& c) : p(problem) {
-    u = c.take(p.m);
+  DirectLanes(const LaneProblem& problem, Carver& c) : p(problem), robots(R > 0 ? R : problem.robots) {
+    u = u_.data(c, p.m);
     for (int l = 0; l < W; ++l) q[l] = nullptr;
   }
-  int size() const { return p.n + 2; }
-  int integrals() const { return p.n; }
+  int size() const { return 3 * robots + 2; }
+  int integrals() const { return 3 * robots; }
 
-  double load(int l, const double* vec, V* z) {
+  OCP_INLINE double load(int l, const double* vec, V* z) {
     q[l] = vec;
-    for (int i = 0; i < p.n; ++i) z[i][l] = p.x0[i];
-    z[p.n][l] = 0.0;
-    z[p.n + 1][l] = 0.0;
+    const int n = 3 * robots;
+    for (int i = 0; i < n; ++i) z[i] = put(z[i], l, p.x0[i]);
+    z[n] = put(z[n], l, 0.0);
+    z[n + 1] = put(z[n + 1], l, 0.0);
     return p.t_plus + vec[p.dimension - 1];
   }
-  void begin_step(const V*, V) {}
-  void end_step() {}
+  OCP_INLINE void begin_step(const V*, V) {}
+  OCP_INLINE void end_step() {}
 
   // u(ts) as DirectEvaluator::control_at: linear between nodes, held after the last, clipped.
-  void controls(V ts) {
+  OCP_INLINE void controls(V ts) {
     const int K = p.nodes;
     const V r = ts / p.node_dt;
     V kf = vfloor(r);
@@ -251,7 +273,7 @@ struct DirectLanes {
     s = select(after | before, V{}, s);
     long idx[W];
     for (int l = 0; l < W; ++l) idx[l] = kf[l] >= 0.0 && kf[l] < K ? static_cast<long>(kf[l]) : 0;  // NaN: idle lane
-    for (int c = 0; c < p.m; ++c) {
+    for (int c = 0; c < 2 * robots; ++c) {
       V a, b;
       for (int l = 0; l < W; ++l) {
         const double* nodes = q[l] ? q[l] + c * K : p.x0;  // an idle lane reads harmless numbers
@@ -265,9 +287,9 @@ struct DirectLanes {
     }
   }
 
-  void rhs(int, V ts, const V* zs, V* k) {
+  OCP_INLINE void rhs(int, V ts, const V* zs, V* k) {
     controls(ts);
-    for (int j = 0; j < p.robots; ++j) {
+    for (int j = 0; j < robots; ++j) {
       V vj, wj, s, c;
       Model::rates(u[2 * j], u[2 * j + 1], vj, wj);
       vsincos(zs[3 * j + 2], s, c);
@@ -275,14 +297,16 @@ struct DirectLanes {
       k[3 * j + 1] = vj * s;
       k[3 * j + 2] = wj;
     }
-    penalties<false>(p, zs, nullptr, 0, k[p.n], k[p.n + 1]);
+    penalties<false, R>(p, zs, nullptr, 0, k[3 * robots], k[3 * robots + 1]);
   }
 };
 
 // Σ_j ‖x^j − x^{j,f}‖ − ε, as Group::terminal_error_sum.
-inline V stop_function(const LaneProblem& p, const V* z) {
+template <int R>
+OCP_INLINE V stop_function(const LaneProblem& p, const V* z) {
+  const int robots = R > 0 ? R : p.robots;
   V sum{};
-  for (int j = 0; j < p.robots; ++j) {
+  for (int j = 0; j < robots; ++j) {
     V s{};
     for (int i = 0; i < 3; ++i) {
       const V e = z[3 * j + i] - p.target[3 * j + i];
@@ -293,12 +317,14 @@ inline V stop_function(const LaneProblem& p, const V* z) {
   return sum - p.epsilon;
 }
 
-inline double stop_function_lane(const LaneProblem& p, const V* z, int l) {
+template <int R>
+OCP_INLINE double stop_function_lane(const LaneProblem& p, const V* z, int l) {
+  const int robots = R > 0 ? R : p.robots;
   double sum = 0.0;
-  for (int j = 0; j < p.robots; ++j) {
+  for (int j = 0; j < robots; ++j) {
     double s = 0.0;
     for (int i = 0; i < 3; ++i) {
-      const double e = z[3 * j + i][l] - p.target[3 * j + i];
+      const double e = get(z[3 * j + i], l) - p.target[3 * j + i];
       s += e * e;
     }
     sum += __builtin_sqrt(s);
@@ -306,21 +332,21 @@ inline double stop_function_lane(const LaneProblem& p, const V* z, int l) {
   return sum - p.epsilon;
 }
 
-template <class System>
+template <class System, int R>
 void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* out, double* final_states,
                double* work) {
   constexpr double kTiny = 1e-12;  // as integrate_rk4
   Carver carve{work};
   System sys(p, carve);
-  const int zs = sys.size(), n = p.n, integrals = sys.integrals();
-  V* z = carve.take(zs);
-  V* z0 = carve.take(zs);
-  V* k1 = carve.take(zs);
-  V* k2 = carve.take(zs);
-  V* k3 = carve.take(zs);
-  V* k4 = carve.take(zs);
-  V* tmp = carve.take(zs);
-  for (int i = 0; i < zs; ++i) z[i] = V{};
+  const int zs = System::kSize > 0 ? System::kSize : sys.size(), n = R > 0 ? 3 * R : p.n;
+  const int integrals = sys.integrals();
+  Store<System::kSize> z_, z0_, k_, acc_, tmp_;
+  V* z = z_.data(carve, zs);
+  V* z0 = z0_.data(carve, zs);
+  V* k = k_.data(carve, zs);
+  V* acc = acc_.data(carve, zs);
+  V* tmp = tmp_.data(carve, zs);
+  for (int i = 0; i < zs; ++i) z[i] = z0[i] = V{};
   V t{}, t_end{}, g0{};
   int vec[W], step[W];
   long steps[W];
@@ -339,9 +365,9 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
     out[i].steps = steps[l];
     out[i].t_final = t_final;
     double* x = final_states + static_cast<long>(i) * (n + 2);
-    for (int c = 0; c < n; ++c) x[c] = z[c][l];
-    x[n] = z[integrals][l];
-    x[n + 1] = z[integrals + 1][l];
+    for (int c = 0; c < n; ++c) x[c] = get(z[c], l);
+    x[n] = get(z[integrals], l);
+    x[n + 1] = get(z[integrals + 1], l);
     busy[l] = false;
   };
   // Puts the next vector that needs at least one step into lane l.
@@ -353,7 +379,7 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
       const double te = sys.load(l, q, z);
       steps[l] = 0;
       step[l] = 0;
-      const double g = stop_function_lane(p, z, l);
+      const double g = stop_function_lane<R>(p, z, l);
       if (g < 0.0) {
         finish(l, kEarlyStop, 0.0);
         continue;
@@ -362,9 +388,9 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
         finish(l, kTimeLimit, te);
         continue;
       }
-      t[l] = 0.0;
-      t_end[l] = te;
-      g0[l] = g;
+      t = put(t, l, 0.0);
+      t_end = put(t_end, l, te);
+      g0 = put(g0, l, g);
       busy[l] = true;
       return;
     }
@@ -391,22 +417,32 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
     sys.begin_step(z, h);
     const V half = 0.5 * h, sixth = h / 6.0;
     const V t_half = t + 0.5 * h, t_full = t + h;
-    sys.rhs(0, t, z, k1);
-    for (int i = 0; i < zs; ++i) tmp[i] = z[i] + half * k1[i];
-    sys.rhs(1, t_half, tmp, k2);
-    for (int i = 0; i < zs; ++i) tmp[i] = z[i] + half * k2[i];
-    sys.rhs(1, t_half, tmp, k3);
-    for (int i = 0; i < zs; ++i) tmp[i] = z[i] + h * k3[i];
-    sys.rhs(2, t_full, tmp, k4);
+    // k1 + 2k2 + 2k3 + k4 summed as it comes, in the scalar path's order.
+    sys.rhs(0, t, z, k);
+    for (int i = 0; i < zs; ++i) {
+      acc[i] = k[i];
+      tmp[i] = z[i] + half * k[i];
+    }
+    sys.rhs(1, t_half, tmp, k);
+    for (int i = 0; i < zs; ++i) {
+      acc[i] = acc[i] + 2.0 * k[i];
+      tmp[i] = z[i] + half * k[i];
+    }
+    sys.rhs(1, t_half, tmp, k);
+    for (int i = 0; i < zs; ++i) {
+      acc[i] = acc[i] + 2.0 * k[i];
+      tmp[i] = z[i] + h * k[i];
+    }
+    sys.rhs(2, t_full, tmp, k);
     V finite_probe{};  // x·0 is NaN exactly when x is not finite
     for (int i = 0; i < zs; ++i) {
-      z[i] += sixth * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+      z[i] += sixth * (acc[i] + k[i]);
       finite_probe += z[i] * 0.0;
     }
     sys.end_step();
     for (int l = 0; l < W; ++l) ++steps[l];
     const auto bad = finite_probe != finite_probe;
-    const V g1 = select(check, stop_function(p, z), splat(1.0));
+    const V g1 = select(check, stop_function<R>(p, z), splat(1.0));
     const auto early = (g1 < 0.0) & (bad == 0);
     V t_final = t_full;
     if (p.continuous_stop && any(early)) {
@@ -422,22 +458,36 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
     if (any(bad | early | time_up)) {
       for (int l = 0; l < W; ++l) {
         if (!busy[l]) continue;
-        if (bad[l]) finish(l, kNonFinite, t_start[l]);
-        else if (early[l]) finish(l, kEarlyStop, t_final[l]);
-        else if (time_up[l]) finish(l, kTimeLimit, t_end[l]);
+        if (bad[l]) finish(l, kNonFinite, get(t_start, l));
+        else if (early[l]) finish(l, kEarlyStop, get(t_final, l));
+        else if (time_up[l]) finish(l, kTimeLimit, get(t_end, l));
       }
     }
     for (int l = 0; l < W; ++l) ++step[l];
   }
 }
 
+template <class Model, int R>
+void run_sized(const LaneProblem& p, const double* qs, int count, LaneOutcome* out, double* final_states,
+               double* work) {
+  if (p.scheme == Scheme::kPmp)
+    integrate<PmpLanes<Model, R>, R>(p, qs, count, out, final_states, work);
+  else
+    integrate<DirectLanes<Model, R>, R>(p, qs, count, out, final_states, work);
+}
+
+// Groups of 2, 4, 8 and 16 robots get a kernel with the size fixed at compile time; others the
+// same kernel with the size read at run time.
 template <class Model>
 void run_model(const LaneProblem& p, const double* qs, int count, LaneOutcome* out, double* final_states,
                double* work) {
-  if (p.scheme == Scheme::kPmp)
-    integrate<PmpLanes<Model>>(p, qs, count, out, final_states, work);
-  else
-    integrate<DirectLanes<Model>>(p, qs, count, out, final_states, work);
+  switch (p.robots) {
+    case 2: return run_sized<Model, 2>(p, qs, count, out, final_states, work);
+    case 4: return run_sized<Model, 4>(p, qs, count, out, final_states, work);
+    case 8: return run_sized<Model, 8>(p, qs, count, out, final_states, work);
+    case 16: return run_sized<Model, 16>(p, qs, count, out, final_states, work);
+    default: return run_sized<Model, 0>(p, qs, count, out, final_states, work);
+  }
 }
 
 // The entry points of this instruction set (see lane_kernels.hpp).

@@ -1,35 +1,53 @@
 // Lane vectors and the few functions the kernels need on them. Included by lane_kernel.inc inside
 // the namespace of one instruction set; GCC/Clang vector extensions, no library headers.
 
+// Everything on the step's path is inlined into the one loop, so that lane vectors stay in registers.
+#define OCP_INLINE inline __attribute__((always_inline))
+
 constexpr int W = OCP_LANES;
 typedef double V __attribute__((vector_size(8 * OCP_LANES)));
 typedef long long L __attribute__((vector_size(8 * OCP_LANES)));
 
-inline V splat(double x) { return V{} + x; }
+OCP_INLINE V splat(double x) { return V{} + x; }
+OCP_INLINE V iota() {
+  V r;
+  for (int l = 0; l < W; ++l) r[l] = l;
+  return r;
+}
 template <class Mask>
-inline V select(Mask m, V a, V b) { return m ? a : b; }
+OCP_INLINE V select(Mask m, V a, V b);
+// Lane l of v, and v with lane l replaced: through a copy, so that v itself can stay in a register.
+OCP_INLINE double get(V v, int l) {
+  double a[W];
+  __builtin_memcpy(a, &v, sizeof v);
+  return a[l];
+}
+OCP_INLINE V put(V v, int l, double x) { return select(iota() == static_cast<double>(l), splat(x), v); }
 template <class Mask>
-inline bool any(Mask m) {
+OCP_INLINE V select(Mask m, V a, V b) { return m ? a : b; }
+template <class Mask>
+OCP_INLINE bool any(Mask m) {
   bool r = false;
   for (int l = 0; l < W; ++l) r |= m[l] != 0;
   return r;
 }
 
-inline V vsqrt(V x) {
+OCP_INLINE V vsqrt(V x) {
   V r;
   for (int l = 0; l < W; ++l) r[l] = __builtin_sqrt(x[l]);  // -fno-math-errno: one instruction
   return r;
 }
 
-inline V vfloor(V x) {
-  V r;
-  for (int l = 0; l < W; ++l) r[l] = __builtin_floor(x[l]);
-  return r;
+// floor x for |x| < 2^51 (NaN stays NaN), in vector arithmetic: round to nearest, step down if above.
+OCP_INLINE V vfloor(V x) {
+  constexpr double kShifter = 0x1.8p52;
+  const V r = (x + kShifter) - kShifter;
+  return select(r > x, r - 1.0, r);
 }
 
 // sin x and cos x to about one ulp for |x| < 2^19 (Cody–Waite reduction by π/2 in three parts,
 // then the Taylor series to x¹⁷ and x¹⁸ on |r| ≤ π/4, whose first omitted terms are below 1e-19).
-inline void vsincos(V x, V& sin_out, V& cos_out) {
+OCP_INLINE void vsincos(V x, V& sin_out, V& cos_out) {
   constexpr double kTwoOverPi = 0.63661977236758134308;
   constexpr double kShifter = 0x1.8p52;  // adding it rounds to an integer, kept in the low bits
   constexpr double kP1 = 1.57079632673412561417e+00;  // π/2 = P1 + P2 + P3, P1 and P2 with 33 bits
