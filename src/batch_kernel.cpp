@@ -113,6 +113,13 @@ class HeadingKernel final : public BatchKernel {
     p.obstacles = static_cast<int>(g.obstacles().size());
     p.obstacle = obstacles_.data();
     p.min_distance = g.min_distance();
+    for (int j = 0; j < g.robot_count(); ++j) {  // |v| ≤ this for every control within the bounds
+      const Robot& r = g.robot(j);
+      const double u0 = std::max(std::abs(r.control_lower[0]), std::abs(r.control_upper[0]));
+      const double u1 = std::max(std::abs(r.control_lower[1]), std::abs(r.control_upper[1]));
+      max_speed_.push_back(model == lanes::HeadingModel::kDifferentialDrive ? 0.5 * (u0 + u1) : u0);
+    }
+    p.max_speed = max_speed_.data();
     p.a = pr.cost.a;
     p.b = pr.cost.b;
     p.epsilon = pr.cost.epsilon;
@@ -208,7 +215,7 @@ class HeadingKernel final : public BatchKernel {
   LaneEntry entry_;
   lanes::LaneProblem problem_;
   double t_max_ = 0.0;
-  std::vector<double> x0_, target_, lower_, upper_, obstacles_, h_;
+  std::vector<double> x0_, target_, lower_, upper_, obstacles_, max_speed_, h_;
   std::vector<unsigned char> check_;
 };
 

@@ -78,10 +78,50 @@ OCP_INLINE long work_doubles(const LaneProblem& p) {
   return static_cast<long>(W) * (7 * zs + 8 * p.robots + 4 * p.m + 8);
 }
 
+// Which penalty terms can be non-zero anywhere in a step, in any lane: a stage point lies within
+// √2·h·|v|max of the step's start, so a robot farther than r + 1.5·h·|v|max from an obstacle (or two
+// robots farther than d + both margins apart) contribute exact zeros, which the step skips. The
+// result is bit-identical to computing them.
+constexpr int kMaxLiveObstacles = 32;
+struct Liveness {
+  bool all = true;
+  unsigned obstacle[kMaxLiveObstacles];  // bit j: robot j may be inside obstacle o
+  unsigned pair[16] = {};                // bit i of pair[j]: robots j < i may be too close
+};
+
+template <int R>
+OCP_INLINE void find_live_terms(const LaneProblem& p, const V* z, V h, Liveness& live) {
+  live.all = !(R > 0 && R <= 16 && p.obstacles <= kMaxLiveObstacles);
+  if (live.all) return;
+  constexpr int robots = R > 0 ? R : 1;
+  V margin[robots];
+  for (int j = 0; j < robots; ++j) margin[j] = 1.5 * h * p.max_speed[j] + 1e-9;
+  for (int o = 0; o < p.obstacles; ++o) {
+    const double* ob = p.obstacle + 3 * o;
+    unsigned bits = 0;
+    for (int j = 0; j < robots; ++j) {
+      const V dx = ob[0] - z[3 * j], dy = ob[1] - z[3 * j + 1];
+      const V reach = ob[2] + margin[j];
+      if (any(dx * dx + dy * dy <= reach * reach)) bits |= 1u << j;
+    }
+    live.obstacle[o] = bits;
+  }
+  for (int j = 0; j < robots; ++j) {
+    unsigned bits = 0;
+    for (int i = j + 1; i < robots; ++i) {
+      const V dx = z[3 * j] - z[3 * i], dy = z[3 * j + 1] - z[3 * i + 1];
+      const V reach = p.min_distance + margin[j] + margin[i];
+      if (any(dx * dx + dy * dy <= reach * reach)) bits |= 1u << i;
+    }
+    live.pair[j] = bits;
+  }
+}
+
 // Σ_j μ²(φ) and Σ μ²(χ) at the stage positions, and (PMP) their gradient added to the costate rates,
 // in the order of Group::penalties.
 template <bool kGradient, int R>
-OCP_INLINE void penalties(const LaneProblem& p, const V* zs, V* k, int psi, V& obstacle_sum, V& collision_sum) {
+OCP_INLINE void penalties(const LaneProblem& p, const Liveness& live, const V* zs, V* k, int psi, V& obstacle_sum,
+                          V& collision_sum) {
   const int robots = R > 0 ? R : p.robots;
   const V zero{};
   V obstacles{}, collisions{};
@@ -90,7 +130,10 @@ OCP_INLINE void penalties(const LaneProblem& p, const V* zs, V* k, int psi, V& o
   // and every state index is a constant (the states stay in registers).
   for (int o = 0; o < p.obstacles; ++o) {
     const double* ob = p.obstacle + 3 * o;
+    const unsigned live_robots = live.all ? ~0u : live.obstacle[o];
+    if (live_robots == 0) continue;
     for (int j = 0; j < robots; ++j) {
+      if (!(live_robots >> j & 1u)) continue;
       const V dx = ob[0] - zs[3 * j], dy = ob[1] - zs[3 * j + 1];
       const V phi = ob[2] * ob[2] - dx * dx - dy * dy;
       const V mu = select(phi > 0.0, phi, zero);
@@ -102,8 +145,11 @@ OCP_INLINE void penalties(const LaneProblem& p, const V* zs, V* k, int psi, V& o
     }
   }
   const double d2 = p.min_distance * p.min_distance;
-  for (int j = 0; j < robots; ++j)
+  for (int j = 0; j < robots; ++j) {
+    const unsigned live_partners = live.all ? ~0u : live.pair[j];
+    if (live_partners == 0) continue;
     for (int i = j + 1; i < robots; ++i) {  // the M(M−1)/2 pairs, each once
+      if (!(live_partners >> i & 1u)) continue;
       const V dx = zs[3 * j] - zs[3 * i], dy = zs[3 * j + 1] - zs[3 * i + 1];
       const V chi = d2 - dx * dx - dy * dy;
       const V mu = select(chi > 0.0, chi, zero);
@@ -115,6 +161,7 @@ OCP_INLINE void penalties(const LaneProblem& p, const V* zs, V* k, int psi, V& o
         k[psi + 3 * i + 1] += four_b * mu * dy;
       }
     }
+  }
   obstacle_sum = obstacles;
   collision_sum = collisions;
 }
@@ -205,7 +252,7 @@ struct PmpLanes {
   }
 
   // k = f(zs) at stage 0 (start), 1 (the two midpoints) or 2 (end).
-  OCP_INLINE void rhs(int stage, V, const V* zs, V* k) {
+  OCP_INLINE void rhs(int stage, V, const V* zs, V* k, const Liveness& live) {
     const int n = 3 * robots;
     for (int j = 0; j < robots; ++j) {
       V c, s;
@@ -228,7 +275,7 @@ struct PmpLanes {
       k[n + 3 * j + 1] = V{};
       k[n + 3 * j + 2] = vj * (zs[n + 3 * j] * s - zs[n + 3 * j + 1] * c);
     }
-    penalties<true, R>(p, zs, k, n, k[2 * n], k[2 * n + 1]);
+    penalties<true, R>(p, live, zs, k, n, k[2 * n], k[2 * n + 1]);
   }
 };
 
@@ -287,7 +334,7 @@ struct DirectLanes {
     }
   }
 
-  OCP_INLINE void rhs(int, V ts, const V* zs, V* k) {
+  OCP_INLINE void rhs(int, V ts, const V* zs, V* k, const Liveness& live) {
     controls(ts);
     for (int j = 0; j < robots; ++j) {
       V vj, wj, s, c;
@@ -297,7 +344,7 @@ struct DirectLanes {
       k[3 * j + 1] = vj * s;
       k[3 * j + 2] = wj;
     }
-    penalties<false, R>(p, zs, nullptr, 0, k[3 * robots], k[3 * robots + 1]);
+    penalties<false, R>(p, live, zs, nullptr, 0, k[3 * robots], k[3 * robots + 1]);
   }
 };
 
@@ -415,25 +462,27 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
     if (p.continuous_stop)
       for (int i = 0; i < zs; ++i) z0[i] = z[i];
     sys.begin_step(z, h);
+    Liveness live;
+    find_live_terms<R>(p, z, h, live);
     const V half = 0.5 * h, sixth = h / 6.0;
     const V t_half = t + 0.5 * h, t_full = t + h;
     // k1 + 2k2 + 2k3 + k4 summed as it comes, in the scalar path's order.
-    sys.rhs(0, t, z, k);
+    sys.rhs(0, t, z, k, live);
     for (int i = 0; i < zs; ++i) {
       acc[i] = k[i];
       tmp[i] = z[i] + half * k[i];
     }
-    sys.rhs(1, t_half, tmp, k);
+    sys.rhs(1, t_half, tmp, k, live);
     for (int i = 0; i < zs; ++i) {
       acc[i] = acc[i] + 2.0 * k[i];
       tmp[i] = z[i] + half * k[i];
     }
-    sys.rhs(1, t_half, tmp, k);
+    sys.rhs(1, t_half, tmp, k, live);
     for (int i = 0; i < zs; ++i) {
       acc[i] = acc[i] + 2.0 * k[i];
       tmp[i] = z[i] + h * k[i];
     }
-    sys.rhs(2, t_full, tmp, k);
+    sys.rhs(2, t_full, tmp, k, live);
     V finite_probe{};  // x·0 is NaN exactly when x is not finite
     for (int i = 0; i < zs; ++i) {
       z[i] += sixth * (acc[i] + k[i]);

@@ -28,6 +28,7 @@ struct LaneProblem {
   int obstacles = 0;
   const double* obstacle = nullptr;  // x, y, r per obstacle
   double min_distance = 0.0;
+  const double* max_speed = nullptr;  // per robot: the largest |v| the control bounds allow
   double a = 0.0, b = 0.0;  // penalty weights in the costate equation
   double epsilon = 0.0;     // early stop Σδ < ε
   double epsilon0 = 0.0;    // special-mode band
