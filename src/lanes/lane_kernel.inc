@@ -218,7 +218,7 @@ struct PmpLanes {
   }
 
   // Sample and hold: the modes from the state at the step start, then the stage angles' sines.
-  OCP_INLINE void begin_step(const V* z, V h) {
+  OCP_INLINE void begin_step(const V* z, V h, V) {
     const int n = 3 * robots;
     const double e0 = p.epsilon0;
     for (int j = 0; j < robots; ++j) {
@@ -287,11 +287,23 @@ struct DirectLanes {
   const LaneProblem& p;
   const int robots;
   const double* q[W];  // each lane's search vector (the caller's batch outlives the call)
-  Store<2 * R> u_;
-  V* u;
+  // Per lane, the nodes k, k+1, k+2 of each control around the segment k the step starts in:
+  // every stage time of the step lies in segment k or k+1. Reloaded when k changes (every Δt).
+  V segment;
+  Store<2 * R> node0_, node1_, node2_;
+  Store<3 * R> v_, w_;
+  V *node0, *node1, *node2;
+  V *v, *w;  // rates at the step's three stage times, robots each
+  V u[2];    // scratch: one robot's controls
 
-  DirectLanes(const LaneProblem& problem, Carver& c) : p(problem), robots(R > 0 ? R : problem.robots) {
-    u = u_.data(c, p.m);
+  DirectLanes(const LaneProblem& problem, Carver& c)
+      : p(problem), robots(R > 0 ? R : problem.robots), segment(splat(-1.0)) {
+    node0 = node0_.data(c, p.m);
+    node1 = node1_.data(c, p.m);
+    node2 = node2_.data(c, p.m);
+    v = v_.data(c, 3 * robots);
+    w = w_.data(c, 3 * robots);
+    for (int i = 0; i < 2 * robots; ++i) node0[i] = node1[i] = node2[i] = V{};
     for (int l = 0; l < W; ++l) q[l] = nullptr;
   }
   int size() const { return 3 * robots + 2; }
@@ -299,50 +311,77 @@ struct DirectLanes {
 
   OCP_INLINE double load(int l, const double* vec, V* z) {
     q[l] = vec;
+    segment = put(segment, l, -1.0);  // reload the nodes at the first step
     const int n = 3 * robots;
     for (int i = 0; i < n; ++i) z[i] = put(z[i], l, p.x0[i]);
     z[n] = put(z[n], l, 0.0);
     z[n + 1] = put(z[n + 1], l, 0.0);
     return p.t_plus + vec[p.dimension - 1];
   }
-  OCP_INLINE void begin_step(const V*, V) {}
-  OCP_INLINE void end_step() {}
 
-  // u(ts) as DirectEvaluator::control_at: linear between nodes, held after the last, clipped.
-  OCP_INLINE void controls(V ts) {
+  // The node index and fraction of time ts as DirectEvaluator::control_at computes them.
+  OCP_INLINE void node_of(V ts, V& kf, V& s) const {
     const int K = p.nodes;
     const V r = ts / p.node_dt;
-    V kf = vfloor(r);
-    V s = r - kf;
+    kf = vfloor(r);
+    s = r - kf;
     const auto after = kf >= static_cast<double>(K - 1);
     const auto before = kf < 0.0;
     kf = select(after, splat(K - 1), select(before, V{}, kf));
     s = select(after | before, V{}, s);
-    long idx[W];
-    for (int l = 0; l < W; ++l) idx[l] = kf[l] >= 0.0 && kf[l] < K ? static_cast<long>(kf[l]) : 0;  // NaN: idle lane
-    for (int c = 0; c < 2 * robots; ++c) {
-      V a, b;
-      for (int l = 0; l < W; ++l) {
-        const double* nodes = q[l] ? q[l] + c * K : p.x0;  // an idle lane reads harmless numbers
-        const long k0 = q[l] ? idx[l] : 0;
-        a[l] = nodes[k0];
-        b[l] = nodes[q[l] && k0 + 1 < K ? k0 + 1 : k0];
+  }
+
+  // u(ts) linear between nodes, held after the last, clipped; then the robots' rates into slot.
+  OCP_INLINE void rates_at(V ts, int slot) {
+    V kf, s;
+    node_of(ts, kf, s);
+    const auto second = kf != segment;  // in segment k + 1
+    for (int j = 0; j < robots; ++j) {
+      for (int i = 0; i < 2; ++i) {
+        const int c = 2 * j + i;
+        const V a = select(second, node1[c], node0[c]), b = select(second, node2[c], node1[c]);
+        const V raw = select(s == 0.0, a, a + (b - a) * s);
+        const double lo = p.lower[c], hi = p.upper[c];
+        u[i] = select(raw < lo, splat(lo), select(hi < raw, splat(hi), raw));
       }
-      const V raw = select(s == 0.0, a, a + (b - a) * s);
-      const double lo = p.lower[c], hi = p.upper[c];
-      u[c] = select(raw < lo, splat(lo), select(hi < raw, splat(hi), raw));
+      Model::rates(u[0], u[1], v[slot * robots + j], w[slot * robots + j]);
     }
   }
 
-  OCP_INLINE void rhs(int, V ts, const V* zs, V* k, const Liveness& live) {
-    controls(ts);
+  OCP_INLINE void begin_step(const V*, V h, V t) {
+    V kf, s;
+    node_of(t, kf, s);
+    const auto moved = kf != segment;
+    if (any(moved)) {
+      const int K = p.nodes;
+      for (int l = 0; l < W; ++l) {
+        if (!moved[l]) continue;
+        const double kl = get(kf, l);
+        const long k0 = q[l] && kl >= 0.0 && kl < K ? static_cast<long>(kl) : 0;  // NaN: an idle lane
+        const long k1 = k0 + 1 < K ? k0 + 1 : k0, k2 = k1 + 1 < K ? k1 + 1 : k1;
+        for (int c = 0; c < 2 * robots; ++c) {
+          const double* nodes = q[l] ? q[l] + c * K : p.x0;
+          node0[c] = put(node0[c], l, nodes[k0]);
+          node1[c] = put(node1[c], l, nodes[k1]);
+          node2[c] = put(node2[c], l, nodes[k2]);
+        }
+      }
+      segment = kf;
+    }
+    rates_at(t, 0);
+    rates_at(t + 0.5 * h, 1);
+    rates_at(t + h, 2);
+  }
+  OCP_INLINE void end_step() {}
+
+  OCP_INLINE void rhs(int stage, V, const V* zs, V* k, const Liveness& live) {
     for (int j = 0; j < robots; ++j) {
-      V vj, wj, s, c;
-      Model::rates(u[2 * j], u[2 * j + 1], vj, wj);
+      V s, c;
       vsincos(zs[3 * j + 2], s, c);
+      const V vj = v[stage * robots + j];
       k[3 * j] = vj * c;
       k[3 * j + 1] = vj * s;
-      k[3 * j + 2] = wj;
+      k[3 * j + 2] = w[stage * robots + j];
     }
     penalties<false, R>(p, live, zs, nullptr, 0, k[3 * robots], k[3 * robots + 1]);
   }
@@ -461,7 +500,7 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
     const auto check = (check_grid != 0.0) | (t + h >= t_end - kTiny);
     if (p.continuous_stop)
       for (int i = 0; i < zs; ++i) z0[i] = z[i];
-    sys.begin_step(z, h);
+    sys.begin_step(z, h, t);
     Liveness live;
     find_live_terms<R>(p, z, h, live);
     const V half = 0.5 * h, sixth = h / 6.0;
