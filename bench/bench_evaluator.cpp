@@ -74,10 +74,9 @@ void measure(const std::string& label, Problem problem, Method method, double dt
   for (SimdLevel level : {SimdLevel::kSse2, SimdLevel::kAvx2, SimdLevel::kAvx512}) {
     if (!simd_level_supported(level)) continue;
     for (bool exact : {false, true}) {
-      if (method == Method::kDirect && exact) continue;  // the direct method has no exact form
       const auto kernel = BatchKernel::make(*ev, problem.integrator, {exact, level});
-      const std::string path = fmt::format("kernel {} ×{}{}", to_string(level), lane_count(level),
-                                           method == Method::kPmp ? (exact ? ", exact trig" : ", sincos") : "");
+      const std::string path =
+          fmt::format("kernel {} ×{}, {}", to_string(level), lane_count(level), exact ? "angle addition" : "sincos");
       line(path, kernel_path(*kernel, flat, count, ev->dimension(), batch));
     }
   }

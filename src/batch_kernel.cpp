@@ -100,6 +100,7 @@ class HeadingKernel final : public BatchKernel {
     build_grid(settings, breakpoints);
 
     lanes::LaneProblem& p = problem_;
+    double max_turn = 0.0;  // |ω| ≤ this
     p.model = model;
     p.scheme = pmp ? lanes::Scheme::kPmp : lanes::Scheme::kDirect;
     p.robots = g.robot_count();
@@ -118,6 +119,7 @@ class HeadingKernel final : public BatchKernel {
       const double u0 = std::max(std::abs(r.control_lower[0]), std::abs(r.control_upper[0]));
       const double u1 = std::max(std::abs(r.control_lower[1]), std::abs(r.control_upper[1]));
       max_speed_.push_back(model == lanes::HeadingModel::kDifferentialDrive ? 0.5 * (u0 + u1) : u0);
+      max_turn = std::max(max_turn, model == lanes::HeadingModel::kDifferentialDrive ? 0.5 * (u0 + u1) : u1);
     }
     p.max_speed = max_speed_.data();
     p.a = pr.cost.a;
@@ -132,6 +134,7 @@ class HeadingKernel final : public BatchKernel {
     p.check = check_.data();
     p.continuous_stop = settings.stop_check_dt == 0.0;
     p.exact_trig = options.exact_trig;
+    p.small_turns = settings.rk4_dt * max_turn <= 0.2;
   }
 
   SimdLevel level() const override { return level_; }

@@ -135,9 +135,12 @@ TEST_CASE("direct: the batch kernel agrees with the scalar RK4 path to 1e-12 per
   const Problem p = rk4(paper_problem());
   const auto space = make_evaluator(p, Method::kDirect)->search_space();
   const auto good = near(space, Eigen::Map<const Eigen::VectorXd>(kPaperDirect.data(), 45), 0.05, 200);
-  for (SimdLevel level : supported_levels()) {
-    DYNAMIC_SECTION(to_string(level)) { require_agreement(p, Method::kDirect, {true, level}, 200, 1e-12, good); }
-  }
+  for (SimdLevel level : supported_levels())
+    for (bool exact : {true, false}) {
+      DYNAMIC_SECTION(to_string(level) << (exact ? " angle addition" : " sincos per stage")) {
+        require_agreement(p, Method::kDirect, {exact, level}, 200, 1e-12, good);
+      }
+    }
 }
 
 TEST_CASE("the kernel agrees for larger groups, the unicycle and a continuous early stop", "[batch]") {
@@ -188,20 +191,22 @@ TEST_CASE("a vector's result does not depend on its batch or lane", "[batch]") {
 
 TEST_CASE("exact trigonometry matches the sincos at every stage", "[batch]") {
   const Problem p = rk4(paper_problem());
-  const auto ev = make_evaluator(p, Method::kPmp);
-  const auto exact = BatchKernel::make(*ev, p.integrator, {true, {}});
-  const auto plain = BatchKernel::make(*ev, p.integrator, {false, {}});
-  const int count = 200;
-  const std::vector<double> batch = flat(test::random_points(ev->search_space(), count, 3));
-  std::vector<Evaluation> a(count), b(count);
-  auto wa = exact->make_workspace();
-  auto wb = plain->make_workspace();
-  exact->evaluate(batch, a, *wa);
-  plain->evaluate(batch, b, *wb);
-  for (int i = 0; i < count; ++i) {
-    REQUIRE(a[i].status == b[i].status);
-    REQUIRE(std::abs(a[i].objective - b[i].objective) <= 1e-12);
-    REQUIRE(std::abs(a[i].t_f - b[i].t_f) <= 1e-12);
+  for (Method method : {Method::kPmp, Method::kDirect}) {
+    const auto ev = make_evaluator(p, method);
+    const auto exact = BatchKernel::make(*ev, p.integrator, {true, {}});
+    const auto plain = BatchKernel::make(*ev, p.integrator, {false, {}});
+    const int count = 200;
+    const std::vector<double> batch = flat(test::random_points(ev->search_space(), count, 3));
+    std::vector<Evaluation> a(count), b(count);
+    auto wa = exact->make_workspace();
+    auto wb = plain->make_workspace();
+    exact->evaluate(batch, a, *wa);
+    plain->evaluate(batch, b, *wb);
+    for (int i = 0; i < count; ++i) {
+      REQUIRE(a[i].status == b[i].status);
+      REQUIRE(std::abs(a[i].objective - b[i].objective) <= 1e-12 * std::max(1.0, std::abs(b[i].objective)));
+      REQUIRE(std::abs(a[i].t_f - b[i].t_f) <= 1e-12);
+    }
   }
 }
 

@@ -166,6 +166,20 @@ OCP_INLINE void penalties(const LaneProblem& p, const Liveness& live, const V* z
   collision_sum = collisions;
 }
 
+// sin and cos of a turn within one step.
+OCP_INLINE void turn(const LaneProblem& p, V angle, V& s, V& c) {
+  if (p.small_turns)
+    vsincos_small(angle, s, c);
+  else
+    vsincos(angle, s, c);
+}
+
+// (cos, sin) of θ + δ from those of θ and δ.
+OCP_INLINE void rotate(V c0, V s0, V cd, V sd, V& c, V& s) {
+  c = c0 * cd - s0 * sd;
+  s = s0 * cd + c0 * sd;
+}
+
 // The PMP system z = [x, ψ, ∫Σμ²(φ), ∫Σμ²(χ)] with the modes held over a step.
 template <class Model, int R>
 struct PmpLanes {
@@ -234,7 +248,7 @@ struct PmpLanes {
       if (p.exact_trig) {
         // θ̇ = ω is constant over the step, so the stage angles are θ₀ + ωh/2 and θ₀ + ωh exactly.
         V sh, ch;
-        vsincos(0.5 * h * w[j], sh, ch);
+        turn(p, 0.5 * h * w[j], sh, ch);
         cos_half[j] = cos0[j] * ch - sin0[j] * sh;
         sin_half[j] = sin0[j] * ch + cos0[j] * sh;
         const V cf = 1.0 - 2.0 * sh * sh, sf = 2.0 * sh * ch;
@@ -243,7 +257,7 @@ struct PmpLanes {
       }
     }
   }
-  OCP_INLINE void end_step() {
+  OCP_INLINE void end_step(const V*) {
     if (!p.exact_trig) return;
     for (int j = 0; j < robots; ++j) {
       cos0[j] = cos_full[j];
@@ -252,8 +266,9 @@ struct PmpLanes {
   }
 
   // k = f(zs) at stage 0 (start), 1 (the two midpoints) or 2 (end).
-  OCP_INLINE void rhs(int stage, V, const V* zs, V* k, const Liveness& live) {
+  OCP_INLINE void rhs(int call, V, const V* zs, V* k, const Liveness& live) {
     const int n = 3 * robots;
+    const int stage = call == 0 ? 0 : (call == 3 ? 2 : 1);  // start, the two midpoints, end
     for (int j = 0; j < robots; ++j) {
       V c, s;
       if (!p.exact_trig) {
@@ -295,6 +310,10 @@ struct DirectLanes {
   V *node0, *node1, *node2;
   V *v, *w;  // rates at the step's three stage times, robots each
   V u[2];    // scratch: one robot's controls
+  // With exact trigonometry: (cos θ, sin θ) at the step start, carried by angle addition; every
+  // stage angle is θ plus a turn of at most h·|ω|max, whose sine a short series gives.
+  Store<R> cos0_, sin0_, theta0_;
+  V *cos0, *sin0, *theta0;
 
   DirectLanes(const LaneProblem& problem, Carver& c)
       : p(problem), robots(R > 0 ? R : problem.robots), segment(splat(-1.0)) {
@@ -303,7 +322,11 @@ struct DirectLanes {
     node2 = node2_.data(c, p.m);
     v = v_.data(c, 3 * robots);
     w = w_.data(c, 3 * robots);
+    cos0 = cos0_.data(c, robots);
+    sin0 = sin0_.data(c, robots);
+    theta0 = theta0_.data(c, robots);
     for (int i = 0; i < 2 * robots; ++i) node0[i] = node1[i] = node2[i] = V{};
+    for (int j = 0; j < robots; ++j) cos0[j] = sin0[j] = theta0[j] = V{};
     for (int l = 0; l < W; ++l) q[l] = nullptr;
   }
   int size() const { return 3 * robots + 2; }
@@ -312,6 +335,10 @@ struct DirectLanes {
   OCP_INLINE double load(int l, const double* vec, V* z) {
     q[l] = vec;
     segment = put(segment, l, -1.0);  // reload the nodes at the first step
+    for (int j = 0; j < robots; ++j) {
+      cos0[j] = put(cos0[j], l, __builtin_cos(p.x0[3 * j + 2]));
+      sin0[j] = put(sin0[j], l, __builtin_sin(p.x0[3 * j + 2]));
+    }
     const int n = 3 * robots;
     for (int i = 0; i < n; ++i) z[i] = put(z[i], l, p.x0[i]);
     z[n] = put(z[n], l, 0.0);
@@ -348,7 +375,8 @@ struct DirectLanes {
     }
   }
 
-  OCP_INLINE void begin_step(const V*, V h, V t) {
+  OCP_INLINE void begin_step(const V* z, V h, V t) {
+    for (int j = 0; j < robots; ++j) theta0[j] = z[3 * j + 2];
     V kf, s;
     node_of(t, kf, s);
     const auto moved = kf != segment;
@@ -372,16 +400,33 @@ struct DirectLanes {
     rates_at(t + 0.5 * h, 1);
     rates_at(t + h, 2);
   }
-  OCP_INLINE void end_step() {}
+  OCP_INLINE void end_step(const V* z) {
+    if (!p.exact_trig) return;
+    for (int j = 0; j < robots; ++j) {
+      V sd, cd;
+      turn(p, z[3 * j + 2] - theta0[j], sd, cd);
+      rotate(cos0[j], sin0[j], cd, sd, cos0[j], sin0[j]);
+    }
+  }
 
-  OCP_INLINE void rhs(int stage, V, const V* zs, V* k, const Liveness& live) {
+  OCP_INLINE void rhs(int call, V, const V* zs, V* k, const Liveness& live) {
+    const int slot = call == 0 ? 0 : (call == 3 ? 2 : 1);  // rates at the start, midpoint, end
     for (int j = 0; j < robots; ++j) {
       V s, c;
-      vsincos(zs[3 * j + 2], s, c);
-      const V vj = v[stage * robots + j];
+      if (!p.exact_trig) {
+        vsincos(zs[3 * j + 2], s, c);
+      } else if (call == 0) {
+        c = cos0[j];
+        s = sin0[j];
+      } else {
+        V sd, cd;
+        turn(p, zs[3 * j + 2] - theta0[j], sd, cd);
+        rotate(cos0[j], sin0[j], cd, sd, c, s);
+      }
+      const V vj = v[slot * robots + j];
       k[3 * j] = vj * c;
       k[3 * j + 1] = vj * s;
-      k[3 * j + 2] = w[stage * robots + j];
+      k[3 * j + 2] = w[slot * robots + j];
     }
     penalties<false, R>(p, live, zs, nullptr, 0, k[3 * robots], k[3 * robots + 1]);
   }
@@ -516,18 +561,18 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
       acc[i] = acc[i] + 2.0 * k[i];
       tmp[i] = z[i] + half * k[i];
     }
-    sys.rhs(1, t_half, tmp, k, live);
+    sys.rhs(2, t_half, tmp, k, live);
     for (int i = 0; i < zs; ++i) {
       acc[i] = acc[i] + 2.0 * k[i];
       tmp[i] = z[i] + h * k[i];
     }
-    sys.rhs(2, t_full, tmp, k, live);
+    sys.rhs(3, t_full, tmp, k, live);
     V finite_probe{};  // x·0 is NaN exactly when x is not finite
     for (int i = 0; i < zs; ++i) {
       z[i] += sixth * (acc[i] + k[i]);
       finite_probe += z[i] * 0.0;
     }
-    sys.end_step();
+    sys.end_step(z);
     for (int l = 0; l < W; ++l) ++steps[l];
     const auto bad = finite_probe != finite_probe;
     const V g1 = select(check, stop_function<R>(p, z), splat(1.0));

@@ -73,3 +73,13 @@ OCP_INLINE void vsincos(V x, V& sin_out, V& cos_out) {
   sin_out = select(sin_negative, -s1, s1);
   cos_out = select(cos_negative, -c1, c1);
 }
+
+// sin x and cos x for |x| ≤ 0.2 (a turn within one step): the Taylor series to x¹¹ and x¹², whose
+// first omitted terms are below 2e-19.
+OCP_INLINE void vsincos_small(V x, V& sin_out, V& cos_out) {
+  constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040, s9 = 1.0 / 362880, s11 = -1.0 / 39916800;
+  constexpr double c4 = 1.0 / 24, c6 = -1.0 / 720, c8 = 1.0 / 40320, c10 = -1.0 / 3628800, c12 = 1.0 / 479001600;
+  const V z = x * x;
+  sin_out = x + (x * z) * (s3 + z * (s5 + z * (s7 + z * (s9 + z * s11))));
+  cos_out = (1.0 - 0.5 * z) + (z * z) * (c4 + z * (c6 + z * (c8 + z * (c10 + z * c12))));
+}

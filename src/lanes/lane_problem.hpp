@@ -41,7 +41,8 @@ struct LaneProblem {
   const double* h = nullptr;
   const unsigned char* check = nullptr;
   bool continuous_stop = false;  // stop_check_dt = 0: the crossing is interpolated
-  bool exact_trig = true;        // carry (cos θ, sin θ) by angle addition (PMP only)
+  bool exact_trig = true;        // carry (cos θ, sin θ) by angle addition
+  bool small_turns = false;      // every turn within a step is at most 0.2 rad (rk4_dt·|ω|max)
 };
 
 // What one evaluation ends with; the final z (x, then the two penalty integrals) goes to a buffer.
