@@ -7,6 +7,8 @@
 // lane whose vector has finished is refilled with the next one before the next step, so lanes never
 // wait for each other. Every lane runs the same instructions, so a vector's result does not depend
 // on its lane, its batch or its neighbours.
+#include <immintrin.h>  // only intrinsics: always inlined, nothing the linker could merge
+
 #include "lane_kernels.hpp"
 
 namespace ocp_group::models {
@@ -480,12 +482,10 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
   for (int i = 0; i < zs; ++i) z[i] = z0[i] = V{};
   V t{}, t_end{}, g0{};
   int vec[W], step[W];
-  long steps[W];
   bool busy[W];
   for (int l = 0; l < W; ++l) {
     vec[l] = -1;
     step[l] = 0;
-    steps[l] = 0;
     busy[l] = false;
   }
   int next = 0;
@@ -493,7 +493,7 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
   auto finish = [&](int l, int status, double t_final) {
     const int i = vec[l];
     out[i].status = status;
-    out[i].steps = steps[l];
+    out[i].steps = step[l] + 1;  // finished in step step[l]
     out[i].t_final = t_final;
     double* x = final_states + static_cast<long>(i) * (n + 2);
     for (int c = 0; c < n; ++c) x[c] = get(z[c], l);
@@ -508,7 +508,6 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
       const double* q = qs + static_cast<long>(next) * p.dimension;
       ++next;
       const double te = sys.load(l, q, z);
-      steps[l] = 0;
       step[l] = 0;
       const double g = stop_function_lane<R>(p, z, l);
       if (g < 0.0) {
@@ -573,7 +572,6 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
       finite_probe += z[i] * 0.0;
     }
     sys.end_step(z);
-    for (int l = 0; l < W; ++l) ++steps[l];
     const auto bad = finite_probe != finite_probe;
     const V g1 = select(check, stop_function<R>(p, z), splat(1.0));
     const auto early = (g1 < 0.0) & (bad == 0);

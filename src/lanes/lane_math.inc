@@ -25,11 +25,17 @@ OCP_INLINE double get(V v, int l) {
 OCP_INLINE V put(V v, int l, double x) { return select(iota() == static_cast<double>(l), splat(x), v); }
 template <class Mask>
 OCP_INLINE V select(Mask m, V a, V b) { return m ? a : b; }
+// Whether any lane of a comparison result is set: one test instruction.
 template <class Mask>
 OCP_INLINE bool any(Mask m) {
-  bool r = false;
-  for (int l = 0; l < W; ++l) r |= m[l] != 0;
-  return r;
+  const L bits = (L)m;
+#if OCP_LANES == 8
+  return _mm512_test_epi64_mask((__m512i)bits, (__m512i)bits) != 0;
+#elif OCP_LANES == 4
+  return _mm256_movemask_pd((__m256d)bits) != 0;
+#else
+  return _mm_movemask_pd((__m128d)bits) != 0;
+#endif
 }
 
 OCP_INLINE V vsqrt(V x) {
