@@ -207,7 +207,7 @@ class HeadingKernel final : public BatchKernel {
         check = std::abs(t + h - next_check) < kTiny;
       }
       h_.push_back(h);
-      check_.push_back(check ? 1 : 0);
+      check_.push_back(check ? 1.0 : 0.0);
       if (t >= t_max_) break;  // one step past the longest t_lim
       t += h;
     }
@@ -219,7 +219,7 @@ class HeadingKernel final : public BatchKernel {
   lanes::LaneProblem problem_;
   double t_max_ = 0.0;
   std::vector<double> x0_, target_, lower_, upper_, obstacles_, max_speed_, h_;
-  std::vector<unsigned char> check_;
+  std::vector<double> check_;
 };
 
 }  // namespace

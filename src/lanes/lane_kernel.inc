@@ -533,12 +533,9 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
       running |= busy[l];
     }
     if (!running) break;
-    V h_grid, check_grid;
-    for (int l = 0; l < W; ++l) {
-      const int k = step[l] < p.steps ? step[l] : p.steps - 1;
-      h_grid[l] = p.h[k];
-      check_grid[l] = p.check[k];
-    }
+    int k_grid[W];
+    for (int l = 0; l < W; ++l) k_grid[l] = step[l] < p.steps ? step[l] : p.steps - 1;
+    const V h_grid = gather(p.h, k_grid), check_grid = gather(p.check, k_grid);
     const V remaining = t_end - t;
     const V h = select(remaining < h_grid, remaining, h_grid);
     const auto check = (check_grid != 0.0) | (t + h >= t_end - kTiny);

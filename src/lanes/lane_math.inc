@@ -89,3 +89,16 @@ OCP_INLINE void vsincos_small(V x, V& sin_out, V& cos_out) {
   sin_out = x + (x * z) * (s3 + z * (s5 + z * (s7 + z * (s9 + z * s11))));
   cos_out = (1.0 - 0.5 * z) + (z * z) * (c4 + z * (c6 + z * (c8 + z * (c10 + z * c12))));
 }
+
+// base[index[l]] in lane l.
+OCP_INLINE V gather(const double* base, const int* index) {
+#if OCP_LANES == 8
+  return (V)_mm512_i32gather_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)), base, 8);
+#elif OCP_LANES == 4
+  const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+  return (V)_mm256_mask_i32gather_pd(_mm256_setzero_pd(), base,
+                                     _mm_loadu_si128(reinterpret_cast<const __m128i*>(index)), all, 8);
+#else
+  return V{base[index[0]], base[index[1]]};
+#endif
+}

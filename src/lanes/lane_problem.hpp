@@ -39,7 +39,7 @@ struct LaneProblem {
   // step k has length h[k] and tests the early stop if check[k] (or if it is the last).
   int steps = 0;
   const double* h = nullptr;
-  const unsigned char* check = nullptr;
+  const double* check = nullptr;  // 1 or 0
   bool continuous_stop = false;  // stop_check_dt = 0: the crossing is interpolated
   bool exact_trig = true;        // carry (cos θ, sin θ) by angle addition
   bool small_turns = false;      // every turn within a step is at most 0.2 rad (rk4_dt·|ω|max)
