@@ -93,7 +93,8 @@ OCP_INLINE void vsincos_small(V x, V& sin_out, V& cos_out) {
 // base[index[l]] in lane l.
 OCP_INLINE V gather(const double* base, const int* index) {
 #if OCP_LANES == 8
-  return (V)_mm512_i32gather_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)), base, 8);
+  return (V)_mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF,
+                                     _mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)), base, 8);
 #elif OCP_LANES == 4
   const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
   return (V)_mm256_mask_i32gather_pd(_mm256_setzero_pd(), base,
