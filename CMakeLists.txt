@@ -83,7 +83,7 @@ target_link_libraries(ocp_group PRIVATE ocp_group_lib CLI11::CLI11 fmt::fmt)
 target_compile_definitions(ocp_group PRIVATE OCP_GROUP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(OCP_GROUP_BUILD_BENCH)
-  foreach(b bench_evaluator bench_soma)
+  foreach(b bench_evaluator bench_soma bench_fma_limit)
     add_executable(${b} bench/${b}.cpp)
     target_compile_options(${b} PRIVATE ${OCP_WARNINGS})
     target_link_libraries(${b} PRIVATE ocp_group_lib fmt::fmt)

@@ -2,7 +2,8 @@
 // the scalar path (evaluate(), one vector at a time) and the batch kernel at every instruction set
 // this processor runs, measured side by side in one run.
 //   bench_evaluator [--quick] [--kernel-only]
-// Prints a Markdown table (median of 5 repeats) and the kernel's speed-up over the scalar path.
+// Prints a Markdown table (median of 5 repeats, thread CPU time) and the kernel's speed-up over the
+// scalar path.
 #include <fmt/core.h>
 
 #include <cmath>
@@ -26,7 +27,7 @@ Row scalar_path(const ShootingEvaluator& ev, const std::vector<std::vector<doubl
   auto scratch = ev.make_scratch();
   Row row;
   double sink = 0.0;
-  const double seconds = bench::median_seconds(5, [&] {
+  const double seconds = bench::median_cpu_seconds(5, [&] {
     row.failures = 0;
     for (const auto& q : qs) {
       const Evaluation e = ev.evaluate(q, *scratch);
@@ -44,7 +45,7 @@ Row kernel_path(const BatchKernel& kernel, const std::vector<double>& flat, int 
   auto ws = kernel.make_workspace();
   std::vector<Evaluation> out(count);
   Row row;
-  const double seconds = bench::median_seconds(5, [&] {
+  const double seconds = bench::median_cpu_seconds(5, [&] {
     for (int i = 0; i < count; i += batch) {
       const int k = std::min(batch, count - i);
       kernel.evaluate(std::span(flat).subspan(static_cast<std::size_t>(i) * d, static_cast<std::size_t>(k) * d),

@@ -44,7 +44,7 @@ namespace {
 struct LaneEntry {
   int (*lane_count)();
   long (*workspace_doubles)(const lanes::LaneProblem&);
-  void (*evaluate)(const lanes::LaneProblem&, const double*, int, lanes::LaneOutcome*, double*, double*);
+  void (*evaluate)(const lanes::LaneProblem&, lanes::LaneFeed&, double*);
   void (*sincos)(const double*, double*, double*, int);
 };
 
@@ -71,9 +71,29 @@ bool all_robots_are(const Group& g) {
 
 struct Workspace final : BatchWorkspace {
   std::vector<double> work;  // lane storage, 64-byte aligned inside
-  std::vector<lanes::LaneOutcome> outcomes;
-  std::vector<double> final_states;
   std::unique_ptr<EvaluatorScratch> scalar;  // for a vector whose t_lim lies beyond the step grid
+  double* aligned() {
+    double* p = work.data();
+    return p + (64 - reinterpret_cast<std::uintptr_t>(p) % 64) % 64 / sizeof(double);
+  }
+};
+
+// A batch as a feed.
+class BatchFeed final : public EvaluationFeed {
+ public:
+  BatchFeed(std::span<const double> qs, std::span<Evaluation> out, int d) : qs_(qs), out_(out), d_(d) {}
+  bool next(std::span<const double>& q, int& tag) override {
+    if (next_ >= static_cast<int>(out_.size())) return false;
+    tag = next_++;
+    q = qs_.subspan(static_cast<std::size_t>(tag) * d_, d_);
+    return true;
+  }
+  void done(int tag, const Evaluation& e) override { out_[tag] = e; }
+
+ private:
+  std::span<const double> qs_;
+  std::span<Evaluation> out_;
+  int d_, next_ = 0;
 };
 
 class HeadingKernel final : public BatchKernel {
@@ -146,44 +166,62 @@ class HeadingKernel final : public BatchKernel {
   }
 
   void evaluate(std::span<const double> qs, std::span<Evaluation> out, BatchWorkspace& base) const override {
-    auto& w = static_cast<Workspace&>(base);
-    const int d = problem_.dimension, count = static_cast<int>(out.size());
-    if (qs.size() != static_cast<std::size_t>(count) * d)
+    const int d = problem_.dimension;
+    if (qs.size() != out.size() * d)
       throw std::invalid_argument("BatchKernel: the batch holds " + std::to_string(qs.size()) +
-                                  " numbers, expected " + std::to_string(count) + " vectors of " + std::to_string(d));
-    if (count == 0) return;
-    // A vector whose t_lim lies beyond the grid (outside the search box) goes the scalar way.
-    const std::size_t t_index = problem_.scheme == lanes::Scheme::kPmp ? problem_.n : d - 1;
-    for (int i = 0; i < count; ++i) {
-      if (problem_.t_plus + qs[i * d + t_index] > t_max_) {
-        if (!w.scalar) w.scalar = evaluator_.make_scratch();
-        for (int j = 0; j < count; ++j) {
-          if (problem_.t_plus + qs[j * d + t_index] > t_max_)
-            out[j] = evaluator_.evaluate(qs.subspan(j * d, d), *w.scalar);
-          else
-            evaluate(qs.subspan(j * d, d), out.subspan(j, 1), w);
-        }
-        return;
+                                  " numbers, expected " + std::to_string(out.size()) + " vectors of " +
+                                  std::to_string(d));
+    BatchFeed feed(qs, out, d);
+    evaluate(feed, base);
+  }
+
+  void evaluate(EvaluationFeed& feed, BatchWorkspace& base) const override {
+    Context c{this, &feed, static_cast<Workspace*>(&base)};
+    lanes::LaneFeed lf;
+    lf.context = &c;
+    lf.next = &next_ready;
+    lf.done = &lane_done;
+    entry_.evaluate(problem_, lf, c.workspace->aligned());
+  }
+
+ private:
+  struct Context {
+    const HeadingKernel* kernel;
+    EvaluationFeed* feed;
+    Workspace* workspace;
+  };
+  // A vector whose t_lim lies beyond the step grid (outside the search box) goes the scalar way.
+  static bool next_ready(void* context, const double** q, int* tag) {
+    auto& c = *static_cast<Context*>(context);
+    const HeadingKernel& k = *c.kernel;
+    const std::size_t t_index = k.problem_.scheme == lanes::Scheme::kPmp ? k.problem_.n : k.problem_.dimension - 1;
+    std::span<const double> v;
+    int t;
+    while (c.feed->next(v, t)) {
+      if (v.size() != static_cast<std::size_t>(k.problem_.dimension))
+        throw std::invalid_argument("BatchKernel: a search vector has " + std::to_string(v.size()) +
+                                    " components, expected " + std::to_string(k.problem_.dimension));
+      if (!(k.problem_.t_plus + v[t_index] > k.t_max_)) {
+        *q = v.data();
+        *tag = t;
+        return true;
       }
+      if (!c.workspace->scalar) c.workspace->scalar = k.evaluator_.make_scratch();
+      c.feed->done(t, k.evaluator_.evaluate(v, *c.workspace->scalar));
     }
-    if (w.outcomes.size() < static_cast<std::size_t>(count)) {
-      w.outcomes.resize(count);
-      w.final_states.resize(static_cast<std::size_t>(count) * (problem_.n + 2));
-    }
-    double* work = w.work.data();
-    work += (64 - reinterpret_cast<std::uintptr_t>(work) % 64) % 64 / sizeof(double);
-    entry_.evaluate(problem_, qs.data(), count, w.outcomes.data(), w.final_states.data(), work);
-    const int n = problem_.n;
-    for (int i = 0; i < count; ++i) {
-      const lanes::LaneOutcome& o = w.outcomes[i];
-      const double* x = w.final_states.data() + static_cast<std::size_t>(i) * (n + 2);
-      IntegrationStats stats;
-      stats.steps = o.steps;
-      stats.rhs_evaluations = 4 * o.steps;
-      const auto status = static_cast<EvaluationStatus>(o.status);
-      out[i] = evaluator_.finish(status, o.t_final, x, x[n], x[n + 1], stats,
-                                 status == EvaluationStatus::kNonFinite ? "non-finite state in RK4 step" : "");
-    }
+    return false;
+  }
+  static void lane_done(void* context, int tag, const lanes::LaneOutcome& o, const double* x) {
+    auto& c = *static_cast<Context*>(context);
+    const int n = c.kernel->problem_.n;
+    IntegrationStats stats;
+    stats.steps = o.steps;
+    stats.rhs_evaluations = 4 * o.steps;
+    const auto status = static_cast<EvaluationStatus>(o.status);
+    c.feed->done(tag, c.kernel->evaluator_.finish(status, o.t_final, x, x[n], x[n + 1], stats,
+                                                  status == EvaluationStatus::kNonFinite
+                                                      ? "non-finite state in RK4 step"
+                                                      : ""));
   }
 
  private:

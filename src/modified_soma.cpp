@@ -97,10 +97,14 @@ struct BatchBuffers {
   std::vector<double> points;
   std::vector<double> values;
   std::vector<int> members;  // which individual each point belongs to
+  std::vector<int> ready;    // a walk task: ring of individuals whose next trial waits for a value
+  std::vector<int> steps;    // a walk task: the step each individual's trial is at
   void resize(int count, int d) {
     points.resize(static_cast<std::size_t>(count) * d);
     values.resize(count);
     members.resize(count);
+    ready.resize(count);
+    steps.resize(count);
   }
   double* point(int i, int d) { return points.data() + static_cast<std::size_t>(i) * d; }
 };
@@ -120,6 +124,42 @@ double median_of(std::vector<double> v) {
   const double hi = v[mid];
   return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + mid));
 }
+
+// The walks of one task as a feed: individual i's trial at step k + 1 is drawn as soon as its trial
+// at step k has a value, so a many-lane objective never waits for the slowest walk of a step. Each
+// walk's trials and acceptances are those of the plain loop over k, whatever the order of values.
+template <class Draw, class Offer>
+class WalkFeed final : public Objective::PointFeed {
+ public:
+  WalkFeed(BatchBuffers& b, int count, int d, int steps, Draw draw, Offer offer)
+      : b_(b), count_(count), d_(d), steps_(steps), draw_(draw), offer_(offer) {
+    for (int i = 0; i < count; ++i) {
+      b_.steps[i] = 1;
+      draw_(i, 1, b_.point(i, d_));
+      b_.ready[i] = i;
+    }
+    tail_ = count;
+  }
+  bool next(std::span<const double>& q, int& tag) override {
+    if (head_ == tail_) return false;
+    tag = b_.ready[head_++ % count_];
+    q = {b_.point(tag, d_), static_cast<std::size_t>(d_)};
+    return true;
+  }
+  void done(int i, double value) override {
+    offer_(i, std::isnan(value) ? std::numeric_limits<double>::infinity() : value, b_.point(i, d_));
+    if (++b_.steps[i] > steps_) return;
+    draw_(i, b_.steps[i], b_.point(i, d_));
+    b_.ready[tail_++ % count_] = i;
+  }
+
+ private:
+  BatchBuffers& b_;
+  int count_, d_, steps_;
+  Draw draw_;
+  Offer offer_;
+  long head_ = 0, tail_ = 0;
+};
 
 }  // namespace
 
@@ -256,27 +296,26 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
         q_next[j] = q[j];
         f_next[j] = f[j];
       }
-      for (int k = 1; k <= ns; ++k) {
+      // (26)-(28): the trial of step k from the walk's position; (30)-(31): accept at once.
+      auto draw_trial = [&](int i, int k, double* trial) {
+        const int j = j0 + i;
         const double t = k * o.step;
-        for (int i = 0; i < count; ++i) {
-          const int j = j0 + i;
-          const Eigen::VectorXd& cur = q_next[j];
-          double* trial = b.point(i, d);
-          for (int x = 0; x < d; ++x) {  // (26)
-            const double pull = rngs[i].uniform() < o.prt ? t * (q[leader][x] - cur[x]) : 0.0;
-            trial[x] = cur[x] + hist[j][x] + pull;
-          }
-          space.project(trial);  // (27)-(28)
+        const Eigen::VectorXd& cur = q_next[j];
+        for (int x = 0; x < d; ++x) {
+          const double pull = rngs[i].uniform() < o.prt ? t * (q[leader][x] - cur[x]) : 0.0;
+          trial[x] = cur[x] + hist[j][x] + pull;
         }
-        evaluate_batch(objective, b, count, d, scratch[worker].get());
-        for (int i = 0; i < count; ++i) {
-          const int j = j0 + i;
-          if (b.values[i] <= f_next[j]) {  // (30)-(31): accept at once; the walk goes on from here
-            q_next[j] = Eigen::Map<const Eigen::VectorXd>(b.point(i, d), d);
-            f_next[j] = b.values[i];
-          }
+        space.project(trial);
+      };
+      auto offer = [&](int i, double value, const double* trial) {
+        const int j = j0 + i;
+        if (value <= f_next[j]) {  // the walk goes on from here
+          q_next[j] = Eigen::Map<const Eigen::VectorXd>(trial, d);
+          f_next[j] = value;
         }
-      }
+      };
+      WalkFeed feed(b, count, d, ns, draw_trial, offer);
+      objective.values(feed, scratch[worker].get());
     });
     std::swap(q, q_next);
     std::swap(f, f_next);

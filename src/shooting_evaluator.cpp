@@ -37,6 +37,17 @@ void ShootingEvaluator::evaluate_batch(std::span<const double> qs, std::span<Eva
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = evaluate(qs.subspan(i * d, d), scratch);
 }
 
+void ShootingEvaluator::evaluate_feed(EvaluationFeed& feed, EvaluatorScratch& scratch) const {
+  if (batch_kernel_ && scratch.problem_integrator) {
+    if (!scratch.batch) scratch.batch = batch_kernel_->make_workspace();
+    batch_kernel_->evaluate(feed, *scratch.batch);
+    return;
+  }
+  std::span<const double> q;
+  int tag;
+  while (feed.next(q, tag)) feed.done(tag, evaluate(q, scratch));
+}
+
 std::unique_ptr<ShootingEvaluator> make_evaluator(const Problem& problem, Method method) {
   if (method == Method::kPmp) return std::make_unique<IndirectEvaluator>(problem);
   return std::make_unique<DirectEvaluator>(problem);

@@ -32,6 +32,16 @@ struct BatchKernelOptions {
   std::optional<SimdLevel> level;  // default: best_simd_level()
 };
 
+// A supply of search vectors that may grow as results come in (a walk's next step depends on its
+// last): next() hands out the next ready vector and a tag, false when none is ready now; done()
+// receives each result, in any order. A vector must stay valid until its done().
+class EvaluationFeed {
+ public:
+  virtual ~EvaluationFeed() = default;
+  virtual bool next(std::span<const double>& q, int& tag) = 0;
+  virtual void done(int tag, const Evaluation& e) = 0;
+};
+
 // Everything one thread's batches need, sized once.
 class BatchWorkspace {
  public:
@@ -50,6 +60,8 @@ class BatchKernel {
   // qs holds out.size() search vectors one after the other. Fills out as evaluate() would, without
   // trajectory; a vector's result does not depend on the batch it comes in.
   virtual void evaluate(std::span<const double> qs, std::span<Evaluation> out, BatchWorkspace& workspace) const = 0;
+  // The same for a feed: a lane takes the next vector as soon as its last one finishes.
+  virtual void evaluate(EvaluationFeed& feed, BatchWorkspace& workspace) const = 0;
 };
 
 }  // namespace ocp_group

@@ -35,6 +35,20 @@ class EvaluatorObjective final : public Objective {
     }
     if (failed) failures_.fetch_add(failed, std::memory_order_relaxed);
   }
+  void values(PointFeed& feed, Scratch* scratch) const override {
+    struct Adapter final : EvaluationFeed {
+      PointFeed& feed;
+      long long failed = 0;
+      explicit Adapter(PointFeed& f) : feed(f) {}
+      bool next(std::span<const double>& q, int& tag) override { return feed.next(q, tag); }
+      void done(int tag, const Evaluation& e) override {
+        failed += is_failure(e.status);
+        feed.done(tag, e.objective);
+      }
+    } adapter(feed);
+    evaluator_.evaluate_feed(adapter, *static_cast<Holder*>(scratch)->scratch);
+    if (adapter.failed) failures_.fetch_add(adapter.failed, std::memory_order_relaxed);
+  }
   long long failures() const { return failures_.load(); }
 
  private:

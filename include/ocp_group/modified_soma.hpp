@@ -31,6 +31,22 @@ class Objective {
     const std::size_t d = out.empty() ? 0 : batch.size() / out.size();
     for (std::size_t i = 0; i < out.size(); ++i) out[i] = value(batch.subspan(i * d, d), scratch);
   }
+  // A supply of points that may grow as values come in: next() hands out a ready point and its
+  // tag (false: none ready now), done() takes each value, in any order. A point stays valid until
+  // its done().
+  class PointFeed {
+   public:
+    virtual ~PointFeed() = default;
+    virtual bool next(std::span<const double>& q, int& tag) = 0;
+    virtual void done(int tag, double value) = 0;
+  };
+  // The values of what the feed supplies, as it supplies it, so that an objective evaluating
+  // several points at once never waits for a whole batch (the walks of the SOMA use it).
+  virtual void values(PointFeed& feed, Scratch* scratch) const {
+    std::span<const double> q;
+    int tag;
+    while (feed.next(q, tag)) feed.done(tag, value(q, scratch));
+  }
 };
 
 // An Objective from a plain function, for tests and small examples.

@@ -36,6 +36,9 @@ class ShootingEvaluator {
   // Evaluates out.size() vectors stored one after the other in qs: by the batch kernel where the
   // problem has one (batch_kernel.hpp), else one by one with evaluate().
   void evaluate_batch(std::span<const double> qs, std::span<Evaluation> out, EvaluatorScratch& scratch) const;
+  // Evaluates what the feed supplies, as it supplies it (batch_kernel.hpp): the batch kernel's lanes
+  // take the next vector as soon as their last one finishes.
+  void evaluate_feed(EvaluationFeed& feed, EvaluatorScratch& scratch) const;
   // The lane kernel of the search (null: the scalar path only).
   const BatchKernel* batch_kernel() const { return batch_kernel_.get(); }
   // Columns of a trajectory row after t (see Trajectory).

@@ -77,7 +77,7 @@ OCP_INLINE int state_size(const LaneProblem& p) { return p.scheme == Scheme::kPm
 // Doubles of workspace one call needs (without the alignment slack).
 OCP_INLINE long work_doubles(const LaneProblem& p) {
   const int zs = state_size(p);
-  return static_cast<long>(W) * (7 * zs + 8 * p.robots + 4 * p.m + 8);
+  return static_cast<long>(W) * (7 * zs + 8 * p.robots + 4 * p.m + 8) + p.n + 2 + 2 * W;
 }
 
 // Which penalty terms can be non-zero anywhere in a step, in any lane: a stage point lies within
@@ -466,8 +466,7 @@ OCP_INLINE double stop_function_lane(const LaneProblem& p, const V* z, int l) {
 }
 
 template <class System, int R>
-void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* out, double* final_states,
-               double* work) {
+void integrate(const LaneProblem& p, LaneFeed& feed, double* work) {
   constexpr double kTiny = 1e-12;  // as integrate_rk4
   Carver carve{work};
   System sys(p, carve);
@@ -479,6 +478,7 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
   V* k = k_.data(carve, zs);
   V* acc = acc_.data(carve, zs);
   V* tmp = tmp_.data(carve, zs);
+  double* state = reinterpret_cast<double*>(carve.take((n + 2 + W - 1) / W));
   for (int i = 0; i < zs; ++i) z[i] = z0[i] = V{};
   V t{}, t_end{}, g0{};
   int vec[W], step[W];
@@ -488,34 +488,33 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
     step[l] = 0;
     busy[l] = false;
   }
-  int next = 0;
 
-  auto finish = [&](int l, int status, double t_final) {
-    const int i = vec[l];
-    out[i].status = status;
-    out[i].steps = step[l] + 1;  // finished in step step[l]
-    out[i].t_final = t_final;
-    double* x = final_states + static_cast<long>(i) * (n + 2);
-    for (int c = 0; c < n; ++c) x[c] = get(z[c], l);
-    x[n] = get(z[integrals], l);
-    x[n + 1] = get(z[integrals + 1], l);
+  auto finish = [&](int l, int status, double t_final, long steps) {
     busy[l] = false;
+    LaneOutcome o;
+    o.status = status;
+    o.steps = steps;
+    o.t_final = t_final;
+    for (int c = 0; c < n; ++c) state[c] = get(z[c], l);
+    state[n] = get(z[integrals], l);
+    state[n + 1] = get(z[integrals + 1], l);
+    feed.done(feed.context, vec[l], o, state);
   };
   // Puts the next vector that needs at least one step into lane l.
   auto refill = [&](int l) {
-    while (next < count) {
-      vec[l] = next;
-      const double* q = qs + static_cast<long>(next) * p.dimension;
-      ++next;
+    const double* q;
+    int tag;
+    while (feed.next(feed.context, &q, &tag)) {
+      vec[l] = tag;
       const double te = sys.load(l, q, z);
       step[l] = 0;
       const double g = stop_function_lane<R>(p, z, l);
       if (g < 0.0) {
-        finish(l, kEarlyStop, 0.0);
+        finish(l, kEarlyStop, 0.0, 0);
         continue;
       }
       if (!(0.0 < te - kTiny)) {
-        finish(l, kTimeLimit, te);
+        finish(l, kTimeLimit, te, 0);
         continue;
       }
       t = put(t, l, 0.0);
@@ -586,9 +585,10 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
     if (any(bad | early | time_up)) {
       for (int l = 0; l < W; ++l) {
         if (!busy[l]) continue;
-        if (bad[l]) finish(l, kNonFinite, get(t_start, l));
-        else if (early[l]) finish(l, kEarlyStop, get(t_final, l));
-        else if (time_up[l]) finish(l, kTimeLimit, get(t_end, l));
+        const long steps = step[l] + 1;
+        if (bad[l]) finish(l, kNonFinite, get(t_start, l), steps);
+        else if (early[l]) finish(l, kEarlyStop, get(t_final, l), steps);
+        else if (time_up[l]) finish(l, kTimeLimit, get(t_end, l), steps);
       }
     }
     for (int l = 0; l < W; ++l) ++step[l];
@@ -596,37 +596,34 @@ void integrate(const LaneProblem& p, const double* qs, int count, LaneOutcome* o
 }
 
 template <class Model, int R>
-void run_sized(const LaneProblem& p, const double* qs, int count, LaneOutcome* out, double* final_states,
-               double* work) {
+void run_sized(const LaneProblem& p, LaneFeed& feed, double* work) {
   if (p.scheme == Scheme::kPmp)
-    integrate<PmpLanes<Model, R>, R>(p, qs, count, out, final_states, work);
+    integrate<PmpLanes<Model, R>, R>(p, feed, work);
   else
-    integrate<DirectLanes<Model, R>, R>(p, qs, count, out, final_states, work);
+    integrate<DirectLanes<Model, R>, R>(p, feed, work);
 }
 
 // Groups of 2, 4, 8 and 16 robots get a kernel with the size fixed at compile time; others the
 // same kernel with the size read at run time.
 template <class Model>
-void run_model(const LaneProblem& p, const double* qs, int count, LaneOutcome* out, double* final_states,
-               double* work) {
+void run_model(const LaneProblem& p, LaneFeed& feed, double* work) {
   switch (p.robots) {
-    case 2: return run_sized<Model, 2>(p, qs, count, out, final_states, work);
-    case 4: return run_sized<Model, 4>(p, qs, count, out, final_states, work);
-    case 8: return run_sized<Model, 8>(p, qs, count, out, final_states, work);
-    case 16: return run_sized<Model, 16>(p, qs, count, out, final_states, work);
-    default: return run_sized<Model, 0>(p, qs, count, out, final_states, work);
+    case 2: return run_sized<Model, 2>(p, feed, work);
+    case 4: return run_sized<Model, 4>(p, feed, work);
+    case 8: return run_sized<Model, 8>(p, feed, work);
+    case 16: return run_sized<Model, 16>(p, feed, work);
+    default: return run_sized<Model, 0>(p, feed, work);
   }
 }
 
 // The entry points of this instruction set (see lane_kernels.hpp).
 int lane_count() { return W; }
 long workspace_doubles(const LaneProblem& p) { return work_doubles(p); }
-void evaluate(const LaneProblem& p, const double* qs, int count, LaneOutcome* out, double* final_states,
-              double* work) {
+void evaluate(const LaneProblem& p, LaneFeed& feed, double* work) {
   if (p.model == HeadingModel::kDifferentialDrive)
-    run_model<HeadingLanes<models::DifferentialDrive>>(p, qs, count, out, final_states, work);
+    run_model<HeadingLanes<models::DifferentialDrive>>(p, feed, work);
   else
-    run_model<HeadingLanes<models::Unicycle>>(p, qs, count, out, final_states, work);
+    run_model<HeadingLanes<models::Unicycle>>(p, feed, work);
 }
 void sincos(const double* x, double* s, double* c, int count) {
   for (int i = 0; i < count; i += W) {

@@ -7,8 +7,7 @@
   namespace ocp_group::lanes::ns {                                                                 \
   int lane_count();                                                                                \
   long workspace_doubles(const LaneProblem& p);                                                    \
-  void evaluate(const LaneProblem& p, const double* qs, int count, LaneOutcome* out,               \
-                double* final_states, double* work);                                               \
+  void evaluate(const LaneProblem& p, LaneFeed& feed, double* work);                               \
   void sincos(const double* x, double* s, double* c, int count);                                   \
   }
 

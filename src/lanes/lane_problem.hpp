@@ -52,4 +52,14 @@ struct LaneOutcome {
   double t_final = 0.0;
 };
 
+// Where a kernel gets its vectors and sends its results: vectors may be supplied as results come
+// in (a walk's next step), and finish in any order. q must stay valid until its done() call.
+struct LaneFeed {
+  void* context = nullptr;
+  // The next vector and its tag; false when none is ready now.
+  bool (*next)(void* context, const double** q, int* tag) = nullptr;
+  // A vector finished; final_state holds x (n), then the two penalty integrals.
+  void (*done)(void* context, int tag, const LaneOutcome& outcome, const double* final_state) = nullptr;
+};
+
 }  // namespace ocp_group::lanes
