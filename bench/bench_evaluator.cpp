@@ -40,7 +40,8 @@ Row scalar_path(const ShootingEvaluator& ev, const std::vector<std::vector<doubl
   return row;
 }
 
-// Batches of `batch` vectors, as the search hands them over (a task of the walk).
+// Batches of `batch` vectors; one batch of all is what a lane sees in the search, whose walks feed
+// the lanes as their trials become ready.
 Row kernel_path(const BatchKernel& kernel, const std::vector<double>& flat, int count, int d, int batch) {
   auto ws = kernel.make_workspace();
   std::vector<Evaluation> out(count);
@@ -87,14 +88,14 @@ void measure(const std::string& label, Problem problem, Method method, double dt
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::string(argv[1]) == "--quick";
-  const int count = quick ? 320 : 2000, batch = 16;
-  fmt::print("Random vectors uniform in the search box; the kernel gets batches of {} (a task of the walk).\n\n",
-             batch);
+  const int count = quick ? 320 : 2000, batch = count;
+  fmt::print("Random vectors uniform in the search box; the kernel gets them as one feed (as the walks do).\n\n");
   fmt::print("| problem | method | integrator | M | path | evaluations/s | µs/evaluation | vs scalar | failed |\n");
   fmt::print("|---|---|---|---|---|---|---|---|---|\n");
   for (Method method : {Method::kPmp, Method::kDirect}) measure("paper", paper_problem(), method, 0.01, count, batch);
   for (int m : {2, 4, 8, 16})
     for (Method method : {Method::kPmp, Method::kDirect})
       measure("circle swap", circle_swap_problem(m), method, 0.01, std::max(64, count / m), batch);
+  fmt::print("\nThread CPU time; the scalar path is ShootingEvaluator::evaluate (RobotModel, HybridSystem).\n");
   return 0;
 }
