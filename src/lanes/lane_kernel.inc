@@ -450,6 +450,27 @@ OCP_INLINE V stop_function(const LaneProblem& p, const V* z) {
   return sum - p.epsilon;
 }
 
+// The stop function where a lane may stop. On the step grid only its sign matters, and Σδ ≥ δ_j:
+// when in every checked lane some robot alone is farther than ε from its target, no lane stops and
+// the square roots are skipped (the value returned is then positive, as Σδ − ε is).
+template <int R, class Mask>
+OCP_INLINE V early_stop_function(const LaneProblem& p, const V* z, Mask check) {
+  if (p.continuous_stop) return stop_function<R>(p, z);  // the interpolation needs the value
+  const int robots = R > 0 ? R : p.robots;
+  const double far2 = p.epsilon * p.epsilon * (1.0 + 1e-12);
+  auto far = V{} > 1.0;  // all false
+  for (int j = 0; j < robots; ++j) {
+    V s{};
+    for (int i = 0; i < 3; ++i) {
+      const V e = z[3 * j + i] - p.target[3 * j + i];
+      s += e * e;
+    }
+    far = far | (s > far2);
+  }
+  if (!any(check & (far == 0))) return splat(1.0);
+  return stop_function<R>(p, z);
+}
+
 template <int R>
 OCP_INLINE double stop_function_lane(const LaneProblem& p, const V* z, int l) {
   const int robots = R > 0 ? R : p.robots;
@@ -569,7 +590,7 @@ void integrate(const LaneProblem& p, LaneFeed& feed, double* work) {
     }
     sys.end_step(z);
     const auto bad = finite_probe != finite_probe;
-    const V g1 = select(check, stop_function<R>(p, z), splat(1.0));
+    const V g1 = select(check, early_stop_function<R>(p, z, check), splat(1.0));
     const auto early = (g1 < 0.0) & (bad == 0);
     V t_final = t_full;
     if (p.continuous_stop && any(early)) {
