@@ -224,3 +224,22 @@ TEST_CASE("problems without a lane kernel take the scalar path", "[batch]") {
   ev->evaluate_batch(flat(qs), out, *scratch);
   for (int i = 0; i < 5; ++i) REQUIRE(out[i].objective == ev->evaluate(qs[i], *scratch).objective);
 }
+
+TEST_CASE("a vector outside the search box takes the scalar path inside a batch", "[batch]") {
+  const Problem p = rk4(paper_problem());
+  for (Method method : {Method::kPmp, Method::kDirect}) {
+    const auto ev = make_evaluator(p, method);
+    auto qs = test::random_points(ev->search_space(), 5, 2);
+    const std::size_t shift = method == Method::kPmp ? p.group.state_size() : qs[0].size() - 1;
+    qs[2][shift] = ev->search_space().upper[shift] + 0.5;  // t_lim beyond the kernel's step grid
+    std::vector<Evaluation> out(5);
+    auto scratch = ev->make_scratch();
+    ev->evaluate_batch(flat(qs), out, *scratch);
+    const Evaluation e = ev->evaluate(qs[2], *scratch);
+    REQUIRE(out[2].objective == e.objective);
+    REQUIRE(out[2].t_f == e.t_f);
+    for (int i : {0, 1, 3, 4})
+      REQUIRE(std::abs(out[i].objective - ev->evaluate(qs[i], *scratch).objective) <=
+              1e-12 * std::max(1.0, std::abs(out[i].objective)));
+  }
+}
