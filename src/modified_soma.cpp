@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -42,6 +43,12 @@ int SomaOptions::resolved_threads() const {
   return hw == 0 ? 1 : static_cast<int>(hw);
 }
 
+int SomaOptions::resolved_batch() const {
+  if (batch > 0) return batch;
+  const int t = resolved_threads();
+  return (population + t - 1) / t;
+}
+
 bool SomaOptions::IsValid(std::string* why) const {
   std::ostringstream err;
   if (population < 2) err << "population must be >= 2, got " << population << "; ";
@@ -74,6 +81,7 @@ bool SomaOptions::IsValid(std::string* why) const {
   if (stall_generations < 0) err << "stall_generations must be >= 0 (0 = off), got " << stall_generations << "; ";
   if (restart_generations < 0)
     err << "restart_generations must be >= 0 (0 = off), got " << restart_generations << "; ";
+  if (batch < 0) err << "batch must be >= 0 (0 = population / threads), got " << batch << "; ";
   const std::string s = err.str();
   if (why) *why = s.empty() ? "" : s.substr(0, s.size() - 2);
   return s.empty();
@@ -108,9 +116,29 @@ class Stream {
   std::mt19937_64 engine_;
 };
 
-double safe_value(const Objective& objective, std::span<const double> q, Objective::Scratch* scratch) {
-  const double v = objective.value(q, scratch);
-  return std::isnan(v) ? std::numeric_limits<double>::infinity() : v;
+// One task's buffers: a batch of points laid out one after the other, and their values.
+struct BatchBuffers {
+  std::vector<double> points;
+  std::vector<double> values;
+  std::vector<int> members;  // which individual each point belongs to
+  std::vector<int> ready;    // a walk task: ring of individuals whose next trial waits for a value
+  std::vector<int> steps;    // a walk task: the step each individual's trial is at
+  void resize(int count, int d) {
+    points.resize(static_cast<std::size_t>(count) * d);
+    values.resize(count);
+    members.resize(count);
+    ready.resize(count);
+    steps.resize(count);
+  }
+  double* point(int i, int d) { return points.data() + static_cast<std::size_t>(i) * d; }
+};
+
+// The values of the first `count` points of b; NaN ranks last.
+void evaluate_batch(const Objective& objective, BatchBuffers& b, int count, int d, Objective::Scratch* scratch) {
+  objective.values({b.points.data(), static_cast<std::size_t>(count) * d}, {b.values.data(), static_cast<std::size_t>(count)},
+                   scratch);
+  for (int i = 0; i < count; ++i)
+    if (std::isnan(b.values[i])) b.values[i] = std::numeric_limits<double>::infinity();
 }
 
 double median_of(std::vector<double> v) {
@@ -120,6 +148,42 @@ double median_of(std::vector<double> v) {
   const double hi = v[mid];
   return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + mid));
 }
+
+// The walks of one task as a feed: individual i's trial at step k + 1 is drawn as soon as its trial
+// at step k has a value, so a many-lane objective never waits for the slowest walk of a step. Each
+// walk's trials and acceptances are those of the plain loop over k, whatever the order of values.
+template <class Draw, class Offer>
+class WalkFeed final : public Objective::PointFeed {
+ public:
+  WalkFeed(BatchBuffers& b, int count, int d, int steps, Draw draw, Offer offer)
+      : b_(b), count_(count), d_(d), steps_(steps), draw_(draw), offer_(offer) {
+    for (int i = 0; i < count; ++i) {
+      b_.steps[i] = 1;
+      draw_(i, 1, b_.point(i, d_));
+      b_.ready[i] = i;
+    }
+    tail_ = count;
+  }
+  bool next(std::span<const double>& q, int& tag) override {
+    if (head_ == tail_) return false;
+    tag = b_.ready[head_++ % count_];
+    q = {b_.point(tag, d_), static_cast<std::size_t>(d_)};
+    return true;
+  }
+  void done(int i, double value) override {
+    offer_(i, std::isnan(value) ? std::numeric_limits<double>::infinity() : value, b_.point(i, d_));
+    if (++b_.steps[i] > steps_) return;
+    draw_(i, b_.steps[i], b_.point(i, d_));
+    b_.ready[tail_++ % count_] = i;
+  }
+
+ private:
+  BatchBuffers& b_;
+  int count_, d_, steps_;
+  Draw draw_;
+  Offer offer_;
+  long head_ = 0, tail_ = 0;
+};
 
 }  // namespace
 
@@ -154,24 +218,42 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
   Rows q(H, Eigen::VectorXd(d)), hist(H, Eigen::VectorXd::Zero(d));
   std::vector<double> f(H);
 
+  // The individuals go in tasks of B, each task one batch per evaluation round; which task or
+  // thread an individual lands in changes nothing, as every draw comes from its own stream.
+  const int B = std::min(o.resolved_batch(), H), tasks = (H + B - 1) / B;
+  std::vector<BatchBuffers> buffers(pool.size());
+  for (BatchBuffers& b : buffers) b.resize(B, d);
+
   // Initial population (18)-(19): uniform in the box, sphere block normalised. A restart draws the
   // same way from streams of its own (individual index offset by H per restart).
-  auto draw = [&](int j, int worker, int generation, int stream) {
+  auto draw = [&](int j, int generation, int stream) {
     Stream rng(o.seed, generation, stream);
     for (int i = 0; i < d; ++i) q[j][i] = space.lower[i] + rng.uniform() * (space.upper[i] - space.lower[i]);
     space.project(q[j].data());
     hist[j].setZero();
-    f[j] = safe_value(objective, {q[j].data(), static_cast<std::size_t>(d)}, scratch[worker].get());
   };
-  pool.run(H, [&](int j, int worker) {
-    if (j < static_cast<int>(initial.size())) {
-      q[j] = initial[j];
-      space.project(q[j].data());
-      f[j] = safe_value(objective, {q[j].data(), static_cast<std::size_t>(d)}, scratch[worker].get());
-    } else {
-      draw(j, worker, 0, j);
+  // Draws (or takes from `initial`) the individuals of task c that `redraw` selects and evaluates them.
+  auto populate = [&](int c, int worker, int generation, int stream_offset, const std::function<bool(int)>& redraw) {
+    BatchBuffers& b = buffers[worker];
+    int count = 0;
+    const int j1 = std::min(H, (c + 1) * B);
+    for (int j = c * B; j < j1; ++j) {
+      if (!redraw(j)) continue;
+      if (generation == 0 && j < static_cast<int>(initial.size())) {
+        q[j] = initial[j];
+        space.project(q[j].data());
+      } else {
+        draw(j, generation, stream_offset + j);
+      }
+      std::copy(q[j].data(), q[j].data() + d, b.point(count, d));
+      b.members[count++] = j;
     }
-  });
+    if (count > 0) {
+      evaluate_batch(objective, b, count, d, scratch[worker].get());
+      for (int i = 0; i < count; ++i) f[b.members[i]] = b.values[i];
+    }
+  };
+  pool.run(tasks, [&](int c, int worker) { populate(c, worker, 0, 0, [](int) { return true; }); });
   result.evaluations = H;
   int restarts = 0;
   double restart_reference = std::numeric_limits<double>::infinity();
@@ -201,6 +283,8 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
 
   Rows q_next(H, Eigen::VectorXd(d));
   std::vector<double> f_next(H);
+  std::vector<std::vector<Stream>> streams(pool.size());
+  for (auto& v : streams) v.reserve(B);
   for (int g = 1; keep_going && g <= o.generations; ++g) {
     if (o.max_evaluations > 0 && result.evaluations + static_cast<long long>(H) * ns > o.max_evaluations) {
       result.stop = SomaStop::kEvaluationBudget;
@@ -210,42 +294,53 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
         (o.max_evaluations == 0 || result.evaluations + static_cast<long long>(H) * (ns + 1) <= o.max_evaluations)) {
       const int keep = best_index();
       ++restarts;
-      pool.run(H, [&](int j, int worker) {
-        if (j != keep) draw(j, worker, g, H * restarts + j);
-      });
+      pool.run(tasks, [&](int c, int worker) { populate(c, worker, g, H * restarts, [&](int j) { return j != keep; }); });
       result.evaluations += H - 1;
       since_improvement = 0;
       restart_reference = f[keep];
     }
     // Everything an individual reads of the others comes from the population as it stood here.
     const int leader = best_index();
-    pool.run(H, [&](int j, int worker) {
-      Stream rng(o.seed, g, j);
-      // j*: the best of K+1 uniformly drawn individuals (24).
-      int star = rng.index(H);
-      for (int l = 0; l < o.tournament; ++l) {
-        const int c = rng.index(H);
-        if (f[c] < f[star]) star = c;
+    // The walks of a task advance together: step k of every individual is one batch.
+    pool.run(tasks, [&](int c, int worker) {
+      BatchBuffers& b = buffers[worker];
+      const int j0 = c * B, count = std::min(H, j0 + B) - j0;
+      std::vector<Stream>& rngs = streams[worker];
+      rngs.clear();
+      for (int i = 0; i < count; ++i) {
+        const int j = j0 + i;
+        Stream& rng = rngs.emplace_back(o.seed, g, j);
+        // j*: the best of K+1 uniformly drawn individuals (24).
+        int star = rng.index(H);
+        for (int l = 0; l < o.tournament; ++l) {
+          const int cand = rng.index(H);
+          if (f[cand] < f[star]) star = cand;
+        }
+        Eigen::VectorXd& h = hist[j];
+        for (int x = 0; x < d; ++x) h[x] = o.alpha * h[x] + rng.uniform() * o.beta * (q[star][x] - q[j][x]);  // (25)
+        q_next[j] = q[j];
+        f_next[j] = f[j];
       }
-      Eigen::VectorXd& h = hist[j];
-      for (int i = 0; i < d; ++i) h[i] = o.alpha * h[i] + rng.uniform() * o.beta * (q[star][i] - q[j][i]);  // (25)
-      Eigen::VectorXd cur = q[j], trial(d);
-      double fc = f[j];
-      for (int k = 1; k <= ns; ++k) {
+      // (26)-(28): the trial of step k from the walk's position; (30)-(31): accept at once.
+      auto draw_trial = [&](int i, int k, double* trial) {
+        const int j = j0 + i;
         const double t = k * o.step;
-        for (int i = 0; i < d; ++i) {  // (26)
-          const double pull = rng.uniform() < o.prt ? t * (q[leader][i] - cur[i]) : 0.0;
-          trial[i] = cur[i] + h[i] + pull;
+        const Eigen::VectorXd& cur = q_next[j];
+        for (int x = 0; x < d; ++x) {
+          const double pull = rngs[i].uniform() < o.prt ? t * (q[leader][x] - cur[x]) : 0.0;
+          trial[x] = cur[x] + hist[j][x] + pull;
         }
-        space.project(trial.data());  // (27)-(28)
-        const double ft = safe_value(objective, {trial.data(), static_cast<std::size_t>(d)}, scratch[worker].get());
-        if (ft <= fc) {  // (30)-(31): accept at once; the walk goes on from here
-          cur = trial;
-          fc = ft;
+        space.project(trial);
+      };
+      auto offer = [&](int i, double value, const double* trial) {
+        const int j = j0 + i;
+        if (value <= f_next[j]) {  // the walk goes on from here
+          q_next[j] = Eigen::Map<const Eigen::VectorXd>(trial, d);
+          f_next[j] = value;
         }
-      }
-      q_next[j] = cur;
-      f_next[j] = fc;
+      };
+      WalkFeed feed(b, count, d, ns, draw_trial, offer);
+      objective.values(feed, scratch[worker].get());
     });
     std::swap(q, q_next);
     std::swap(f, f_next);
