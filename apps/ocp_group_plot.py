@@ -8,6 +8,9 @@ Reads RUN_DIR/summary.yaml and RUN_DIR/trajectory.csv and writes into DIR (defau
                      robot footprints (circles of diameter d) at a few instants
   controls.png       every control over time, one panel each
   control_<robot>_<u>.png  one control per file (the paper's Figures 2-5 and 7-10)
+  switching.png      for a PMP extremal (columns <robot>_sigma_<u>): each control with its bounds beside
+                     its switching function sigma = dH/du, the bang and singular arcs side by side
+  hamiltonian.png    for a PMP extremal (column H_eps): H_eps(t), constant (0) along the extremal
 Needs matplotlib and PyYAML (Debian: python3-matplotlib, python3-yaml; scripts/setup.sh installs them).
 """
 import argparse
@@ -101,6 +104,44 @@ def plot_controls(summary, cols, out_dir):
         save(fig, os.path.join(out_dir, f"control_{name}.png"))
 
 
+def plot_switching(summary, cols, out_dir):
+    names = [n for n in control_names(summary, cols) if n.replace("_", "_sigma_", 1) in cols]
+    if not names:
+        return
+    bounds = {}
+    for robot in summary["settings"]["robots"]:
+        for i, key in enumerate(k for k in cols if k.startswith(robot["name"] + "_") and k in names):
+            bounds[key] = (robot["control_lower"][i], robot["control_upper"][i])
+    t = cols["t"]
+    fig, axes = plt.subplots(len(names), 2, figsize=(11, 1.9 * len(names)), sharex=True, squeeze=False)
+    for row, name in enumerate(names):
+        ax_u, ax_s = axes[row]
+        ax_u.plot(t, cols[name], lw=1.2)
+        for b in bounds.get(name, ()):
+            ax_u.axhline(b, color="k", lw=0.8, ls=":")
+        ax_u.set_ylabel(name)
+        sigma = name.replace("_", "_sigma_", 1)
+        ax_s.plot(t, cols[sigma], lw=1.2, color="tab:orange")
+        ax_s.axhline(0.0, color="k", lw=0.8)
+        ax_s.set_ylabel(sigma)
+        for ax in (ax_u, ax_s):
+            ax.grid(alpha=0.3)
+    axes[-1, 0].set_xlabel("t [s]")
+    axes[-1, 1].set_xlabel("t [s]")
+    fig.suptitle("controls (bounds dotted) and switching functions: bang where sigma is away from 0")
+    save(fig, os.path.join(out_dir, "switching.png"))
+    if "H_eps" in cols:
+        fig, ax = plt.subplots(figsize=(7, 2.6))
+        ax.plot(t, cols["H_eps"], lw=1.2)
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("H_eps")
+        ext = summary.get("extremal", {})
+        ax.set_title(f"smoothed Hamiltonian along the extremal: drift {ext.get('hamiltonian_drift', float('nan')):.2e}")
+        ax.ticklabel_format(axis="y", useOffset=False)
+        ax.grid(alpha=0.3)
+        save(fig, os.path.join(out_dir, "hamiltonian.png"))
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("run_dir")
@@ -115,6 +156,7 @@ def main(argv):
     os.makedirs(out_dir, exist_ok=True)
     plot_trajectories(summary, cols, out_dir)
     plot_controls(summary, cols, out_dir)
+    plot_switching(summary, cols, out_dir)
     return 0
 
 
