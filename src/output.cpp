@@ -200,6 +200,7 @@ void emit_refinement(YAML::Emitter& e, const Solution& s) {
     e << YAML::Key << "t_f" << YAML::Value << st.nlp.t_f;
     e << YAML::Key << "verified_J" << YAML::Value << st.verification.J;
     e << YAML::Key << "verified_t_f" << YAML::Value << st.verification.t_f;
+    e << YAML::Key << "verified_terminal_error" << YAML::Value << st.verification.terminal_error;
     e << YAML::Key << "min_obstacle_clearance" << YAML::Value;
     number(e, st.verification.min_obstacle_clearance);
     e << YAML::Key << "min_robot_distance" << YAML::Value;

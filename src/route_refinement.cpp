@@ -48,37 +48,39 @@ TranscriptionSettings around(const TranscriptionSettings& base, const Trajectory
   return ts;
 }
 
-RefinedStart refine_one(const Problem& p, const RefinementCandidate& candidate, const RefineSettings& settings,
-                        WorkerPool* pool, const StopRequest& stop) {
+// One solve of `ts` from z0 (from the candidate's trajectory if z0 is empty), replayed by CVODE.
+RefinedStart solve_verified(const Problem& p, const RefinementCandidate& candidate, const TranscriptionSettings& ts,
+                            const Eigen::VectorXd& z0, const RefineSettings& settings, WorkerPool* pool,
+                            const StopRequest& stop) {
   RefinedStart out;
-  const Trajectory& searched = candidate.trajectory;
-  TranscriptionSettings ts = around(settings.transcription, searched);
-  Eigen::VectorXd z0;
-  for (int round = 0;; ++round) {
-    ShootingTranscription tr(p, ts);
-    tr.use_pool(pool);
-    if (z0.size() == 0) z0 = guess_from_trajectory(tr, searched);
-    out.nlp = solve_transcription(tr, z0, settings, stop);
-    out.nlp.route = candidate.route;
-    out.nlp.search_value = candidate.search_value;
-    out.transcription = ts;
-    if (out.nlp.z.size() != tr.variable_count()) out.nlp.z = z0;
-    out.trajectory = trajectory_of(tr, out.nlp.z);
-    const Evaluation nlp_value = reached_evaluation(p, out.nlp.t_f, out.nlp.p_phi, out.nlp.p_chi);
-    const auto control = recorded_controls(out.trajectory);
-    out.verification = verify_controls(p, *control, nlp_value);
+  ShootingTranscription tr(p, ts);
+  tr.use_pool(pool);
+  const Eigen::VectorXd start = z0.size() ? z0 : guess_from_trajectory(tr, candidate.trajectory);
+  out.nlp = solve_transcription(tr, start, settings, stop);
+  out.nlp.route = candidate.route;
+  out.nlp.search_value = candidate.search_value;
+  out.transcription = ts;
+  if (out.nlp.z.size() != tr.variable_count()) out.nlp.z = start;
+  out.trajectory = trajectory_of(tr, out.nlp.z);
+  const Evaluation nlp_value = reached_evaluation(p, out.nlp.t_f, out.nlp.p_phi, out.nlp.p_chi);
+  out.verification = verify_controls(p, *recorded_controls(out.trajectory), nlp_value);
+  const Verification& v = out.verification;
+  const bool reached = v.simulated && v.terminal_error < p.cost.epsilon;
+  // Soft: the penalties may trade a little clearance for time, within the problem's tolerance.
+  out.feasible = reached && (ts.mode == ConstraintMode::kSoft ? !v.constraints.violated() : worst_violation(p, v) <= 0.0);
+  return out;
+}
+
+// Hard mode: while the continuous trajectory dips between the checked points, ask for more room
+// and solve again from where the last solve ended.
+RefinedStart push_out(const Problem& p, const RefinementCandidate& candidate, RefinedStart out,
+                      const RefineSettings& settings, WorkerPool* pool, const StopRequest& stop) {
+  for (int round = 0; round < settings.margin_rounds && !out.feasible && !(stop && stop()); ++round) {
     const Verification& v = out.verification;
-    const bool reached = v.simulated && v.terminal_error < p.cost.epsilon;
-    const double violation = worst_violation(p, v);
-    // Soft: the penalties may trade a little clearance for time, within the problem's tolerance.
-    out.feasible = reached && (ts.mode == ConstraintMode::kSoft ? !v.constraints.violated() : violation <= 0.0);
-    const bool retry = ts.mode == ConstraintMode::kHard && reached && violation > 0.0 && out.nlp.converged &&
-                       round < settings.margin_rounds && !(stop && stop());
-    if (!retry) break;
-    // The continuous trajectory dips between the checked points: ask for more room and solve again
-    // from where this solve ended.
-    ts.margin += 1.5 * violation;
-    z0 = out.nlp.z;
+    if (!(v.simulated && v.terminal_error < p.cost.epsilon && out.nlp.converged)) break;
+    TranscriptionSettings ts = out.transcription;
+    ts.margin += 1.1 * worst_violation(p, v);
+    out = solve_verified(p, candidate, ts, out.nlp.z, settings, pool, stop);
   }
   return out;
 }
@@ -139,9 +141,22 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
   WorkerPool pool(std::max(1, problem.optimizer.resolved_threads()));
   for (const RefinementCandidate& c : candidates) {
     if (stop && stop()) break;
-    report.starts.push_back(refine_one(problem, c, settings, &pool, stop));
+    report.starts.push_back(
+        solve_verified(problem, c, around(settings.transcription, c.trajectory), {}, settings, &pool, stop));
   }
   const bool hard = settings.transcription.mode == ConstraintMode::kHard;
+  if (hard) {
+    // Margins only for the fastest starts: in order of the NLP's t_f, until one keeps every clearance.
+    std::vector<int> order(report.starts.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    const auto t_f = [&](int i) { return report.starts[i].nlp.converged ? report.starts[i].nlp.t_f : 1e300; };
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return t_f(a) < t_f(b); });
+    for (int i : order) {
+      if (report.starts[i].feasible) break;
+      report.starts[i] = push_out(problem, candidates[i], std::move(report.starts[i]), settings, &pool, stop);
+      if (report.starts[i].feasible) break;
+    }
+  }
   for (int i = 0; i < static_cast<int>(report.starts.size()); ++i) {
     const RefinedStart& s = report.starts[i];
     if (!s.feasible) continue;

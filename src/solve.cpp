@@ -8,6 +8,7 @@
 
 #include "ocp_group/evaluator_objective.hpp"
 #include "ocp_group/shooting_evaluator.hpp"
+#include "ocp_group/time_scale.hpp"
 
 namespace ocp_group {
 
@@ -160,7 +161,8 @@ Solution solve(const Problem& problem, Method method, const SomaProgress& progre
     std::vector<RefinementCandidate> candidates =
         candidates_from_archive(*evaluator, archive.archive().best(problem.refine.starts));
     if (problem.refine.geometric_starts)
-      for (auto& c : straight_line_candidates(problem, s.evaluation.t_f)) candidates.push_back(std::move(c));
+      for (auto& c : straight_line_candidates(problem, 1.25 * layout_travel_time(problem.group)))
+        candidates.push_back(std::move(c));
     s.refinement = refine_candidates(problem, candidates, problem.refine, stop);
     s.refinement.routes_seen = archive.archive().size();
     if (s.refinement.winner >= 0) adopt_refined(problem, s);
