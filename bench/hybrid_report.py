@@ -11,7 +11,19 @@ import sys
 
 import yaml
 
-from results_report import load_series as load  # noqa: E402  (same run-directory layout)
+from results_report import load_series  # noqa: E402  (same run-directory layout)
+
+
+def load(root, name):
+    """The runs of a series: run-NN/ directories, or the one run of a --runs 1 series."""
+    runs = load_series(root, name)
+    single = os.path.join(root, name, "summary.yaml")
+    if not runs and os.path.isfile(single):
+        with open(single) as f:
+            s = yaml.safe_load(f)
+        s["_dir"] = os.path.join(root, name)
+        runs = [s]
+    return runs
 
 J_STAR, J_TARGET = 1.7445, 1.762          # soft optimum (independent reference) and the 1 % target
 TF_HARD_STAR, TF_HARD_TARGET = 1.779, 1.797
@@ -86,6 +98,16 @@ def main():
             lines.append(f"| {r['seed']} | {r['status']} | {r['search_J']:.3f} | {r['J']:.5f} | {r['t_f']:.5f} | "
                          f"{fmt(r['clear'])} | {fmt(r['dist'])} | {r['wall']:.1f} | {r['route']} |")
         lines.append("")
+    pmp = [s for s in load(root, "pmp-soft") if s.get("extremal")]
+    if pmp:
+        x = [s["extremal"] for s in pmp]
+        lines += ["### The PMP extremal of the pmp series", "",
+                  "| runs | converged and adopted | residual (max) | H_ε drift (max) | Newton iterations (max) | J − NLP J | max state distance to the NLP | share of samples on singular arcs | NLP bang controls with the sign of σ |",
+                  "|---|---|---|---|---|---|---|---|---|",
+                  f"| {len(x)} | {sum(1 for e in x if e['adopted'])} | {max(e['residual'] for e in x):.1e} | "
+                  f"{max(e['hamiltonian_drift'] for e in x):.1e} | {max(e['newton_iterations'] for e in x)} | "
+                  f"{statistics.median(e['J_difference_to_nlp'] for e in x):.2e} | {statistics.median(e['max_state_distance_to_nlp'] for e in x):.3f} | "
+                  f"{statistics.median(e['singular_fraction'] for e in x):.2f} | {statistics.median(e['nlp_sign_agreement'] for e in x):.3f} |", ""]
     lines += ["## Other layouts (data/)", "",
               "Files that give only the problem: the time scale comes from the layout. The bound is an",
               "independent lower bound on t_f (each robot alone in free space, by the closed form of",
@@ -109,8 +131,10 @@ def main():
         for extra in os.listdir(target):
             if extra.startswith("control_"):
                 os.remove(os.path.join(target, extra))
+        extra = "".join(f" [{what}](figures/refined-{name}/{what}.png)" for what in ("switching", "hamiltonian")
+                        if os.path.isfile(os.path.join(target, what + ".png")))
         lines.append(f"- {name}: ![{name} trajectories](figures/refined-{name}/trajectories.png) "
-                     f"[controls](figures/refined-{name}/controls.png)")
+                     f"[controls](figures/refined-{name}/controls.png){extra}")
     with open(out_md + ".tmp", "w") as f:
         f.write("\n".join(lines) + "\n")
     shutil.move(out_md + ".tmp", out_md)

@@ -33,7 +33,7 @@ series pmp-soft $runs data/paper_two_robots.yaml --method pmp
 for f in single_robot three_robot_crossing; do
   series "layout-$f" 2 "data/$f.yaml" --method direct
 done
-for f in four_robot_swap eight_robot_circle; do
+for f in four_robot_swap; do  # eight_robot_circle: minutes per run, see docs/performance.md
   series "layout-$f" 1 "data/$f.yaml" --method direct
 done
 /usr/bin/python3 bench/hybrid_report.py "$out" docs/results.md docs/figures

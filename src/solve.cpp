@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -160,9 +161,16 @@ Solution solve(const Problem& problem, Method method, const SomaProgress& progre
   if (refine && !s.interrupted && !(stop && stop())) {
     std::vector<RefinementCandidate> candidates =
         candidates_from_archive(*evaluator, archive.archive().best(problem.refine.starts));
-    if (problem.refine.geometric_starts)
-      for (auto& c : straight_line_candidates(problem, 1.25 * layout_travel_time(problem.group)))
-        candidates.push_back(std::move(c));
+    if (problem.refine.geometric_starts) {
+      // Timed by the layout and by the search's best: which pace suits a crowded layout differs.
+      const double paced = 1.25 * layout_travel_time(problem.group), searched = s.evaluation.t_f;
+      const bool distinct = std::abs(searched - paced) >= 0.05 * paced;
+      for (int pace = 0; pace < (distinct ? 2 : 1); ++pace)
+        for (auto& c : straight_line_candidates(problem, pace == 0 ? paced : searched)) {
+          if (pace == 1) c.route += "_searched_pace";
+          candidates.push_back(std::move(c));
+        }
+    }
     s.refinement = refine_candidates(problem, candidates, problem.refine, stop);
     s.refinement.routes_seen = archive.archive().size();
     if (s.refinement.winner >= 0) adopt_refined(problem, s);
