@@ -381,8 +381,6 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
   if (soft) return;
   const int O = static_cast<int>(g.obstacles().size());
   const int per_point = R * O + static_cast<int>(g.pairs().size());
-  const double margin = settings_.margin;
-  (void)margin;  // the margin shifts the constraints' values only, not their derivatives
   auto position = [&](const RobotSensitivity& s, int j) {
     const RobotModel& model = *g.robot(j).model;
     return Eigen::Vector2d(s.x[model.position_x_index()], s.x[model.position_y_index()]);
