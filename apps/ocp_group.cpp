@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   std::string method_name = "pmp", problem_path = default_problem(), out_dir = "out";
   std::string integrator_name, objective_name, evaluate_text, refine_name, constraints_name, extremal_name;
   std::string seed_text, max_evaluations_text;
-  int intervals = -1, starts = -1;
+  int intervals = -1, starts = -1, screen_intervals = -1;
   double margin = -1.0;
   int runs = 1, threads = -1, generations = -1, restart_generations = -1;
   bool quiet = false;
@@ -130,6 +130,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "always", "never"}));
   app.add_option("--margin", margin, "hard constraints: extra clearance beyond the radii and d")->check(CLI::Range(0.0, 1e3));
   app.add_option("--intervals", intervals, "refinement: multiple-shooting intervals N")->check(CLI::Range(2, 5000));
+  app.add_option("--screen-intervals", screen_intervals,
+                 "refinement: intervals of the coarse grid every start is screened on (0: automatic, N: no screening)")
+      ->check(CLI::Range(0, 5000));
   app.add_option("--starts", starts, "refinement: distinct routes refined")->check(CLI::Range(1, 64));
   app.add_flag("--quiet", quiet, "no progress output");
   try {
@@ -172,6 +175,7 @@ int main(int argc, char** argv) {
                                                             : ExtremalUse::kNever;
     if (intervals > 0) problem.refine.transcription.intervals = intervals;
     if (starts > 0) problem.refine.starts = starts;
+    if (screen_intervals >= 0) problem.refine.screen_intervals = screen_intervals;
     // The command line's overrides are checked by the same rules as the file.
     if (std::string why; !problem.IsValid(&why)) throw std::invalid_argument("with the command line's options: " + why);
     if (evaluating) {

@@ -153,6 +153,9 @@ void emit_problem(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "starts" << YAML::Value << r.starts;
   e << YAML::Key << "geometric_starts" << YAML::Value << r.geometric_starts;
   e << YAML::Key << "search_generations" << YAML::Value << r.search_generations;
+  e << YAML::Key << "screen_intervals" << YAML::Value << r.screen_intervals;
+  e << YAML::Key << "finalists" << YAML::Value << r.finalists;
+  e << YAML::Key << "finalist_gap" << YAML::Value << r.finalist_gap;
   e << YAML::Key << "max_iterations" << YAML::Value << r.max_iterations;
   e << YAML::Key << "tolerance" << YAML::Value << r.tolerance;
   e << YAML::Key << "max_seconds" << YAML::Value << r.max_seconds;
@@ -182,6 +185,7 @@ void emit_refinement(YAML::Emitter& e, const Solution& s) {
   e << YAML::Key << "solver" << YAML::Value << "IPOPT, multiple shooting, exact first derivatives, finite-difference Hessian";
   e << YAML::Key << "constraints" << YAML::Value << to_string(r.mode);
   e << YAML::Key << "intervals" << YAML::Value << r.intervals;
+  e << YAML::Key << "screen_intervals" << YAML::Value << r.screen_intervals;
   e << YAML::Key << "routes_seen" << YAML::Value << r.routes_seen;
   e << YAML::Key << "adopted" << YAML::Value << s.refined;
   e << YAML::Key << "winner" << YAML::Value << r.winner;
@@ -193,20 +197,30 @@ void emit_refinement(YAML::Emitter& e, const Solution& s) {
     e << YAML::Flow << YAML::BeginMap;
     e << YAML::Key << "route" << YAML::Value << st.nlp.route;
     e << YAML::Key << "J_before" << YAML::Value << st.nlp.search_value;
-    e << YAML::Key << "status" << YAML::Value << st.nlp.status;
-    e << YAML::Key << "iterations" << YAML::Value << st.nlp.iterations;
-    e << YAML::Key << "seconds" << YAML::Value << st.nlp.seconds;
-    e << YAML::Key << "J" << YAML::Value << st.nlp.J;
-    e << YAML::Key << "t_f" << YAML::Value << st.nlp.t_f;
-    e << YAML::Key << "verified_J" << YAML::Value << st.verification.J;
-    e << YAML::Key << "verified_t_f" << YAML::Value << st.verification.t_f;
-    e << YAML::Key << "verified_terminal_error" << YAML::Value << st.verification.terminal_error;
-    e << YAML::Key << "min_obstacle_clearance" << YAML::Value;
-    number(e, st.verification.min_obstacle_clearance);
-    e << YAML::Key << "min_robot_distance" << YAML::Value;
-    number(e, st.verification.min_robot_distance);
-    if (r.mode == ConstraintMode::kHard) e << YAML::Key << "margin" << YAML::Value << st.nlp.margin;
-    e << YAML::Key << "feasible" << YAML::Value << st.feasible;
+    if (r.screen_intervals > 0) {
+      e << YAML::Key << "screen_status" << YAML::Value << st.screen.status;
+      e << YAML::Key << "screen_iterations" << YAML::Value << st.screen.iterations;
+      e << YAML::Key << "screen_seconds" << YAML::Value << st.screen.seconds;
+      e << YAML::Key << "screen_J" << YAML::Value << st.screen.J;
+      e << YAML::Key << "screen_t_f" << YAML::Value << st.screen.t_f;
+      e << YAML::Key << "finalist" << YAML::Value << st.finalist;
+    }
+    if (st.finalist) {
+      e << YAML::Key << "status" << YAML::Value << st.nlp.status;
+      e << YAML::Key << "iterations" << YAML::Value << st.nlp.iterations;
+      e << YAML::Key << "seconds" << YAML::Value << st.nlp.seconds;
+      e << YAML::Key << "J" << YAML::Value << st.nlp.J;
+      e << YAML::Key << "t_f" << YAML::Value << st.nlp.t_f;
+      e << YAML::Key << "verified_J" << YAML::Value << st.verification.J;
+      e << YAML::Key << "verified_t_f" << YAML::Value << st.verification.t_f;
+      e << YAML::Key << "verified_terminal_error" << YAML::Value << st.verification.terminal_error;
+      e << YAML::Key << "min_obstacle_clearance" << YAML::Value;
+      number(e, st.verification.min_obstacle_clearance);
+      e << YAML::Key << "min_robot_distance" << YAML::Value;
+      number(e, st.verification.min_robot_distance);
+      if (r.mode == ConstraintMode::kHard) e << YAML::Key << "margin" << YAML::Value << st.nlp.margin;
+      e << YAML::Key << "feasible" << YAML::Value << st.feasible;
+    }
     e << YAML::EndMap;
   }
   e << YAML::EndSeq;

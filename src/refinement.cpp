@@ -37,10 +37,21 @@ bool RefineSettings::IsValid(std::string* why) const {
     err << "extremal_intervals must be in [1, 2000], got " << extremal_intervals << "; ";
   if (extremal_substeps < 1 || extremal_substeps > 100000)
     err << "extremal_substeps must be in [1, 100000], got " << extremal_substeps << "; ";
+  if (screen_intervals < 0 || screen_intervals > transcription.intervals)
+    err << "screen_intervals must be in [0, intervals = " << transcription.intervals << "] (0: automatic), got "
+        << screen_intervals << "; ";
+  if (screen_intervals == 1) err << "screen_intervals must not be 1 (a grid needs 2 intervals), got 1; ";
+  if (finalists < 1 || finalists > 64) err << "finalists must be in [1, 64], got " << finalists << "; ";
+  if (!(finalist_gap >= 0.0 && finalist_gap <= 10.0)) err << "finalist_gap must be in [0, 10], got " << finalist_gap << "; ";
   if (margin_rounds < 0 || margin_rounds > 10) err << "margin_rounds must be in [0, 10], got " << margin_rounds << "; ";
   const std::string s = err.str();
   if (why) *why = s.empty() ? "" : s.substr(0, s.size() - 2);
   return s.empty();
+}
+
+int RefineSettings::resolved_screen_intervals() const {
+  if (screen_intervals > 0) return screen_intervals;
+  return std::min(transcription.intervals, std::max(10, transcription.intervals / 4));
 }
 
 Eigen::VectorXd guess_from_trajectory(const ShootingTranscription& tr, const Trajectory& traj) {
@@ -82,6 +93,28 @@ Eigen::VectorXd guess_from_trajectory(const ShootingTranscription& tr, const Tra
       count = 1;
     }
     z.segment(tr.control_index(k), m) = (sum / count).cwiseMax(ul).cwiseMin(uu);
+  }
+  return z;
+}
+
+Eigen::VectorXd prolong(const ShootingTranscription& coarse, const Eigen::VectorXd& zc,
+                        const ShootingTranscription& fine) {
+  const int Nc = coarse.intervals(), Nf = fine.intervals();
+  if (Nf % Nc != 0) return guess_from_trajectory(fine, trajectory_of(coarse, zc));
+  const int r = Nf / Nc, n = coarse.problem().group.state_size(), m = coarse.problem().group.control_size();
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(fine.variable_count());
+  z[fine.time_index()] = std::clamp(zc[coarse.time_index()], fine.settings().t_f_lower, fine.settings().t_f_upper);
+  for (int k = 0; k < Nf; ++k) z.segment(fine.control_index(k), m) = zc.segment(coarse.control_index(k / r), m);
+  for (int k = 0; k <= Nc; ++k) z.segment(fine.state_index(k * r), n) = zc.segment(coarse.state_index(k), n);
+  // Pass p fills the p-th node inside every coarse interval from the one before it: the defect of
+  // interval k is X_{k+1} − Φ(X_k), so Φ(X_k) = X_{k+1} − defect.
+  Eigen::VectorXd g;
+  for (int p = 1; p < r; ++p) {
+    fine.evaluate(z, nullptr, nullptr, &g, nullptr);
+    for (int k = 0; k < Nc; ++k) {
+      const int node = k * r + p;
+      z.segment(fine.state_index(node), n) -= g.segment((node - 1) * n, n);
+    }
   }
   return z;
 }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 
 namespace ocp_group {
@@ -99,31 +100,72 @@ std::vector<RefinementCandidate> candidates_from_archive(const ShootingEvaluator
   return out;
 }
 
+namespace {
+
+// The controls that carry robot j from x_a to x_b in time h, in the least-squares sense of one
+// midpoint step (h·f(x_mid, u) ≈ x_b − x_a), clipped to the bounds: a few Gauss–Newton steps from
+// the middle of the box, damped so that a direction the controls cannot move keeps its value.
+Eigen::VectorXd fit_controls(const RobotModel& model, const Eigen::VectorXd& x_a, const Eigen::VectorXd& x_b,
+                             double h, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  const Eigen::VectorXd x_mid = 0.5 * (x_a + x_b), dx = x_b - x_a;
+  Eigen::VectorXd u = 0.5 * (lower + upper), f(model.state_size());
+  Eigen::MatrixXd A, B;
+  for (int it = 0; it < 4; ++it) {
+    model.dynamics(x_mid.data(), u.data(), f.data());
+    model.jacobians(x_mid.data(), u.data(), A, B);
+    const Eigen::VectorXd r = h * f - dx;
+    const Eigen::MatrixXd hB = h * B;
+    const Eigen::MatrixXd normal = hB.transpose() * hB + 1e-9 * Eigen::MatrixXd::Identity(u.size(), u.size());
+    u = (u - normal.ldlt().solve(hB.transpose() * r)).cwiseMax(lower).cwiseMin(upper);
+  }
+  return u;
+}
+
+}  // namespace
+
 std::vector<RefinementCandidate> straight_line_candidates(const Problem& p, double t_f) {
   const Group& g = p.group;
   const int n = g.state_size(), m = g.control_size(), samples = 40;
   const Eigen::VectorXd x0 = g.initial_state(), xf = g.target_state();
-  const Eigen::VectorXd u_mid = 0.5 * (g.control_lower() + g.control_upper());
+  const Eigen::VectorXd ul = g.control_lower(), uu = g.control_upper();
   std::vector<RefinementCandidate> out;
   for (int side : {+1, -1}) {
     RefinementCandidate c{side > 0 ? "keep_left" : "keep_right", std::numeric_limits<double>::quiet_NaN(), {}};
     c.trajectory.state_size = n;
     c.trajectory.control_size = m;
+    // States along the bent lines, through the models' path_state (headings along the travel).
+    std::vector<Eigen::VectorXd> states(samples + 1, Eigen::VectorXd(n));
     for (int i = 0; i <= samples; ++i) {
       const double s = static_cast<double>(i) / samples;
-      std::vector<double> row(1 + n + m);
-      row[0] = t_f * s;
-      for (int k = 0; k < n; ++k) row[1 + k] = x0[k] + s * (xf[k] - x0[k]);
       for (int j = 0; j < g.robot_count(); ++j) {
-        const int ix = 1 + g.state_offset(j) + g.robot(j).model->position_x_index();
-        const int iy = 1 + g.state_offset(j) + g.robot(j).model->position_y_index();
-        const double dx = xf[ix - 1] - x0[ix - 1], dy = xf[iy - 1] - x0[iy - 1], len = std::hypot(dx, dy);
-        if (len <= 0.0) continue;
+        const RobotModel& model = *g.robot(j).model;
+        const int off = g.state_offset(j), ix = model.position_x_index(), iy = model.position_y_index();
+        const double ax = x0[off + ix], ay = x0[off + iy];
+        const double dx = xf[off + ix] - ax, dy = xf[off + iy] - ay, len = std::hypot(dx, dy);
+        // Offset along the left normal of the direction of travel, half the robots' distance d mid-way.
+        const double nx = len > 0.0 ? -dy / len : 0.0, ny = len > 0.0 ? dx / len : 0.0;
         const double bend = side * 0.5 * g.min_distance() * std::sin(std::numbers::pi * s);
-        row[ix] += -dy / len * bend;  // the left normal of the direction of travel
-        row[iy] += dx / len * bend;
+        const double dbend = side * 0.5 * g.min_distance() * std::numbers::pi * std::cos(std::numbers::pi * s);
+        const double px = ax + s * dx + nx * bend, py = ay + s * dy + ny * bend;
+        const double vx = (dx + nx * dbend) / t_f, vy = (dy + ny * dbend) / t_f;
+        Eigen::Ref<Eigen::VectorXd> xj = states[i].segment(off, model.state_size());
+        if (i == 0) xj = x0.segment(off, model.state_size());
+        else if (i == samples) xj = xf.segment(off, model.state_size());
+        else model.path_state(x0.data() + off, px, py, vx, vy, xj.data());
       }
-      for (int k = 0; k < m; ++k) row[1 + n + k] = u_mid[k];
+    }
+    for (int i = 0; i <= samples; ++i) {
+      std::vector<double> row(1 + n + m);
+      row[0] = t_f * i / samples;
+      for (int k = 0; k < n; ++k) row[1 + k] = states[i][k];
+      const int a = std::min(i, samples - 1);  // the last sample repeats the last control
+      for (int j = 0; j < g.robot_count(); ++j) {
+        const RobotModel& model = *g.robot(j).model;
+        const int off = g.state_offset(j), ns = model.state_size(), cu = g.control_offset(j), ms = model.control_size();
+        const Eigen::VectorXd u = fit_controls(model, states[a].segment(off, ns), states[a + 1].segment(off, ns),
+                                               t_f / samples, ul.segment(cu, ms), uu.segment(cu, ms));
+        for (int k = 0; k < ms; ++k) row[1 + n + cu + k] = u[k];
+      }
       c.trajectory.rows.push_back(std::move(row));
     }
     out.push_back(std::move(c));
@@ -134,34 +176,87 @@ std::vector<RefinementCandidate> straight_line_candidates(const Problem& p, doub
 RefinementReport refine_candidates(const Problem& problem, const std::vector<RefinementCandidate>& candidates,
                                    const RefineSettings& settings, const StopRequest& stop) {
   const auto start = std::chrono::steady_clock::now();
+  const bool hard = settings.transcription.mode == ConstraintMode::kHard;
+  const int screen_intervals = settings.resolved_screen_intervals();
+  const bool screen = screen_intervals < settings.transcription.intervals;
   RefinementReport report;
   report.ran = true;
   report.mode = settings.transcription.mode;
   report.intervals = settings.transcription.intervals;
+  report.screen_intervals = screen ? screen_intervals : 0;
   WorkerPool pool(std::max(1, problem.optimizer.resolved_threads()));
-  for (const RefinementCandidate& c : candidates) {
-    if (stop && stop()) break;
-    report.starts.push_back(
-        solve_verified(problem, c, around(settings.transcription, c.trajectory), {}, settings, &pool, stop));
+  const auto stopped = [&] { return stop && stop(); };
+  const int count = static_cast<int>(candidates.size());
+  report.starts.resize(count);
+  for (int i = 0; i < count; ++i) {
+    RefinedStart& r = report.starts[i];
+    r.screen.status = r.nlp.status = "not_run";
+    r.screen.route = r.nlp.route = candidates[i].route;
+    r.screen.search_value = r.nlp.search_value = candidates[i].search_value;
   }
-  const bool hard = settings.transcription.mode == ConstraintMode::kHard;
-  if (hard) {
-    // Margins only for the fastest starts: in order of the NLP's t_f, until one keeps every clearance.
-    std::vector<int> order(report.starts.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-    const auto t_f = [&](int i) { return report.starts[i].nlp.converged ? report.starts[i].nlp.t_f : 1e300; };
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return t_f(a) < t_f(b); });
-    for (int i : order) {
-      if (report.starts[i].feasible) break;
-      report.starts[i] = push_out(problem, candidates[i], std::move(report.starts[i]), settings, &pool, stop);
-      if (report.starts[i].feasible) break;
+  // What the full grid starts from: the screened solution where there is one.
+  std::vector<RefinementCandidate> from = candidates;
+  std::vector<int> order;  // the full grid's order of candidates
+  std::vector<std::unique_ptr<ShootingTranscription>> screened_on(count);  // each start's coarse grid
+  const auto key = [&](const RefinementStart& r) { return hard ? r.t_f : r.J; };
+  if (screen) {
+    TranscriptionSettings coarse = settings.transcription;
+    coarse.intervals = screen_intervals;
+    RefineSettings screening = settings;
+    screening.tolerance = std::max(settings.tolerance, 1e-4);  // ranks basins; the full grid converges
+    std::vector<int> failed;
+    for (int i = 0; i < count && !stopped(); ++i) {
+      screened_on[i] = std::make_unique<ShootingTranscription>(problem, around(coarse, candidates[i].trajectory));
+      ShootingTranscription& tr = *screened_on[i];
+      tr.use_pool(&pool);
+      RefinementStart& r = report.starts[i].screen;
+      r = solve_transcription(tr, guess_from_trajectory(tr, candidates[i].trajectory), screening, stop);
+      r.route = candidates[i].route;
+      r.search_value = candidates[i].search_value;
+      if (r.converged && r.z.size() == tr.variable_count()) {
+        from[i].trajectory = trajectory_of(tr, r.z);
+        order.push_back(i);
+      } else {
+        failed.push_back(i);
+      }
     }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return key(report.starts[a].screen) < key(report.starts[b].screen); });
+    order.insert(order.end(), failed.begin(), failed.end());  // from their own guesses, as a last resort
+  } else {
+    for (int i = 0; i < count; ++i) order.push_back(i);
   }
-  for (int i = 0; i < static_cast<int>(report.starts.size()); ++i) {
+  const double best_screened = screen && !order.empty() && report.starts[order[0]].screen.converged
+                                   ? key(report.starts[order[0]].screen)
+                                   : std::numeric_limits<double>::infinity();
+  int solved = 0;
+  bool any_feasible = false;
+  for (int i : order) {
+    if (stopped()) break;
+    if (screen && any_feasible) {
+      // Enough finalists, or this one's basin is clearly worse: stop once something is feasible.
+      const RefinementStart& sc = report.starts[i].screen;
+      if (solved >= settings.finalists || !sc.converged || key(sc) > best_screened * (1.0 + settings.finalist_gap)) break;
+    }
+    RefinementStart screened = std::move(report.starts[i].screen);
+    const TranscriptionSettings ts = around(settings.transcription, from[i].trajectory);
+    Eigen::VectorXd z0;  // empty: from the candidate's trajectory
+    if (screened.converged) z0 = prolong(*screened_on[i], screened.z, ShootingTranscription(problem, ts));
+    RefinedStart r = solve_verified(problem, from[i], ts, z0, settings, &pool, stop);
+    r.nlp.route = candidates[i].route;
+    r.nlp.search_value = candidates[i].search_value;
+    if (hard && !r.feasible) r = push_out(problem, from[i], std::move(r), settings, &pool, stop);
+    r.screen = std::move(screened);
+    r.finalist = true;
+    any_feasible = any_feasible || r.feasible;
+    report.starts[i] = std::move(r);
+    ++solved;
+  }
+  for (int i = 0; i < count; ++i) {
     const RefinedStart& s = report.starts[i];
-    if (!s.feasible) continue;
-    const auto key = [&](const RefinedStart& r) { return hard ? r.verification.t_f : r.verification.J; };
-    if (report.winner < 0 || key(s) < key(report.starts[report.winner])) report.winner = i;
+    if (!s.finalist || !s.feasible) continue;
+    const auto verified_key = [&](const RefinedStart& r) { return hard ? r.verification.t_f : r.verification.J; };
+    if (report.winner < 0 || verified_key(s) < verified_key(report.starts[report.winner])) report.winner = i;
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;

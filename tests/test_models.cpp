@@ -2,6 +2,7 @@
 // forms against automatic differentiation, and the layout of groups of several robots.
 #include <catch2/catch.hpp>
 
+#include <numbers>
 #include <random>
 #include <set>
 
@@ -164,6 +165,34 @@ TEST_CASE("the differential drive's closed forms are SPEC §3", "[models]") {
   REQUIRE(dpsi[2] == Approx(v * (psi[0] * std::sin(x[2]) - psi[1] * std::cos(x[2]))));
   REQUIRE(sigma[0] == Approx(w + psi[2]));
   REQUIRE(sigma[1] == Approx(w - psi[2]));
+}
+
+TEST_CASE("path_state puts a model on a path: heading along the travel, velocity states", "[models]") {
+  const auto drive = ModelRegistry::instance().find("differential_drive");
+  const double pi = std::numbers::pi;
+  double x[4];
+  const double start[3] = {0.0, 0.0, 0.0};
+  drive->path_state(start, 1.0, 2.0, 1.0, 1.0, x);  // north-east, forwards
+  CHECK(x[0] == 1.0);
+  CHECK(x[1] == 2.0);
+  CHECK(x[2] == Approx(pi / 4));
+  drive->path_state(start, 1.0, 2.0, -1.0, -1.0, x);  // south-west: backwards turns less
+  CHECK(x[2] == Approx(pi / 4));
+  const double turned[3] = {0.0, 0.0, 2 * pi + 3.0};  // unwrapped next to the start's heading
+  drive->path_state(turned, 0.0, 0.0, -1.0, 0.0, x);
+  CHECK(x[2] == Approx(3 * pi));
+  drive->path_state(start, 0.0, 0.0, 0.0, 0.0, x);  // standing still: the start's heading
+  CHECK(x[2] == 0.0);
+  const auto unicycle = ModelRegistry::instance().find("unicycle");
+  unicycle->path_state(start, 0.0, 0.0, 0.0, 2.0, x);
+  CHECK(x[2] == Approx(pi / 2));
+  const auto point = ModelRegistry::instance().find("double_integrator");
+  const double rest[4] = {0.0, 0.0, 0.0, 0.0};
+  point->path_state(rest, 3.0, 4.0, 0.5, -0.25, x);
+  CHECK(x[0] == 3.0);
+  CHECK(x[1] == 4.0);
+  CHECK(x[2] == 0.5);
+  CHECK(x[3] == -0.25);
 }
 
 TEST_CASE("groups of 1 2 4 and 8 robots assemble their layout and all pairs", "[models][group]") {

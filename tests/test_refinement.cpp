@@ -192,6 +192,77 @@ TEST_CASE("the paper's direct solution refines into its basin's local optimum, s
   }
 }
 
+TEST_CASE("straight-line starts follow their paths and converge on a coarse grid", "[refine]") {
+  const Problem p = paper_problem();
+  const std::vector<RefinementCandidate> starts = straight_line_candidates(p, 1.8);
+  REQUIRE(starts.size() == 2);
+  for (const RefinementCandidate& c : starts) {
+    DYNAMIC_SECTION(c.route) {
+      // Headings along the travel and fitted controls: the interior samples step by what their
+      // controls drive (to the midpoint rule's O(h³) and the bend's curvature), where zero
+      // controls, the old guess, left the robots standing and the coarse NLP without a direction
+      // to move them (IPOPT's restoration failed at its first iteration).
+      const auto& rows = c.trajectory.rows;
+      const int n = p.group.state_size(), m = p.group.control_size();
+      double worst = 0.0;
+      for (std::size_t i = 1; i + 2 < rows.size(); ++i) {
+        const double h = rows[i + 1][0] - rows[i][0];
+        for (int j = 0; j < p.group.robot_count(); ++j) {
+          const RobotModel& model = *p.group.robot(j).model;
+          const int off = p.group.state_offset(j), cu = p.group.control_offset(j);
+          Eigen::Vector3d mid, f;
+          for (int k = 0; k < 3; ++k) mid[k] = 0.5 * (rows[i][1 + off + k] + rows[i + 1][1 + off + k]);
+          model.dynamics(mid.data(), &rows[i][1 + n + cu], f.data());
+          for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(rows[i][1 + off + k] + h * f[k] - rows[i + 1][1 + off + k]));
+          for (int k = 0; k < m / 2; ++k) CHECK(std::abs(rows[i][1 + n + cu + k]) <= 10.0);
+        }
+      }
+      CHECK(worst < 1e-3);
+      TranscriptionSettings ts = p.refine.transcription;
+      ts.intervals = 20;
+      ShootingTranscription tr(p, ts);
+      const RefinementStart r = solve_transcription(tr, guess_from_trajectory(tr, c.trajectory), p.refine);
+      INFO(r.message);
+      REQUIRE(r.converged);
+      // The coarse grid's J of the best route (1.7575 measured; 1.7449 at N = 80).
+      CHECK(r.J == Approx(1.7575).margin(5e-3));
+    }
+  }
+}
+
+TEST_CASE("screening on a coarse grid finds the full grid's best start", "[refine]") {
+  Problem p = paper_problem();
+  const DirectEvaluator ev(p);
+  RouteArchive::Entry paper{"paper", 2.04975, Eigen::Map<const Eigen::VectorXd>(test::kPaperDirect.data(), 45)};
+  std::vector<RefinementCandidate> candidates = candidates_from_archive(ev, {paper});
+  for (auto& c : straight_line_candidates(p, 1.8)) candidates.push_back(std::move(c));
+  p.refine.finalists = 1;
+  const RefinementReport screened = refine_candidates(p, candidates, p.refine);
+  p.refine.screen_intervals = p.refine.transcription.intervals;  // no screening: every start on the full grid
+  const RefinementReport full = refine_candidates(p, candidates, p.refine);
+  REQUIRE(screened.screen_intervals == 20);
+  REQUIRE(full.screen_intervals == 0);
+  REQUIRE(screened.winner >= 0);
+  REQUIRE(full.winner >= 0);
+  const RefinedStart& a = screened.starts[screened.winner];
+  const RefinedStart& b = full.starts[full.winner];
+  // The paper's route (1.9119 at N = 80) is screened out; a straight line's 1.7449 wins both ways.
+  CHECK(screened.starts[0].screen.converged);
+  CHECK(screened.starts[0].screen.J > 1.9);
+  CHECK_FALSE(screened.starts[0].finalist);
+  CHECK(screened.starts[0].nlp.status == "not_run");
+  CHECK(screened.winner != 0);
+  CHECK(a.verification.J == Approx(b.verification.J).margin(1e-5));
+  CHECK(a.verification.J == Approx(1.7449).margin(1e-3));
+  int finalists = 0, full_solves = 0;
+  for (const RefinedStart& s : screened.starts) finalists += s.finalist;
+  for (const RefinedStart& s : full.starts) full_solves += s.finalist;
+  CHECK(finalists == 1);
+  CHECK(full_solves == 3);
+  // The finalist starts from its coarse solution: a few iterations, not a cold start's.
+  CHECK(a.nlp.iterations < 30);
+}
+
 TEST_CASE("route classes tell the two sides of an obstacle apart", "[refine]") {
   const Problem p = paper_problem();
   Group one({p.group.robot(0)}, {{5.0, 5.0, 1.0}}, 0.0);

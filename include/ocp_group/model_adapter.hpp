@@ -10,6 +10,8 @@
 // and optionally the closed forms
 //   static void state_costate(const double* x, const double* u, const double* psi, double* dx, double* dpsi);
 //   static void switching(const double* x, const double* psi, double* sigma);
+// and the geometric guess's state (RobotModel::path_state)
+//   static void path_state(const double* start, double px, double py, double vx, double vy, double* x);
 // Jacobians come from Eigen's forward-mode AutoDiffScalar applied to the templated dynamics; second
 // derivatives from the same scalar nested in itself.
 #include "ocp_group/robot_model.hpp"  // brings Eigen/Dense, which AutoDiff needs first
@@ -22,6 +24,9 @@ template <class M>
 concept HasClosedFormCostate = requires(const double* c, double* d) { M::state_costate(c, c, c, d, d); };
 template <class M>
 concept HasClosedFormSwitching = requires(const double* c, double* d) { M::switching(c, c, d); };
+
+template <class M>
+concept HasPathState = requires(const double* c, double v, double* d) { M::path_state(c, v, v, v, v, d); };
 
 template <class M>
 class ModelAdapter final : public RobotModel {
@@ -67,6 +72,14 @@ class ModelAdapter final : public RobotModel {
       M::switching(x, psi, sigma);
     } else {
       switching_autodiff(x, psi, sigma);
+    }
+  }
+
+  void path_state(const double* start, double px, double py, double vx, double vy, double* x) const override {
+    if constexpr (HasPathState<M>) {
+      M::path_state(start, px, py, vx, vy, x);
+    } else {
+      RobotModel::path_state(start, px, py, vx, vy, x);
     }
   }
 

@@ -16,6 +16,12 @@ namespace ocp_group {
 // t_f is the last sample's time.
 Eigen::VectorXd guess_from_trajectory(const ShootingTranscription& transcription, const Trajectory& trajectory);
 
+// A coarse solution zc on a finer grid (fine.intervals() a multiple of coarse.intervals()): the same
+// controls, the coarse nodes kept, the nodes between them by integrating the controls on the fine
+// grid, so the guess's defects are the two grids' integration differences only. Other ratios fall
+// back to guess_from_trajectory.
+Eigen::VectorXd prolong(const ShootingTranscription& coarse, const Eigen::VectorXd& zc, const ShootingTranscription& fine);
+
 struct RefinementStart {
   std::string route;          // the route class of the start (route_class.hpp)
   double search_value = 0.0;  // the search's objective for this start

@@ -14,6 +14,8 @@
 namespace ocp_group {
 
 struct RefinedStart {
+  RefinementStart screen;      // the solve on the coarse screening grid (status "not_run" without one)
+  bool finalist = false;       // converged on the full grid too (nlp, verification, trajectory below)
   RefinementStart nlp;
   TranscriptionSettings transcription;  // of the final solve
   Verification verification;   // CVODE replay of the NLP's controls
@@ -25,6 +27,7 @@ struct RefinementReport {
   bool ran = false;
   ConstraintMode mode = ConstraintMode::kSoft;
   int intervals = 0;
+  int screen_intervals = 0;  // 0: no screening (every start solved on the full grid)
   int routes_seen = 0;  // route classes the search's archive held
   std::vector<RefinedStart> starts;
   int winner = -1;      // index into starts, −1 if none was feasible
@@ -44,7 +47,8 @@ std::vector<RefinementCandidate> candidates_from_archive(const ShootingEvaluator
 // Geometric starts that need no search: every robot on the straight line from its initial to its
 // target position, over the time t_f, bent aside by half the robots' distance d mid-way, all to
 // their left ("keep left") or all to their right ("keep right"): the two ways a group can pass
-// through itself without a collision, for any number of robots.
+// through itself without a collision, for any number of robots. States come from the models'
+// path_state (headings along the travel), controls from a least-squares fit of each sample step.
 std::vector<RefinementCandidate> straight_line_candidates(const Problem& problem, double t_f);
 
 // The Evaluation of a result that reaches its targets exactly (an NLP or extremal solution): t_f, the
@@ -54,7 +58,10 @@ Evaluation reached_evaluation(const Problem& problem, double t_f, double p_phi, 
 // Column names of a [t, x, u] trajectory row after t: "<robot>_<state>", then "<robot>_<control>".
 std::vector<std::string> state_control_columns(const Group& group);
 
-// Refines each candidate in order and picks the best feasible one.
+// Screens every candidate on a coarse grid (RefineSettings::screen_intervals), converges the best
+// few (RefineSettings::finalists) on the full grid, each from its coarse solution, verifies them
+// by the independent simulation and picks the best feasible one. A finalist that fails makes room
+// for the next-best screened start.
 RefinementReport refine_candidates(const Problem& problem, const std::vector<RefinementCandidate>& candidates,
                                    const RefineSettings& settings, const StopRequest& stop = {});
 

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "ocp_group/models/path_heading.hpp"
+
 namespace ocp_group::models {
 
 struct DifferentialDrive {
@@ -28,6 +30,12 @@ struct DifferentialDrive {
     dx[0] = v * cos(x[2]);
     dx[1] = v * sin(x[2]);
     dx[2] = 0.5 * (u[0] - u[1]);
+  }
+
+  static void path_state(const double* start, double px, double py, double vx, double vy, double* x) {
+    x[0] = px;
+    x[1] = py;
+    x[2] = heading_along(start[2], vx, vy);
   }
 
   // SPEC §3 closed form of the model's share of ψ̇ (the penalty share is added by the Hamiltonian).

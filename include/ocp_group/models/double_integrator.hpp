@@ -17,6 +17,13 @@ struct DoubleIntegrator {
   static std::vector<std::string> state_names() { return {"x", "y", "vx", "vy"}; }
   static std::vector<std::string> control_names() { return {"ax", "ay"}; }
 
+  static void path_state(const double*, double px, double py, double vx, double vy, double* x) {
+    x[0] = px;
+    x[1] = py;
+    x[2] = vx;
+    x[3] = vy;
+  }
+
   template <class S>
   static void dynamics(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 2, 1>& u,
                        Eigen::Matrix<S, 4, 1>& dx) {

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "ocp_group/models/path_heading.hpp"
+
 namespace ocp_group::models {
 
 struct Unicycle {
@@ -17,6 +19,12 @@ struct Unicycle {
   static constexpr double kSwitchingGain = 1.0;
   static std::vector<std::string> state_names() { return {"x", "y", "theta"}; }
   static std::vector<std::string> control_names() { return {"v", "omega"}; }
+
+  static void path_state(const double* start, double px, double py, double vx, double vy, double* x) {
+    x[0] = px;
+    x[1] = py;
+    x[2] = heading_along(start[2], vx, vy);
+  }
 
   template <class S>
   static void dynamics(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 2, 1>& u,
