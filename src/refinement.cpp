@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <mutex>
 #include <sstream>
 
@@ -292,7 +293,7 @@ std::mutex& ipopt_mutex() {
 }  // namespace
 
 RefinementStart solve_transcription(const ShootingTranscription& tr, const Eigen::VectorXd& z0,
-                                    const RefineSettings& settings, const StopRequest& stop) {
+                                    const RefineSettings& settings, const StopRequest& stop, StartKind kind) {
   const auto start = std::chrono::steady_clock::now();
   RefinementStart out;
   out.margin = tr.settings().margin;
@@ -306,7 +307,12 @@ RefinementStart solve_transcription(const ShootingTranscription& tr, const Eigen
     opt->SetIntegerValue("max_iter", settings.max_iterations);
     opt->SetNumericValue("tol", settings.tolerance);
     opt->SetNumericValue("max_cpu_time", settings.max_seconds);
-    opt->SetStringValue("mu_strategy", "adaptive");
+    if (kind == StartKind::kWarm) {
+      opt->SetStringValue("mu_strategy", "monotone");
+      opt->SetNumericValue("mu_init", std::getenv("OCP_WARM_MU") ? std::atof(std::getenv("OCP_WARM_MU")) : 1e-3);
+    } else {
+      opt->SetStringValue("mu_strategy", "adaptive");
+    }
     opt->SetNumericValue("bound_push", 1e-6);  // the guess's controls often sit on their bounds
     opt->SetNumericValue("bound_frac", 1e-6);
     if (app->Initialize() != Ipopt::Solve_Succeeded) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <set>
 #include <numbers>
 
 namespace ocp_group {
@@ -57,7 +58,7 @@ RefinedStart solve_verified(const Problem& p, const RefinementCandidate& candida
   ShootingTranscription tr(p, ts);
   tr.use_pool(pool);
   const Eigen::VectorXd start = z0.size() ? z0 : guess_from_trajectory(tr, candidate.trajectory);
-  out.nlp = solve_transcription(tr, start, settings, stop);
+  out.nlp = solve_transcription(tr, start, settings, stop, z0.size() ? StartKind::kWarm : StartKind::kCold);
   out.nlp.route = candidate.route;
   out.nlp.search_value = candidate.search_value;
   out.transcription = ts;
@@ -231,17 +232,32 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
                                    : std::numeric_limits<double>::infinity();
   int solved = 0;
   bool any_feasible = false;
+  std::set<std::string> feasible_routes;  // route classes of the feasible finalists
   for (int i : order) {
     if (stopped()) break;
+    const RefinementStart& sc = report.starts[i].screen;
     if (screen && any_feasible) {
       // Enough finalists, or this one's basin is clearly worse: stop once something is feasible.
-      const RefinementStart& sc = report.starts[i].screen;
       if (solved >= settings.finalists || !sc.converged || key(sc) > best_screened * (1.0 + settings.finalist_gap)) break;
     }
+    // Two starts that screened into one route class converge to one local optimum: one is enough.
+    const std::string route = sc.converged ? route_class(problem.group, from[i].trajectory) : std::string();
+    if (sc.converged && feasible_routes.count(route)) continue;
     RefinementStart screened = std::move(report.starts[i].screen);
-    const TranscriptionSettings ts = around(settings.transcription, from[i].trajectory);
+    TranscriptionSettings ts = around(settings.transcription, from[i].trajectory);
     Eigen::VectorXd z0;  // empty: from the candidate's trajectory
-    if (screened.converged) z0 = prolong(*screened_on[i], screened.z, ShootingTranscription(problem, ts));
+    if (screened.converged) {
+      z0 = prolong(*screened_on[i], screened.z, ShootingTranscription(problem, ts));
+      if (hard) {
+        // Between two checked points a trajectory that follows a boundary cuts its chord's sagitta,
+        // ∝ (speed·spacing)²: the coarse solution's dip, scaled by the grids' squared ratio, is the
+        // margin the full grid needs, which saves the rounds of push_out.
+        const Evaluation e = reached_evaluation(problem, screened.t_f, 0.0, 0.0);
+        const Verification v = verify_controls(problem, *recorded_controls(from[i].trajectory), e);
+        const double ratio = static_cast<double>(screen_intervals) / settings.transcription.intervals;
+        if (v.simulated) ts.margin += 1.1 * worst_violation(problem, v) * ratio * ratio;
+      }
+    }
     RefinedStart r = solve_verified(problem, from[i], ts, z0, settings, &pool, stop);
     r.nlp.route = candidates[i].route;
     r.nlp.search_value = candidates[i].search_value;
@@ -249,6 +265,7 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
     r.screen = std::move(screened);
     r.finalist = true;
     any_feasible = any_feasible || r.feasible;
+    if (r.feasible && !route.empty()) feasible_routes.insert(route);
     report.starts[i] = std::move(r);
     ++solved;
   }

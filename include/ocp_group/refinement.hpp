@@ -38,10 +38,18 @@ struct RefinementStart {
   std::string message;
 };
 
+// How far z0 is from a solution. A cold start lets IPOPT choose its barrier parameter (adaptive);
+// a warm start (z0 a solution of a nearby problem: a coarser grid, a smaller margin) starts the
+// barrier small and decreases it monotonically, so the first iterations do not push the point
+// back into the interior, away from the constraints it already touches, and then spend a hundred
+// iterations coming back (measured on the hard problem: 230 iterations cold, 33–60 warm).
+enum class StartKind { kCold, kWarm };
+
 // Solves the NLP from z0. `stop` (may be null) is polled every iteration: true ends the solve.
 // IPOPT's linear solver (MUMPS) is not thread-safe, so concurrent calls are serialised inside.
 RefinementStart solve_transcription(const ShootingTranscription& transcription, const Eigen::VectorXd& z0,
-                                    const RefineSettings& settings, const StopRequest& stop = {});
+                                    const RefineSettings& settings, const StopRequest& stop = {},
+                                    StartKind kind = StartKind::kCold);
 
 // The group's piecewise-constant controls of a solution z as a trajectory to replay: one row
 // [t_k, X_k, U_k] per node (the last node repeats the last control).
