@@ -67,6 +67,7 @@ add_library(ocp_group_lib STATIC
   src/modified_soma.cpp
   src/verification.cpp
   src/shooting_transcription.cpp
+  src/transcription_hessian.cpp
   src/refinement.cpp
   src/route_class.cpp
   src/time_scale.cpp

@@ -30,16 +30,6 @@ struct RobotSensitivity {
   Eigen::MatrixXd D;
 };
 
-// The stage derivatives k_s and dk_s of every robot in one interval's integration, so that a run in
-// which only one robot's inputs moved (a Hessian column) recomputes that robot's model calls only.
-struct StageTape {
-  bool record = false;   // write k, dk
-  bool replay = false;   // read k, dk for every robot but moved_robot
-  int moved_robot = -1;
-  std::vector<Eigen::VectorXd> k;  // [(substep·4 + stage)·robots + robot]
-  std::vector<Eigen::MatrixXd> dk;
-};
-
 // One thread's stage buffers for propagate().
 struct StageBuffers {
   std::vector<RobotSensitivity> cur, stage;
@@ -111,12 +101,6 @@ void ShootingTranscription::bounds(Eigen::VectorXd& zl, Eigen::VectorXd& zu, Eig
 }
 
 void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, StageBuffers& buf, bool sens) const {
-  StageTape none;
-  propagate(z, k, w, buf, sens, none);
-}
-
-void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, StageBuffers& buf, bool sens,
-                                      StageTape& tape) const {
   const Group& g = problem_.group;
   const int R = g.robot_count(), S = settings_.substeps;
   const double t_f = z[time_index()];
@@ -173,29 +157,17 @@ void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, 
           dL[n_ + m_] += gj[nj + mj];
         }
       }
-      // Stage derivatives k_s = f(ξ_s, u) and their sensitivities A dξ + B du. A robot whose
-      // inputs are those of the taped run takes the tape's values: the same numbers, without the
-      // model calls.
+      // Stage derivatives k_s = f(ξ_s, u) and their sensitivities A dξ + B du.
       for (int j = 0; j < R; ++j) {
         const RobotModel& model = *g.robot(j).model;
         const int nj = model.state_size(), mj = model.control_size();
         const double* u = z.data() + control_index(k) + g.control_offset(j);
-        const std::size_t slot = (static_cast<std::size_t>(sub) * 4 + s) * R + j;
-        if (tape.replay && j != tape.moved_robot) {
-          buf.k_prev[j] = tape.k[slot];
-          if (sens) buf.dk_prev[j] = tape.dk[slot];
-        } else {
-          buf.k_prev[j].resize(nj);
-          model.dynamics(buf.stage[j].x.data(), u, buf.k_prev[j].data());
-          if (sens) {
-            model.jacobians(buf.stage[j].x.data(), u, buf.A, buf.B);
-            buf.dk_prev[j].noalias() = buf.A * buf.stage[j].D;
-            buf.dk_prev[j].middleCols(nj, mj) += buf.B;
-          }
-        }
-        if (tape.record) {
-          tape.k[slot] = buf.k_prev[j];
-          if (sens) tape.dk[slot] = buf.dk_prev[j];
+        buf.k_prev[j].resize(nj);
+        model.dynamics(buf.stage[j].x.data(), u, buf.k_prev[j].data());
+        if (sens) {
+          model.jacobians(buf.stage[j].x.data(), u, buf.A, buf.B);
+          buf.dk_prev[j].noalias() = buf.A * buf.stage[j].D;
+          buf.dk_prev[j].middleCols(nj, mj) += buf.B;
         }
         buf.k_sum[j] += stage_w[s] * buf.k_prev[j];
         if (sens) buf.dk_sum[j] += stage_w[s] * buf.dk_prev[j];
@@ -346,169 +318,6 @@ void ShootingTranscription::penalty_integrals(const Eigen::VectorXd& z, double* 
   }
   if (p_phi) *p_phi = problem_.cost.a * phi;
   if (p_chi) *p_chi = problem_.cost.b * chi;
-}
-
-}  // namespace ocp_group
-
-namespace ocp_group {
-
-int ShootingTranscription::local_to_global(int k, int c) const {
-  if (c < n_) return state_index(k) + c;
-  if (c < n_ + m_) return control_index(k) + c - n_;
-  return time_index();
-}
-
-void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, int k, double sigma,
-                                                      const double* lambda, Work& w, StageBuffers& b,
-                                                      StageTape& tape, Eigen::VectorXd& out) const {
-  const Group& g = problem_.group;
-  const int R = g.robot_count();
-  propagate(z, k, w, b, true, tape);
-  out.setZero(local_size());
-  // A robot's sensitivity row (columns [X_k^j, U_k^j, t_f]) added into the interval's local layout.
-  auto scatter = [&](int j, const Eigen::RowVectorXd& d, double scale) {
-    const int nj = g.robot(j).model->state_size(), mj = g.robot(j).model->control_size();
-    out.segment(g.state_offset(j), nj) += scale * d.head(nj).transpose();
-    out.segment(n_ + g.control_offset(j), mj) += scale * d.segment(nj, mj).transpose();
-    out[n_ + m_] += scale * d[nj + mj];
-  };
-  const bool soft = settings_.mode == ConstraintMode::kSoft;
-  if (soft) out += sigma * w.penalty_gradient[k];
-  for (int j = 0; j < R; ++j) {
-    const RobotSensitivity& e = w.end[k][j];
-    for (int r = 0; r < e.x.size(); ++r) scatter(j, e.D.row(r), -lambda[k * n_ + g.state_offset(j) + r]);
-  }
-  if (soft) return;
-  const int O = static_cast<int>(g.obstacles().size());
-  const int per_point = R * O + static_cast<int>(g.pairs().size());
-  auto position = [&](const RobotSensitivity& s, int j) {
-    const RobotModel& model = *g.robot(j).model;
-    return Eigen::Vector2d(s.x[model.position_x_index()], s.x[model.position_y_index()]);
-  };
-  // Midpoint rows of interval k.
-  {
-    const int base = N_ * n_ + n_ + (N_ - 1) * per_point + k * per_point;
-    for (int j = 0; j < R; ++j) {
-      const RobotModel& model = *g.robot(j).model;
-      const RobotSensitivity& s = w.mid[k][j];
-      const Eigen::Vector2d p = position(s, j);
-      for (int i = 0; i < O; ++i) {
-        const CircularObstacle& o = g.obstacles()[i];
-        const double l = lambda[base + j * O + i];
-        scatter(j, 2.0 * (p.x() - o.x) * s.D.row(model.position_x_index()) +
-                       2.0 * (p.y() - o.y) * s.D.row(model.position_y_index()), l);
-      }
-    }
-    for (std::size_t q = 0; q < g.pairs().size(); ++q) {
-      const auto [j, l] = g.pairs()[q];
-      const RobotSensitivity &sj = w.mid[k][j], &sl = w.mid[k][l];
-      const Eigen::Vector2d e = position(sj, j) - position(sl, l);
-      const double lam = lambda[base + R * O + static_cast<int>(q)];
-      const RobotModel &mj = *g.robot(j).model, &ml = *g.robot(l).model;
-      scatter(j, 2.0 * e.x() * sj.D.row(mj.position_x_index()) + 2.0 * e.y() * sj.D.row(mj.position_y_index()), lam);
-      scatter(l, -2.0 * e.x() * sl.D.row(ml.position_x_index()) - 2.0 * e.y() * sl.D.row(ml.position_y_index()), lam);
-    }
-  }
-  // Node rows of node k (interior nodes only): functions of X_k.
-  if (k >= 1 && k <= N_ - 1) {
-    const int base = N_ * n_ + n_ + (k - 1) * per_point;
-    auto node_position = [&](int j, int* ix, int* iy) {
-      const RobotModel& model = *g.robot(j).model;
-      *ix = g.state_offset(j) + model.position_x_index();
-      *iy = g.state_offset(j) + model.position_y_index();
-      return Eigen::Vector2d(z[state_index(k) + *ix], z[state_index(k) + *iy]);
-    };
-    for (int j = 0; j < R; ++j) {
-      int ix, iy;
-      const Eigen::Vector2d p = node_position(j, &ix, &iy);
-      for (int i = 0; i < O; ++i) {
-        const CircularObstacle& o = g.obstacles()[i];
-        const double l = lambda[base + j * O + i];
-        out[ix] += l * 2.0 * (p.x() - o.x);
-        out[iy] += l * 2.0 * (p.y() - o.y);
-      }
-    }
-    for (std::size_t q = 0; q < g.pairs().size(); ++q) {
-      const auto [j, l] = g.pairs()[q];
-      int jx, jy, lx, ly;
-      const Eigen::Vector2d e = node_position(j, &jx, &jy) - node_position(l, &lx, &ly);
-      const double lam = lambda[base + R * O + static_cast<int>(q)];
-      out[jx] += lam * 2.0 * e.x();
-      out[jy] += lam * 2.0 * e.y();
-      out[lx] -= lam * 2.0 * e.x();
-      out[ly] -= lam * 2.0 * e.y();
-    }
-  }
-}
-
-void ShootingTranscription::build_hessian_structure() {
-  const int P = local_size();
-  std::vector<std::pair<int, int>> all;
-  for (int k = 0; k < N_; ++k)
-    for (int a = 0; a < P; ++a)
-      for (int b = 0; b <= a; ++b) {
-        const int r = local_to_global(k, a), c = local_to_global(k, b);
-        all.emplace_back(std::max(r, c), std::min(r, c));
-      }
-  std::vector<std::pair<int, int>> unique = all;
-  std::sort(unique.begin(), unique.end());
-  unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
-  hessian_structure_.clear();
-  for (const auto& [r, c] : unique) hessian_structure_.push_back({r, c});
-  hessian_slots_.assign(N_, {});
-  std::size_t at = 0;
-  for (int k = 0; k < N_; ++k)
-    for (int a = 0; a < P; ++a)
-      for (int b = 0; b <= a; ++b, ++at)
-        hessian_slots_[k].push_back(
-            static_cast<int>(std::lower_bound(unique.begin(), unique.end(), all[at]) - unique.begin()));
-}
-
-void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, const double* lambda,
-                                    std::vector<double>& values) const {
-  const int P = local_size();
-  Work w(N_, problem_.group.robot_count(), n_, workers());
-  std::vector<Eigen::MatrixXd> blocks(N_, Eigen::MatrixXd(P, P));
-  std::vector<Eigen::VectorXd> points(workers(), z);
-  const Group& g = problem_.group;
-  const int R = g.robot_count(), slots = settings_.substeps * 4 * R;
-  // The robot a local variable belongs to (−1 for t_f, which moves every robot).
-  std::vector<int> owner(P, -1);
-  for (int j = 0; j < R; ++j) {
-    const int nj = g.robot(j).model->state_size(), mj = g.robot(j).model->control_size();
-    for (int c = 0; c < nj; ++c) owner[g.state_offset(j) + c] = j;
-    for (int c = 0; c < mj; ++c) owner[n_ + g.control_offset(j) + c] = j;
-  }
-  for_each_interval([&](int k, int worker) {
-    Eigen::VectorXd& zp = points[worker];
-    Eigen::VectorXd gp, gm;
-    StageTape tape;
-    tape.k.resize(slots);
-    tape.dk.resize(slots);
-    tape.record = true;
-    local_lagrangian_gradient(z, k, sigma, lambda, w, w.buffers[worker], tape, gp);  // tapes the base run
-    tape.record = false;
-    for (int c = 0; c < P; ++c) {
-      const int i = local_to_global(k, c);
-      const double step = 1e-6 * std::max(1.0, std::abs(z[i]));
-      tape.replay = owner[c] >= 0;
-      tape.moved_robot = owner[c];
-      zp[i] = z[i] + step;
-      local_lagrangian_gradient(zp, k, sigma, lambda, w, w.buffers[worker], tape, gp);
-      zp[i] = z[i] - step;
-      local_lagrangian_gradient(zp, k, sigma, lambda, w, w.buffers[worker], tape, gm);
-      zp[i] = z[i];
-      blocks[k].col(c) = (gp - gm) / (2.0 * step);
-    }
-  });
-  // Summed in interval order on this thread: the t_f entries are shared by every interval.
-  values.assign(hessian_structure_.size(), 0.0);
-  for (int k = 0; k < N_; ++k) {
-    const Eigen::MatrixXd& H = blocks[k];
-    std::size_t at = 0;
-    for (int a = 0; a < P; ++a)
-      for (int b = 0; b <= a; ++b, ++at) values[hessian_slots_[k][at]] += 0.5 * (H(a, b) + H(b, a));
-  }
 }
 
 void ShootingTranscription::for_each_interval(const std::function<void(int, int)>& task) const {

@@ -94,8 +94,12 @@ TEST_CASE("transcription gradient and Jacobian match central differences", "[ref
   }
 }
 
+// The Hessian's per-interval gradients come from the adjoint sweep, the gradient and Jacobian here
+// from forward sensitivities: two independent derivations of the same derivatives.
 TEST_CASE("transcription Hessian matches differences of the Lagrangian gradient", "[refine]") {
-  const Problem p = paper_with(ConstraintMode::kHard, 6);
+  for (ConstraintMode mode : {ConstraintMode::kSoft, ConstraintMode::kHard}) {
+  DYNAMIC_SECTION(to_string(mode)) {
+  const Problem p = paper_with(mode, 6);
   const ShootingTranscription tr(p, p.refine.transcription);
   const Eigen::VectorXd z = active_point(tr, 5);
   Eigen::VectorXd lambda = Eigen::VectorXd::Random(tr.constraint_count());
@@ -130,6 +134,9 @@ TEST_CASE("transcription Hessian matches differences of the Lagrangian gradient"
   }
   INFO("worst " << worst << " of " << scale);
   CHECK(worst < 1e-4 * scale);
+  CHECK(scale > 1.0);  // the point is one where the terms are active
+  }
+  }
 }
 
 TEST_CASE("single robot in free space refines to the rotate-drive-rotate minimum time", "[refine]") {

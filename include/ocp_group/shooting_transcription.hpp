@@ -23,7 +23,7 @@
 namespace ocp_group {
 
 struct StageBuffers;
-struct StageTape;
+struct AdjointBuffers;
 
 // One sparse constraint-Jacobian entry (row, column), in the order values are written.
 struct JacobianEntry {
@@ -59,7 +59,8 @@ class ShootingTranscription {
 
   // The Hessian of the Lagrangian σ·f + λᵀg (lower triangle, entries unique): per interval, central
   // differences of the exact gradient of that interval's share of the Lagrangian with respect to its
-  // own variables (X_k, U_k, t_f). Every other term of the Lagrangian is linear.
+  // own variables (X_k, U_k, t_f), the gradient by one adjoint sweep (its cost does not grow with
+  // the number of variables, as forward sensitivities' does). Every other term is linear.
   const std::vector<JacobianEntry>& hessian_structure() const { return hessian_structure_; }
   void hessian(const Eigen::VectorXd& z, double sigma, const double* lambda, std::vector<double>& values) const;
 
@@ -73,14 +74,14 @@ class ShootingTranscription {
  private:
   struct Work;  // per-call buffers
   void propagate(const Eigen::VectorXd& z, int k, Work& w, StageBuffers& b, bool sensitivities) const;
-  void propagate(const Eigen::VectorXd& z, int k, Work& w, StageBuffers& b, bool sensitivities, StageTape& tape) const;
   int workers() const { return pool_ ? pool_->size() : 1; }
   void for_each_interval(const std::function<void(int interval, int worker)>& task) const;
   int local_size() const { return n_ + m_ + 1; }
   int local_to_global(int k, int c) const;  // interval k's local variable c → index in z
-  // ∇ over interval k's local variables of σ·L_k − λ_kᵀΦ_k + the hard rows that depend on them.
-  void local_lagrangian_gradient(const Eigen::VectorXd& z, int k, double sigma, const double* lambda, Work& w,
-                                 StageBuffers& b, StageTape& tape, Eigen::VectorXd& out) const;
+  // ∇ over interval k's local variables of σ·L_k − λ_kᵀΦ_k + the hard rows that depend on them, by
+  // the discrete adjoint of the interval's RK4 steps (transcription_hessian.cpp).
+  void local_lagrangian_gradient(const Eigen::VectorXd& z, int k, double sigma, const double* lambda,
+                                 AdjointBuffers& b, Eigen::VectorXd& out) const;
   void build_hessian_structure();
 
   const Problem& problem_;
