@@ -200,9 +200,14 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
   std::vector<int> order;  // the full grid's order of candidates
   std::vector<std::unique_ptr<ShootingTranscription>> screened_on(count);  // each start's coarse grid
   const auto key = [&](const RefinementStart& r) { return hard ? r.t_f : r.J; };
+  const auto screen_key = [&](const RefinementStart& r) { return r.J; };
   if (screen) {
+    // The soft objective ranks the basins in either mode: its solves are smooth and short, where the
+    // hard mode's active sets cost several times the iterations (measured: 35 against 80 per start).
     TranscriptionSettings coarse = settings.transcription;
     coarse.intervals = screen_intervals;
+    coarse.mode = ConstraintMode::kSoft;
+    coarse.margin = 0.0;
     RefineSettings screening = settings;
     screening.tolerance = std::max(settings.tolerance, 1e-4);  // ranks basins; the full grid converges
     std::vector<int> failed;
@@ -222,41 +227,62 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
       }
     }
     std::stable_sort(order.begin(), order.end(),
-                     [&](int a, int b) { return key(report.starts[a].screen) < key(report.starts[b].screen); });
+                     [&](int a, int b) { return screen_key(report.starts[a].screen) < screen_key(report.starts[b].screen); });
     order.insert(order.end(), failed.begin(), failed.end());  // from their own guesses, as a last resort
   } else {
     for (int i = 0; i < count; ++i) order.push_back(i);
   }
   const double best_screened = screen && !order.empty() && report.starts[order[0]].screen.converged
-                                   ? key(report.starts[order[0]].screen)
+                                   ? screen_key(report.starts[order[0]].screen)
                                    : std::numeric_limits<double>::infinity();
   int solved = 0;
   bool any_feasible = false;
   std::set<std::string> feasible_routes;  // route classes of the feasible finalists
+  std::vector<double> feasible_screened;  // their screened values
   for (int i : order) {
     if (stopped()) break;
     const RefinementStart& sc = report.starts[i].screen;
     if (screen && any_feasible) {
       // Enough finalists, or this one's basin is clearly worse: stop once something is feasible.
-      if (solved >= settings.finalists || !sc.converged || key(sc) > best_screened * (1.0 + settings.finalist_gap)) break;
+      if (solved >= settings.finalists || !sc.converged || screen_key(sc) > best_screened * (1.0 + settings.finalist_gap))
+        break;
     }
-    // Two starts that screened into one route class converge to one local optimum: one is enough.
+    // Two starts that screened into one route class converge to one local optimum, and two whose
+    // screened values tie to the screening's tolerance (1e-4) are, in practice, mirror images of one
+    // optimum (the paper's layout is point-symmetric): one is enough.
     const std::string route = sc.converged ? route_class(problem.group, from[i].trajectory) : std::string();
     if (sc.converged && feasible_routes.count(route)) continue;
+    if (sc.converged && std::any_of(feasible_screened.begin(), feasible_screened.end(), [&](double v) {
+          return std::abs(v - screen_key(sc)) <= 1e-4 * std::abs(v);
+        }))
+      continue;
     RefinementStart screened = std::move(report.starts[i].screen);
     TranscriptionSettings ts = around(settings.transcription, from[i].trajectory);
     Eigen::VectorXd z0;  // empty: from the candidate's trajectory
     if (screened.converged) {
-      z0 = prolong(*screened_on[i], screened.z, ShootingTranscription(problem, ts));
+      const ShootingTranscription& coarse = *screened_on[i];
+      Eigen::VectorXd zc = screened.z;
       if (hard) {
-        // Between two checked points a trajectory that follows a boundary cuts its chord's sagitta,
-        // ∝ (speed·spacing)²: the coarse solution's dip, scaled by the grids' squared ratio, is the
-        // margin the full grid needs, which saves the rounds of push_out.
-        const Evaluation e = reached_evaluation(problem, screened.t_f, 0.0, 0.0);
-        const Verification v = verify_controls(problem, *recorded_controls(from[i].trajectory), e);
-        const double ratio = static_cast<double>(screen_intervals) / settings.transcription.intervals;
-        if (v.simulated) ts.margin += 1.1 * worst_violation(problem, v) * ratio * ratio;
+        // The hard problem on the coarse grid first, from the soft solution (a short warm solve),
+        // so the full grid starts inside the hard problem's basin.
+        TranscriptionSettings hard_coarse = coarse.settings();
+        hard_coarse.mode = ConstraintMode::kHard;
+        hard_coarse.margin = settings.transcription.margin;
+        ShootingTranscription tr(problem, hard_coarse);
+        tr.use_pool(&pool);
+        const RefinementStart h = solve_transcription(tr, zc, settings, stop, StartKind::kWarm);
+        if (h.converged && h.z.size() == zc.size()) {
+          zc = h.z;
+          // Between two checked points a trajectory that follows a boundary cuts its chord's sagitta,
+          // ∝ (speed·spacing)²: the coarse solution's dip, scaled by the grids' squared ratio, is the
+          // margin the full grid needs, which saves the rounds of push_out.
+          const Evaluation e = reached_evaluation(problem, h.t_f, 0.0, 0.0);
+          const Verification v = verify_controls(problem, *recorded_controls(trajectory_of(tr, zc)), e);
+          const double ratio = static_cast<double>(screen_intervals) / settings.transcription.intervals;
+          if (v.simulated) ts.margin += 1.1 * worst_violation(problem, v) * ratio * ratio;
+        }
       }
+      z0 = prolong(coarse, zc, ShootingTranscription(problem, ts));
     }
     RefinedStart r = solve_verified(problem, from[i], ts, z0, settings, &pool, stop);
     r.nlp.route = candidates[i].route;
@@ -265,7 +291,10 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
     r.screen = std::move(screened);
     r.finalist = true;
     any_feasible = any_feasible || r.feasible;
-    if (r.feasible && !route.empty()) feasible_routes.insert(route);
+    if (r.feasible && !route.empty()) {
+      feasible_routes.insert(route);
+      feasible_screened.push_back(screen_key(r.screen));
+    }
     report.starts[i] = std::move(r);
     ++solved;
   }
