@@ -20,11 +20,24 @@ struct AdjointBuffers {
   std::vector<double> P;               // P(ξ_s) (soft)
   Eigen::VectorXd x_bar, sub_bar, xi_bar, u_bar;
   std::vector<Eigen::VectorXd> k_bar;  // 4 stages
+  // Every robot's k_s, A_s, B_s of a recorded run, at [(4i + s)·R + j]: a run in which only one
+  // robot's inputs moved (a Hessian column of its variables) recomputes that robot's model calls only.
+  std::vector<Eigen::VectorXd> k_tape;
+  std::vector<Eigen::MatrixXd> A_tape, B_tape;
   Eigen::MatrixXd A, B;
-  AdjointBuffers(int n, int m, int substeps)
+  AdjointBuffers(int n, int m, int substeps, int robots)
       : x(substeps + 1, Eigen::VectorXd(n)), xi(4 * substeps, Eigen::VectorXd(n)), k(4 * substeps, Eigen::VectorXd(n)),
         grad(4 * substeps, Eigen::VectorXd(n)), P(4 * substeps, 0.0), x_bar(n), sub_bar(n), xi_bar(n), u_bar(m),
-        k_bar(4, Eigen::VectorXd(n)) {}
+        k_bar(4, Eigen::VectorXd(n)), k_tape(4 * substeps * robots), A_tape(4 * substeps * robots),
+        B_tape(4 * substeps * robots) {}
+};
+
+// Which model calls a local gradient makes: all (kAll), all and taped (kRecord), or only
+// `robot`'s, the others' from the tape (kReplay).
+struct TapeUse {
+  enum Mode { kAll, kRecord, kReplay } mode = kAll;
+  int robot = -1;
+  bool computes(int j) const { return mode != kReplay || j == robot; }
 };
 
 int ShootingTranscription::local_to_global(int k, int c) const {
@@ -35,7 +48,7 @@ int ShootingTranscription::local_to_global(int k, int c) const {
 
 void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, int k, double sigma,
                                                       const double* lambda, AdjointBuffers& b,
-                                                      Eigen::VectorXd& out) const {
+                                                      Eigen::VectorXd& out, const TapeUse& tape) const {
   const Group& g = problem_.group;
   const int R = g.robot_count(), S = settings_.substeps;
   const bool soft = settings_.mode == ConstraintMode::kSoft;
@@ -53,9 +66,16 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
       const int t = 4 * i + s;
       b.xi[t] = b.x[i];
       if (s > 0) b.xi[t] += c[s] * h * b.k[t - 1];
-      for (int j = 0; j < R; ++j)
-        g.robot(j).model->dynamics(b.xi[t].data() + g.state_offset(j), u + g.control_offset(j),
-                                   b.k[t].data() + g.state_offset(j));
+      for (int j = 0; j < R; ++j) {
+        const RobotModel& model = *g.robot(j).model;
+        const int off = g.state_offset(j), nj = model.state_size(), slot = t * R + j;
+        if (tape.computes(j)) {
+          model.dynamics(b.xi[t].data() + off, u + g.control_offset(j), b.k[t].data() + off);
+          if (tape.mode == TapeUse::kRecord) b.k_tape[slot] = b.k[t].segment(off, nj);
+        } else {
+          b.k[t].segment(off, nj) = b.k_tape[slot];
+        }
+      }
       if (soft) {
         double obs = 0.0, col = 0.0;
         b.grad[t].setZero();
@@ -118,9 +138,18 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
       for (int j = 0; j < R; ++j) {
         const RobotModel& model = *g.robot(j).model;
         const int off = g.state_offset(j), nj = model.state_size(), cu = g.control_offset(j), mj = model.control_size();
-        model.jacobians(b.xi[t].data() + off, u + cu, b.A, b.B);
-        b.xi_bar.segment(off, nj).noalias() += b.A.transpose() * b.k_bar[s].segment(off, nj);
-        b.u_bar.segment(cu, mj).noalias() += b.B.transpose() * b.k_bar[s].segment(off, nj);
+        const int slot = t * R + j;
+        if (tape.computes(j)) {
+          model.jacobians(b.xi[t].data() + off, u + cu, b.A, b.B);
+          if (tape.mode == TapeUse::kRecord) {
+            b.A_tape[slot] = b.A;
+            b.B_tape[slot] = b.B;
+          }
+        }
+        const Eigen::MatrixXd& A = tape.computes(j) ? b.A : b.A_tape[slot];
+        const Eigen::MatrixXd& B = tape.computes(j) ? b.B : b.B_tape[slot];
+        b.xi_bar.segment(off, nj).noalias() += A.transpose() * b.k_bar[s].segment(off, nj);
+        b.u_bar.segment(cu, mj).noalias() += B.transpose() * b.k_bar[s].segment(off, nj);
       }
       // ξ_s = xⁱ + c_s·h·k_{s−1}
       b.sub_bar += b.xi_bar;
@@ -193,17 +222,27 @@ void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, cons
   const int P = local_size();
   std::vector<Eigen::MatrixXd> blocks(N_, Eigen::MatrixXd(P, P));
   std::vector<Eigen::VectorXd> points(workers(), z);
-  std::vector<AdjointBuffers> buffers(workers(), AdjointBuffers(n_, m_, settings_.substeps));
+  const Group& g = problem_.group;
+  const int R = g.robot_count();
+  std::vector<AdjointBuffers> buffers(workers(), AdjointBuffers(n_, m_, settings_.substeps, R));
+  // The robot a local variable belongs to (−1 for t_f, which moves every robot).
+  std::vector<int> owner(P, -1);
+  for (int j = 0; j < R; ++j) {
+    for (int c = 0; c < g.robot(j).model->state_size(); ++c) owner[g.state_offset(j) + c] = j;
+    for (int c = 0; c < g.robot(j).model->control_size(); ++c) owner[n_ + g.control_offset(j) + c] = j;
+  }
   for_each_interval([&](int k, int worker) {
     Eigen::VectorXd& zp = points[worker];
     Eigen::VectorXd gp, gm;
+    local_lagrangian_gradient(z, k, sigma, lambda, buffers[worker], gp, {TapeUse::kRecord, -1});
     for (int c = 0; c < P; ++c) {
       const int i = local_to_global(k, c);
       const double step = 1e-6 * std::max(1.0, std::abs(z[i]));
+      const TapeUse use{owner[c] >= 0 ? TapeUse::kReplay : TapeUse::kAll, owner[c]};
       zp[i] = z[i] + step;
-      local_lagrangian_gradient(zp, k, sigma, lambda, buffers[worker], gp);
+      local_lagrangian_gradient(zp, k, sigma, lambda, buffers[worker], gp, use);
       zp[i] = z[i] - step;
-      local_lagrangian_gradient(zp, k, sigma, lambda, buffers[worker], gm);
+      local_lagrangian_gradient(zp, k, sigma, lambda, buffers[worker], gm, use);
       zp[i] = z[i];
       blocks[k].col(c) = (gp - gm) / (2.0 * step);
     }

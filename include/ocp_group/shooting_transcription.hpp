@@ -24,6 +24,7 @@ namespace ocp_group {
 
 struct StageBuffers;
 struct AdjointBuffers;
+struct TapeUse;
 
 // One sparse constraint-Jacobian entry (row, column), in the order values are written.
 struct JacobianEntry {
@@ -81,7 +82,7 @@ class ShootingTranscription {
   // ∇ over interval k's local variables of σ·L_k − λ_kᵀΦ_k + the hard rows that depend on them, by
   // the discrete adjoint of the interval's RK4 steps (transcription_hessian.cpp).
   void local_lagrangian_gradient(const Eigen::VectorXd& z, int k, double sigma, const double* lambda,
-                                 AdjointBuffers& b, Eigen::VectorXd& out) const;
+                                 AdjointBuffers& b, Eigen::VectorXd& out, const TapeUse& tape) const;
   void build_hessian_structure();
 
   const Problem& problem_;
