@@ -65,6 +65,8 @@ add_library(ocp_group_lib STATIC
   src/lanes/lanes_avx2.cpp
   src/lanes/lanes_avx512.cpp
   src/modified_soma.cpp
+  src/migration.cpp
+  src/thread_islands.cpp
   src/verification.cpp
   src/shooting_transcription.cpp
   src/refinement.cpp

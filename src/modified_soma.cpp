@@ -1,15 +1,18 @@
 #include "ocp_group/modified_soma.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <functional>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
+#include "ocp_group/migration.hpp"
 #include "ocp_group/work_limits.hpp"
 #include "ocp_group/worker_pool.hpp"
 
@@ -100,13 +103,16 @@ const char* to_string(SomaStop stop) {
 
 namespace {
 
-// One random stream per (seed, generation, individual): the draws of an individual do not depend on
-// which thread runs it or in what order, which makes runs reproducible for any thread count.
+// One random stream per (seed, island, generation, individual): the draws of an individual do not
+// depend on which thread runs it or in what order, which makes runs reproducible for any thread
+// count. Island 0 seeds exactly as a population without islands does; another island adds its number.
 class Stream {
  public:
-  Stream(std::uint64_t seed, int generation, int individual) {
-    std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                      static_cast<std::uint32_t>(generation), static_cast<std::uint32_t>(individual)};
+  Stream(std::uint64_t seed, int island, int generation, int individual) {
+    const std::array<std::uint32_t, 5> words{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                                             static_cast<std::uint32_t>(generation),
+                                             static_cast<std::uint32_t>(individual), static_cast<std::uint32_t>(island)};
+    std::seed_seq seq(words.begin(), words.begin() + (island == 0 ? 4 : 5));
     engine_.seed(seq);
   }
   double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }  // [0, 1)
@@ -193,7 +199,8 @@ ModifiedSoma::ModifiedSoma(SomaOptions options) : options_(options) {
 }
 
 SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& space, const SomaProgress& progress,
-                                const std::vector<Eigen::VectorXd>& initial, const SomaObserver& observer) const {
+                                const std::vector<Eigen::VectorXd>& initial, const SomaObserver& observer,
+                                Migration* migration) const {
   std::string why;
   if (!space.IsValid(&why)) throw std::invalid_argument("invalid search space: " + why);
   if (static_cast<int>(initial.size()) > options_.population)
@@ -207,6 +214,7 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
   const SomaOptions& o = options_;
+  const int island = migration ? migration->island() : 0;
   const int H = o.population, d = space.dimension(), ns = o.steps_per_walk();
   SomaResult result;
   result.threads = o.resolved_threads();
@@ -227,7 +235,7 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
   // Initial population (18)-(19): uniform in the box, sphere block normalised. A restart draws the
   // same way from streams of its own (individual index offset by H per restart).
   auto draw = [&](int j, int generation, int stream) {
-    Stream rng(o.seed, generation, stream);
+    Stream rng(o.seed, island, generation, stream);
     for (int i = 0; i < d; ++i) q[j][i] = space.lower[i] + rng.uniform() * (space.upper[i] - space.lower[i]);
     space.project(q[j].data());
     hist[j].setZero();
@@ -265,111 +273,102 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
     result.log.push_back(rec);
     return rec;
   };
-  bool keep_going = true;
-  if (observer) observer(0, q, f);
-  {
-    const GenerationRecord rec = log_generation(0);
-    if (progress && !progress(rec, q[best_index()])) {
-      keep_going = false;
-      result.stop = SomaStop::kInterrupted;
-    }
-  }
-  double best_so_far = f[best_index()];
-  int stalled = 0;
-  if (keep_going && best_so_far <= o.target_value) {
-    keep_going = false;
-    result.stop = SomaStop::kTargetReached;
-  }
-
   Rows q_next(H, Eigen::VectorXd(d));
   std::vector<double> f_next(H);
   std::vector<std::vector<Stream>> streams(pool.size());
   for (auto& v : streams) v.reserve(B);
-  for (int g = 1; keep_going && g <= o.generations; ++g) {
-    if (o.max_evaluations > 0 && result.evaluations + static_cast<long long>(H) * ns > o.max_evaluations) {
-      result.stop = SomaStop::kEvaluationBudget;
-      break;
-    }
-    if (o.restart_generations > 0 && since_improvement >= o.restart_generations &&
-        (o.max_evaluations == 0 || result.evaluations + static_cast<long long>(H) * (ns + 1) <= o.max_evaluations)) {
-      const int keep = best_index();
-      ++restarts;
-      pool.run(tasks, [&](int c, int worker) { populate(c, worker, g, H * restarts, [&](int j) { return j != keep; }); });
-      result.evaluations += H - 1;
-      since_improvement = 0;
-      restart_reference = f[keep];
-    }
-    // Everything an individual reads of the others comes from the population as it stood here.
-    const int leader = best_index();
-    // The walks of a task advance together: step k of every individual is one batch.
-    pool.run(tasks, [&](int c, int worker) {
-      BatchBuffers& b = buffers[worker];
-      const int j0 = c * B, count = std::min(H, j0 + B) - j0;
-      std::vector<Stream>& rngs = streams[worker];
-      rngs.clear();
-      for (int i = 0; i < count; ++i) {
-        const int j = j0 + i;
-        Stream& rng = rngs.emplace_back(o.seed, g, j);
-        // j*: the best of K+1 uniformly drawn individuals (24).
-        int star = rng.index(H);
-        for (int l = 0; l < o.tournament; ++l) {
-          const int cand = rng.index(H);
-          if (f[cand] < f[star]) star = cand;
-        }
-        Eigen::VectorXd& h = hist[j];
-        for (int x = 0; x < d; ++x) h[x] = o.alpha * h[x] + rng.uniform() * o.beta * (q[star][x] - q[j][x]);  // (25)
-        q_next[j] = q[j];
-        f_next[j] = f[j];
+  double best_so_far = std::numeric_limits<double>::infinity();
+  int stalled = 0;
+  // Generation 0 is the initial population; each later one walks every individual once.
+  for (int g = 0;; ++g) {
+    if (g > 0) {
+      if (o.restart_generations > 0 && since_improvement >= o.restart_generations &&
+          (o.max_evaluations == 0 || result.evaluations + static_cast<long long>(H) * (ns + 1) <= o.max_evaluations)) {
+        const int keep = best_index();
+        ++restarts;
+        pool.run(tasks, [&](int c, int worker) { populate(c, worker, g, H * restarts, [&](int j) { return j != keep; }); });
+        result.evaluations += H - 1;
+        since_improvement = 0;
+        restart_reference = f[keep];
       }
-      // (26)-(28): the trial of step k from the walk's position; (30)-(31): accept at once.
-      auto draw_trial = [&](int i, int k, double* trial) {
-        const int j = j0 + i;
-        const double t = k * o.step;
-        const Eigen::VectorXd& cur = q_next[j];
-        for (int x = 0; x < d; ++x) {
-          const double pull = rngs[i].uniform() < o.prt ? t * (q[leader][x] - cur[x]) : 0.0;
-          trial[x] = cur[x] + hist[j][x] + pull;
+      // Everything an individual reads of the others comes from the population as it stood here.
+      const int leader = best_index();
+      // The walks of a task advance together: step k of every individual is one batch.
+      pool.run(tasks, [&](int c, int worker) {
+        BatchBuffers& b = buffers[worker];
+        const int j0 = c * B, count = std::min(H, j0 + B) - j0;
+        std::vector<Stream>& rngs = streams[worker];
+        rngs.clear();
+        for (int i = 0; i < count; ++i) {
+          const int j = j0 + i;
+          Stream& rng = rngs.emplace_back(o.seed, island, g, j);
+          // j*: the best of K+1 uniformly drawn individuals (24).
+          int star = rng.index(H);
+          for (int l = 0; l < o.tournament; ++l) {
+            const int cand = rng.index(H);
+            if (f[cand] < f[star]) star = cand;
+          }
+          Eigen::VectorXd& h = hist[j];
+          for (int x = 0; x < d; ++x) h[x] = o.alpha * h[x] + rng.uniform() * o.beta * (q[star][x] - q[j][x]);  // (25)
+          q_next[j] = q[j];
+          f_next[j] = f[j];
         }
-        space.project(trial);
-      };
-      auto offer = [&](int i, double value, const double* trial) {
-        const int j = j0 + i;
-        if (value <= f_next[j]) {  // the walk goes on from here
-          q_next[j] = Eigen::Map<const Eigen::VectorXd>(trial, d);
-          f_next[j] = value;
-        }
-      };
-      WalkFeed feed(b, count, d, ns, draw_trial, offer);
-      objective.values(feed, scratch[worker].get());
-    });
-    std::swap(q, q_next);
-    std::swap(f, f_next);
-    result.evaluations += static_cast<long long>(H) * ns;
-
+        // (26)-(28): the trial of step k from the walk's position; (30)-(31): accept at once.
+        auto draw_trial = [&](int i, int k, double* trial) {
+          const int j = j0 + i;
+          const double t = k * o.step;
+          const Eigen::VectorXd& cur = q_next[j];
+          for (int x = 0; x < d; ++x) {
+            const double pull = rngs[i].uniform() < o.prt ? t * (q[leader][x] - cur[x]) : 0.0;
+            trial[x] = cur[x] + hist[j][x] + pull;
+          }
+          space.project(trial);
+        };
+        auto offer = [&](int i, double value, const double* trial) {
+          const int j = j0 + i;
+          if (value <= f_next[j]) {  // the walk goes on from here
+            q_next[j] = Eigen::Map<const Eigen::VectorXd>(trial, d);
+            f_next[j] = value;
+          }
+        };
+        WalkFeed feed(b, count, d, ns, draw_trial, offer);
+        objective.values(feed, scratch[worker].get());
+      });
+      std::swap(q, q_next);
+      std::swap(f, f_next);
+      result.evaluations += static_cast<long long>(H) * ns;
+    }
     const GenerationRecord rec = log_generation(g);
     if (observer) observer(g, q, f);
-    if (rec.best < restart_reference - 1e-9 * std::max(1.0, std::abs(restart_reference))) {
-      restart_reference = rec.best;
-      since_improvement = 0;
-    } else {
-      ++since_improvement;
+    if (g > 0) {
+      if (rec.best < restart_reference - 1e-9 * std::max(1.0, std::abs(restart_reference))) {
+        restart_reference = rec.best;
+        since_improvement = 0;
+      } else {
+        ++since_improvement;
+      }
     }
-    if (rec.best < best_so_far) {
+    if (g == 0 || rec.best < best_so_far) {
       best_so_far = rec.best;
       stalled = 0;
     } else {
       ++stalled;
     }
-    if (progress && !progress(rec, q[best_index()])) {
-      result.stop = SomaStop::kInterrupted;
-      break;
+    // Why this population stops here, first reason first.
+    std::optional<SomaStop> stop;
+    if (progress && !progress(rec, q[best_index()])) stop = SomaStop::kInterrupted;
+    else if (rec.best <= o.target_value) stop = SomaStop::kTargetReached;
+    else if (o.stall_generations > 0 && stalled >= o.stall_generations) stop = SomaStop::kStalled;
+    else if (g >= o.generations) stop = SomaStop::kGenerations;
+    else if (o.max_evaluations > 0 && result.evaluations + static_cast<long long>(H) * ns > o.max_evaluations)
+      stop = SomaStop::kEvaluationBudget;  // the next generation would exceed the budget
+    if (migration) {
+      // Islands stop together, so that none waits for one that has stopped.
+      const std::optional<SomaStop> agreed = migration->after_generation(g, stop, {q, f, hist});
+      if (!stop) stop = agreed;
     }
-    if (rec.best <= o.target_value) {
-      result.stop = SomaStop::kTargetReached;
-      break;
-    }
-    if (o.stall_generations > 0 && stalled >= o.stall_generations) {
-      result.stop = SomaStop::kStalled;
+    if (stop) {
+      result.stop = *stop;
       break;
     }
   }

@@ -13,6 +13,7 @@ add_executable(ocp_group_tests
   test_extremal_continuation.cpp
   test_direct.cpp
   test_soma.cpp
+  test_islands.cpp
   test_batch_kernel.cpp
   test_cli.cpp
   test_refinement.cpp

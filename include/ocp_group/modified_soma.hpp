@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ocp_group/migration.hpp"
 #include "ocp_group/search_space.hpp"
 #include "ocp_group/soma_options.hpp"
 
@@ -95,8 +96,11 @@ class ModifiedSoma {
   explicit ModifiedSoma(SomaOptions options);
   const SomaOptions& options() const { return options_; }
   // `initial` vectors (projected onto the space) replace the first random individuals, for warm starts.
+  // With `migration`, this population is one island of several (migration.hpp); without, or as
+  // island 0 of one, the result is that of a lone population.
   SomaResult evolve(const Objective& objective, const SearchSpace& space, const SomaProgress& progress = {},
-                    const std::vector<Eigen::VectorXd>& initial = {}, const SomaObserver& observer = {}) const;
+                    const std::vector<Eigen::VectorXd>& initial = {}, const SomaObserver& observer = {},
+                    Migration* migration = nullptr) const;
 
  private:
   SomaOptions options_;
