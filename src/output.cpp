@@ -162,6 +162,11 @@ void emit_problem(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "extremal_intervals" << YAML::Value << r.extremal_intervals;
   e << YAML::Key << "extremal_substeps" << YAML::Value << r.extremal_substeps;
   e << YAML::EndMap;
+  e << YAML::Key << "islands" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "migration_interval" << YAML::Value << p.islands.migration_interval;
+  e << YAML::Key << "migrants" << YAML::Value << p.islands.migrants;
+  e << YAML::Key << "topology" << YAML::Value << to_string(p.islands.topology);
+  e << YAML::EndMap;
   e << YAML::EndMap;
 }
 
@@ -210,6 +215,23 @@ void emit_refinement(YAML::Emitter& e, const Solution& s) {
     e << YAML::EndMap;
   }
   e << YAML::EndSeq;
+  e << YAML::EndMap;
+}
+
+// The island search: ranks, schedule, each island's best and work, and the cost of the migrations.
+void emit_islands(YAML::Emitter& e, const IslandReport& r) {
+  e << YAML::Key << "islands" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "ranks" << YAML::Value << r.islands;
+  e << YAML::Key << "migration_interval" << YAML::Value << r.settings.migration_interval;
+  e << YAML::Key << "migrants" << YAML::Value << r.settings.migrants;
+  e << YAML::Key << "topology" << YAML::Value << to_string(r.settings.topology);
+  e << YAML::Key << "migrations" << YAML::Value << r.migrations;
+  e << YAML::Key << "bytes_per_migration" << YAML::Value << r.bytes_per_migration;
+  e << YAML::Key << "best_island" << YAML::Value << r.best_island;
+  e << YAML::Key << "best_values" << YAML::Value << YAML::Flow << r.best_values;
+  e << YAML::Key << "evaluations" << YAML::Value << YAML::Flow << r.evaluations;
+  e << YAML::Key << "communication_seconds" << YAML::Value << r.communication_seconds;
+  e << YAML::Key << "search_seconds" << YAML::Value << r.search_seconds;
   e << YAML::EndMap;
 }
 
@@ -329,6 +351,7 @@ std::string summary_yaml(const Problem& problem, const Solution& s, const RunInf
     e << YAML::Key << "stop_reason" << YAML::Value << to_string(s.search.stop);
     e << YAML::Key << "restarts" << YAML::Value << s.search.restarts;
   }
+  if (s.islands.ran) emit_islands(e, s.islands);
   if (s.refinement.ran) emit_refinement(e, s);
   if (s.extremal.ran) emit_extremal(e, s);
   e << YAML::Key << "wall_seconds" << YAML::Value << s.wall_seconds;

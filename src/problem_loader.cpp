@@ -301,6 +301,19 @@ void read_optimizer(const Entry& e, SomaOptions& o) {
   fail_if_invalid(e, o);
 }
 
+void read_islands(const Entry& e, IslandSettings& s) {
+  e.expect_map({"migration_interval", "migrants", "topology"});
+  e.optional("migration_interval", s.migration_interval);
+  e.optional("migrants", s.migrants);
+  if (e["topology"].defined()) {
+    const Entry t = e.required("topology");
+    if (t.text() == "ring") s.topology = IslandTopology::kRing;
+    else if (t.text() == "all") s.topology = IslandTopology::kAll;
+    else t.fail("unknown topology '" + t.text() + "'; allowed: ring, all");
+  }
+  fail_if_invalid(e, s);
+}
+
 void read_integrator(const Entry& e, IntegratorSettings& s) {
   e.expect_map({"type", "rtol", "atol", "max_steps", "max_step", "max_events", "rk4_dt", "output_dt", "stop_check_dt"});
   if (e["type"].defined()) {
@@ -327,7 +340,7 @@ Problem read_problem(const YAML::Node& root, const std::string& source) {
   const Entry top(root, "", &p.source, root.Mark().line >= 0 ? root.Mark().line + 1 : 1);
   if (!root.IsMap()) top.fail("the file must be a YAML mapping (see docs/problem-format.md)");
   top.expect_map({"robots", "obstacles", "min_distance", "epsilon", "epsilon0", "weights", "objective", "pmp",
-                  "direct", "optimizer", "integrator", "refine", "constraint_tolerance"});
+                  "direct", "optimizer", "integrator", "refine", "islands", "constraint_tolerance"});
 
   const Entry robots = top.required("robots");
   const std::size_t count = robots.sequence_size();
@@ -424,6 +437,7 @@ Problem read_problem(const YAML::Node& root, const std::string& source) {
   if (top["optimizer"].defined()) read_optimizer(top.required("optimizer"), p.optimizer);
   if (top["integrator"].defined()) read_integrator(top.required("integrator"), p.integrator);
   if (top["refine"].defined()) read_refine(top.required("refine"), p.refine);
+  if (top["islands"].defined()) read_islands(top.required("islands"), p.islands);
   top.optional("constraint_tolerance", p.constraint_tolerance);
   fail_if_problem_invalid(top, p);
   return p;

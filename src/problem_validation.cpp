@@ -200,6 +200,7 @@ bool Problem::IsValid(std::string* why) const {
   if (!section(optimizer.IsValid(&part), "optimizer.")) return false;
   if (!section(integrator.IsValid(&part), "integrator.")) return false;
   if (!section(refine.IsValid(&part), "refine.")) return false;
+  if (!section(islands.IsValid(&part), "islands.")) return false;
   Complaints work;
   const double m = this->group.control_size(), n = this->group.state_size();
   for (const auto& [method, dimension] :
@@ -209,6 +210,9 @@ bool Problem::IsValid(std::string* why) const {
                                        << numbers << " numbers to hold (limit " << limits::kMaxPopulationNumbers << ")";
   check_integrator_work(integrator, pmp.horizon(), "pmp", work);
   check_integrator_work(integrator, direct.horizon(), "direct", work);
+  if (islands.migrants >= optimizer.population)
+    work.add("islands.migrants") << "must be below optimizer.population (" << optimizer.population
+                                 << ") so that every island keeps its best, got " << islands.migrants;
   if (!(constraint_tolerance >= 0.0 && constraint_tolerance < 1.0))
     work.add("constraint_tolerance") << "must be in [0, 1), got " << constraint_tolerance;
   return section(work.finish(&part), "");

@@ -56,6 +56,8 @@ TEST_CASE("a problem built in code gets the loader's refusal, naming the key and
        },
        "integrator.output_dt gives"},
       {"tournament above population", [](Problem& p) { p.optimizer.tournament = 2147483647; }, "optimizer.tournament"},
+      {"migrants as many as the population", [](Problem& p) { p.islands.migrants = 32; }, "islands.migrants must be below"},
+      {"migration interval zero", [](Problem& p) { p.islands.migration_interval = 0; }, "islands.migration_interval must be >= 1"},
       {"population times search dimension",
        [](Problem& p) {
          p.optimizer.population = 100000;

@@ -5,6 +5,7 @@
 
 #include "ocp_group/group.hpp"
 #include "ocp_group/integrator_settings.hpp"
+#include "ocp_group/island_settings.hpp"
 #include "ocp_group/refine_settings.hpp"
 #include "ocp_group/soma_options.hpp"
 
@@ -54,6 +55,7 @@ struct Problem {
   SomaOptions optimizer;
   IntegratorSettings integrator;
   RefineSettings refine;  // the NLP stage after the search (--refine none turns it off)
+  IslandSettings islands; // the island model of a search over several MPI ranks (mpirun -np P)
   // `solved` needs every phase constraint kept on the verified trajectory within this fraction of
   // its own size: penetration ≤ tolerance·r_i into obstacle i, robot distance ≥ (1 − tolerance)·d.
   // See docs/method.md, "Constraint tolerance".

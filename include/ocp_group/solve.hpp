@@ -8,6 +8,7 @@
 #include "ocp_group/modified_soma.hpp"
 #include "ocp_group/problem.hpp"
 #include "ocp_group/extremal_stage.hpp"
+#include "ocp_group/island_report.hpp"
 #include "ocp_group/route_refinement.hpp"
 #include "ocp_group/verification.hpp"
 
@@ -41,6 +42,7 @@ struct Solution {
   bool refined = false;         // the result is the refinement's winner, not the search's best
   ExtremalReport extremal;      // the PMP stage after the refinement (refine.extremal)
   bool extremal_adopted = false;  // the result is that extremal
+  IslandReport islands;           // the search ran as MPI islands (mpi_islands.hpp)
   long long failed_evaluations = 0;
   double wall_seconds = 0.0;
 
