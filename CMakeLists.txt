@@ -36,6 +36,17 @@ if(NOT IPOPT_FOUND)
                       "'pkg-config' (or run scripts/setup.sh)")
 endif()
 
+# MPI (the island model, mpi_islands.hpp) is optional: on when found, and the library and the command
+# build and work without it.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, not the removed C++ bindings
+find_package(MPI QUIET COMPONENTS CXX)
+option(OCP_GROUP_MPI "Build the MPI island model (Debian: libopenmpi-dev, openmpi-bin)" ${MPI_CXX_FOUND})
+if(OCP_GROUP_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "OCP_GROUP_MPI needs MPI: install the Debian packages 'libopenmpi-dev' and 'openmpi-bin' "
+                      "(or run scripts/setup.sh), or configure with -DOCP_GROUP_MPI=OFF")
+endif()
+message(STATUS "ocp_group: MPI island model ${OCP_GROUP_MPI}")
+
 set(OCP_WARNINGS -Wall -Wextra -Wpedantic)
 if(OCP_GROUP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -97,6 +108,12 @@ target_include_directories(ocp_group_lib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:include>)
 target_compile_options(ocp_group_lib PRIVATE ${OCP_WARNINGS})
+# MPI comes before IPOPT on the link line: IPOPT's sequential MUMPS exports stub MPI_Init & co., and
+# the first library named is the one whose symbols the program binds.
+if(OCP_GROUP_MPI)
+  target_sources(ocp_group_lib PRIVATE src/mpi_session.cpp src/mpi_islands.cpp)
+  target_link_libraries(ocp_group_lib PRIVATE MPI::MPI_CXX)
+endif()
 target_link_libraries(ocp_group_lib
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE SUNDIALS::cvode_static SUNDIALS::nvecserial_static yaml-cpp fmt::fmt PkgConfig::IPOPT)
@@ -104,7 +121,8 @@ target_link_libraries(ocp_group_lib
 add_executable(ocp_group apps/ocp_group.cpp apps/progress.cpp)
 target_compile_options(ocp_group PRIVATE ${OCP_WARNINGS})
 target_link_libraries(ocp_group PRIVATE ocp_group_lib CLI11::CLI11 fmt::fmt)
-target_compile_definitions(ocp_group PRIVATE OCP_GROUP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(ocp_group PRIVATE OCP_GROUP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                            OCP_GROUP_WITH_MPI=$<BOOL:${OCP_GROUP_MPI}>)
 
 if(OCP_GROUP_BUILD_BENCH)
   foreach(b bench_evaluator bench_soma bench_fma_limit)

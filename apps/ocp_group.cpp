@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <csignal>
@@ -17,6 +18,10 @@
 #include "ocp_group/solve.hpp"
 #include "ocp_group/version.hpp"
 #include "progress.hpp"
+#if OCP_GROUP_WITH_MPI
+#include "ocp_group/mpi_islands.hpp"
+#include "ocp_group/mpi_session.hpp"
+#endif
 
 namespace {
 
@@ -91,10 +96,73 @@ std::string default_problem() {
   return relative.string();  // not found: loading reports it
 }
 
+// One run of a series spread over MPI ranks, as its rank made it, for rank 0 to write.
+struct RenderedRun {
+  int index = 0;  // 0-based run number
+  ocp_group::RunFiles files;
+  ocp_group::SeriesRow row;
+  std::string report, warning;
+  bool interrupted = false;
+};
+
+#if OCP_GROUP_WITH_MPI
+std::string pack(const std::vector<RenderedRun>& runs) {
+  ocp_group::mpi::ByteWriter w;
+  w.put<std::int64_t>(static_cast<std::int64_t>(runs.size()));
+  for (const RenderedRun& r : runs) {
+    w.put<int>(r.index).put<bool>(r.files.searched).put_string(r.files.trajectory).put_string(r.files.log);
+    w.put_string(r.files.summary).put_string(r.row.directory).put<std::uint64_t>(r.row.seed).put_string(r.row.status);
+    w.put<double>(r.row.J).put<double>(r.row.t_f).put<double>(r.row.verified_J).put<double>(r.row.wall_seconds);
+    w.put_string(r.report).put_string(r.warning).put<bool>(r.interrupted);
+  }
+  return w.bytes();
+}
+
+std::vector<RenderedRun> unpack(const std::string& bytes) {
+  ocp_group::mpi::ByteReader in(bytes);
+  std::vector<RenderedRun> runs(static_cast<std::size_t>(in.get<std::int64_t>()));
+  for (RenderedRun& r : runs) {
+    r.index = in.get<int>();
+    r.files.searched = in.get<bool>();
+    r.files.trajectory = in.get_string();
+    r.files.log = in.get_string();
+    r.files.summary = in.get_string();
+    r.row.directory = in.get_string();
+    r.row.seed = in.get<std::uint64_t>();
+    r.row.status = in.get_string();
+    r.row.J = in.get<double>();
+    r.row.t_f = in.get<double>();
+    r.row.verified_J = in.get<double>();
+    r.row.wall_seconds = in.get<double>();
+    r.report = in.get_string();
+    r.warning = in.get_string();
+    r.interrupted = in.get<bool>();
+  }
+  return runs;
+}
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace ocp_group;
+  // Under mpirun every rank runs this program: rank 0 alone prints and writes. A plain start never
+  // touches MPI.
+  int rank = 0, ranks = 1;
+#if OCP_GROUP_WITH_MPI
+  std::unique_ptr<mpi::Session> session;
+  try {
+    if (mpi::launched_by_mpirun()) session = std::make_unique<mpi::Session>(&argc, &argv);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "ocp_group: error: {}\n", e.what());
+    return kExitRuntimeError;
+  }
+  if (session) {
+    rank = session->rank();
+    ranks = session->size();
+  }
+#endif
+  const bool root = rank == 0;
   CLI::App app{"ocp_group: minimum-time controls for a group of robots (indirect PMP or direct method, modified SOMA)"};
   app.set_version_flag("--version", std::string("ocp_group ") + kVersion);
   std::string method_name = "pmp", problem_path = default_problem(), out_dir = "out";
@@ -104,6 +172,7 @@ int main(int argc, char** argv) {
   double margin = -1.0;
   int runs = 1, threads = -1, generations = -1, restart_generations = -1;
   bool quiet = false;
+  std::string mpi_split = "islands";
   app.add_option("--method", method_name, "pmp (indirect) or direct")->check(CLI::IsMember({"pmp", "direct"}));
   app.add_option("problem", problem_path, "problem file (YAML, docs/problem-format.md); default: the paper's problem")
       ->capture_default_str();
@@ -132,12 +201,19 @@ int main(int argc, char** argv) {
   app.add_option("--intervals", intervals, "refinement: multiple-shooting intervals N")->check(CLI::Range(2, 5000));
   app.add_option("--starts", starts, "refinement: distinct routes refined")->check(CLI::Range(1, 64));
   app.add_flag("--quiet", quiet, "no progress output");
+  app.add_option("--mpi", mpi_split,
+                 "under mpirun: islands (every run one island model over the ranks, the islands: section) or "
+                 "runs (the --runs spread over the ranks, each run on one rank)")
+      ->check(CLI::IsMember({"islands", "runs"}))
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
+    // Every rank has the same command line: one message is enough.
+    const int code = root ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 1);
     return code == 0 ? kExitOk : kExitBadInput;
   }
+  if (ranks > 1) quiet = quiet || !root;
 
   // Everything is checked before anything is written.
   Problem problem;
@@ -180,22 +256,33 @@ int main(int argc, char** argv) {
       if (std::string why; !evaluator->IsAdmissible(given, &why)) throw std::invalid_argument("--evaluate: " + why);
     }
   } catch (const std::exception& e) {
-    fmt::print(stderr, "ocp_group: error: {}\n", e.what());
+    if (root) fmt::print(stderr, "ocp_group: error: {}\n", e.what());  // every rank read the same input
     return kExitBadInput;
   }
 
-  // The output directory is checked, and its staging directory made, before any work.
+  // The output directory is checked, and its staging directory made, before any work (by rank 0,
+  // which tells the others whether to go on).
   std::unique_ptr<OutputDirectory> output;
-  try {
-    output = std::make_unique<OutputDirectory>(out_dir);
-  } catch (const OutputDirectoryError& e) {
-    fmt::print(stderr, "ocp_group: error: {}\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "ocp_group: error: {}\n", e.what());
-    return kExitRuntimeError;
-  }
-  const std::filesystem::path staging = output->staging();
+  int ready = kExitOk;
+  if (root) try {
+      output = std::make_unique<OutputDirectory>(out_dir);
+    } catch (const OutputDirectoryError& e) {
+      fmt::print(stderr, "ocp_group: error: {}\n", e.what());
+      ready = kExitBadInput;
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "ocp_group: error: {}\n", e.what());
+      ready = kExitRuntimeError;
+    }
+#if OCP_GROUP_WITH_MPI
+  if (session) try {
+      ready = session->broadcast(ready);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "ocp_group: error: {}\n", e.what());
+      session->abort(kExitRuntimeError);
+    }
+#endif
+  if (ready != kExitOk) return ready;
+  const std::filesystem::path staging = root ? output->staging() : std::filesystem::path();
 
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
@@ -210,6 +297,7 @@ int main(int argc, char** argv) {
     return fmt::format("{} {}", signal_name(signo), what);
   };
   try {
+    if (evaluating && !root) return kExitOk;  // an evaluation is rank 0's alone
     if (evaluating) {
       const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(given.data(), static_cast<Eigen::Index>(given.size()));
       const Solution s = evaluate_vector(problem, method, q);
@@ -220,39 +308,89 @@ int main(int argc, char** argv) {
       if (g_signal.load()) return kExitSignalBase + g_signal.load();
       return kExitOk;
     }
-    std::vector<SeriesEntry> series;
+    // Which runs this rank does: all of them, or under `--mpi runs` every ranks-th from its own rank.
+    const bool spread = ranks > 1 && mpi_split == "runs";
+    std::vector<RenderedRun> done;
     const int generations_planned = method == Method::kPmp ? problem.pmp.generations : problem.direct.generations;
     const std::uint64_t first_seed = problem.optimizer.seed;
-    for (int r = 0; r < runs && !g_signal.load(); ++r) {
+    for (int r = spread ? rank : 0; r < runs && !g_signal.load(); r += spread ? ranks : 1) {
       Problem run_problem = problem;
       run_problem.optimizer.seed = first_seed + static_cast<std::uint64_t>(r);
       const std::string name = runs > 1 ? fmt::format("run-{:02d}", r + 1) : std::string();
       const std::string dir = runs > 1 ? fmt::format("{}/{}", out_dir, name) : out_dir;
       app::ProgressReporter progress(quiet, generations_planned,
                                      runs > 1 ? fmt::format("run {}/{}", r + 1, runs) : std::string(to_string(method)));
+      std::unique_ptr<IslandSearch> islands;
+#if OCP_GROUP_WITH_MPI
+      if (session && !spread)
+        islands = std::make_unique<mpi::MpiIslands>(*session, run_problem.islands,
+                                                    make_evaluator(run_problem, method)->search_space().dimension());
+#endif
       const Solution s = solve(
           run_problem, method,
           [&](const GenerationRecord& rec, const Eigen::VectorXd&) {
             progress.update(rec);
             return !g_signal.load();
           },
-          [] { return g_signal.load() != 0; });
+          [] { return g_signal.load() != 0; }, islands.get());
       progress.finish();
-      write_run(staging / name, run_problem, s,
-                {run_problem.optimizer.seed, s.search.threads, command_line, signal_info(s.interrupted)});
-      fmt::print("{}{}", runs > 1 ? fmt::format("[{}] ", dir) : "", quiet ? s.BriefReport() + "\n" : s.FullReport());
-      warn_unless_solved(s, dir);
-      series.push_back({dir, run_problem.optimizer.seed, s});
+      if (islands && !root) continue;  // island 0 refines, reports and writes
+      RenderedRun out;
+      out.index = r;
+      out.files = render_run(run_problem, s, {run_problem.optimizer.seed, s.search.threads, command_line,
+                                              signal_info(s.interrupted)});
+      out.row = series_row({dir, run_problem.optimizer.seed, s});
+      out.report = fmt::format("{}{}", runs > 1 ? fmt::format("[{}] ", dir) : "", quiet || !root ? s.BriefReport() + "\n" : s.FullReport());
+      if (s.status == SolutionStatus::kConstraintsViolated)
+        out.warning = fmt::format("ocp_group: {}: {}: {}\n", dir, to_string(s.status), s.message);
+      out.interrupted = s.interrupted;
+      if (root) {  // written now; another rank's runs wait in `done` to be sent
+        write_run_files(staging / name, out.files);
+        out.files = {};
+        fmt::print("{}", out.report);
+        fmt::print(stderr, "{}", out.warning);
+      }
+      done.push_back(std::move(out));
     }
+#if OCP_GROUP_WITH_MPI
+    // A spread series: every rank's runs to rank 0, which writes them with its own.
+    if (spread) {
+      if (!root) {
+        mpi::send_bytes(pack(done), 0, 3);
+        done.clear();
+      } else {
+        for (int from = 1; from < ranks; ++from)
+          for (RenderedRun& r : unpack(mpi::receive_bytes(from, 3))) {
+            write_run_files(staging / (runs > 1 ? fmt::format("run-{:02d}", r.index + 1) : std::string()), r.files);
+            r.files = {};
+            fmt::print("{}", r.report);
+            fmt::print(stderr, "{}", r.warning);
+            done.push_back(std::move(r));
+          }
+        std::sort(done.begin(), done.end(), [](const RenderedRun& a, const RenderedRun& b) { return a.index < b.index; });
+      }
+    }
+#endif
+    if (!root) return g_signal.load() ? kExitSignalBase + g_signal.load() : kExitOk;
+    std::vector<SeriesRow> series;
+    for (const RenderedRun& r : done) series.push_back(r.row);
     if (runs > 1 && !series.empty()) write_file_atomically(staging / "series.yaml", series_yaml(method, series));
     output->publish();
     if (const int signo = g_signal.load()) {
-      const bool stopped = !series.empty() && series.back().solution.interrupted;
+      const bool stopped = !done.empty() && done.back().interrupted;
       fmt::print(stderr, "ocp_group: {}; {} written to {}\n", signal_info(stopped),
                  stopped ? "the best result so far is" : "the results are", out_dir);
       return kExitSignalBase + signo;
     }
   } catch (const std::exception& e) {
+#if OCP_GROUP_WITH_MPI
+    // One rank's failure ends every rank at once, so that none waits for this one.
+    if (ranks > 1) {
+      fmt::print(stderr, "ocp_group: rank {} of {}: error: {}; ending all ranks\n", rank, ranks, e.what());
+      std::fflush(stderr);
+      session->abort(kExitRuntimeError);
+    }
+#endif
     fmt::print(stderr, "ocp_group: error: {}\n", e.what());
     return kExitRuntimeError;
   }

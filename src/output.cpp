@@ -388,23 +388,45 @@ std::string summary_yaml(const Problem& problem, const Solution& s, const RunInf
   return std::string(e.c_str()) + "\n";
 }
 
-void write_run(const std::filesystem::path& dir, const Problem& problem, const Solution& solution, const RunInfo& info) {
+RunFiles render_run(const Problem& problem, const Solution& solution, const RunInfo& info) {
+  RunFiles files;
+  files.searched = solution.searched;
+  files.trajectory = trajectory_csv(problem, solution);
+  if (solution.searched) files.log = log_csv(solution.search);
+  files.summary = summary_yaml(problem, solution, info);
+  return files;
+}
+
+void write_run_files(const std::filesystem::path& dir, const RunFiles& files) {
   std::filesystem::create_directories(dir);
-  // Build every text first, so a failure while formatting writes nothing.
-  const std::string trajectory = trajectory_csv(problem, solution);
-  const std::string log = solution.searched ? log_csv(solution.search) : std::string();
-  const std::string summary = summary_yaml(problem, solution, info);
-  write_file_atomically(dir / "trajectory.csv", trajectory);
-  if (solution.searched) write_file_atomically(dir / "log.csv", log);
+  write_file_atomically(dir / "trajectory.csv", files.trajectory);
+  if (files.searched) write_file_atomically(dir / "log.csv", files.log);
   else std::filesystem::remove(dir / "log.csv");  // an earlier search's log does not belong to this result
-  write_file_atomically(dir / "summary.yaml", summary);
+  write_file_atomically(dir / "summary.yaml", files.summary);
+}
+
+void write_run(const std::filesystem::path& dir, const Problem& problem, const Solution& solution, const RunInfo& info) {
+  // Every text is built first, so a failure while formatting writes nothing.
+  write_run_files(dir, render_run(problem, solution, info));
+}
+
+SeriesRow series_row(const SeriesEntry& entry) {
+  const Solution& s = entry.solution;
+  return {entry.directory, entry.seed, to_string(s.status), s.evaluation.J, s.evaluation.t_f, s.verification.J,
+          s.wall_seconds};
 }
 
 std::string series_yaml(Method method, const std::vector<SeriesEntry>& runs) {
+  std::vector<SeriesRow> rows;
+  for (const SeriesEntry& r : runs) rows.push_back(series_row(r));
+  return series_yaml(method, rows);
+}
+
+std::string series_yaml(Method method, const std::vector<SeriesRow>& runs) {
   std::vector<double> J, tf;
   for (const auto& r : runs) {
-    J.push_back(r.solution.evaluation.J);
-    tf.push_back(r.solution.evaluation.t_f);
+    J.push_back(r.J);
+    tf.push_back(r.t_f);
   }
   auto stats = [](YAML::Emitter& e, const char* name, std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -429,12 +451,11 @@ std::string series_yaml(Method method, const std::vector<SeriesEntry>& runs) {
   e << YAML::EndSeq;
   e << YAML::Key << "run_list" << YAML::Value << YAML::BeginSeq;
   for (const auto& r : runs) {
-    const Solution& s = r.solution;
     e << YAML::Flow << YAML::BeginMap << YAML::Key << "dir" << YAML::Value << r.directory << YAML::Key << "seed"
-      << YAML::Value << r.seed << YAML::Key << "status" << YAML::Value << to_string(s.status) << YAML::Key << "J"
-      << YAML::Value << s.evaluation.J << YAML::Key << "t_f" << YAML::Value << s.evaluation.t_f << YAML::Key
-      << "verified_J" << YAML::Value << s.verification.J << YAML::Key << "wall_seconds" << YAML::Value
-      << s.wall_seconds << YAML::EndMap;
+      << YAML::Value << r.seed << YAML::Key << "status" << YAML::Value << r.status << YAML::Key << "J"
+      << YAML::Value << r.J << YAML::Key << "t_f" << YAML::Value << r.t_f << YAML::Key
+      << "verified_J" << YAML::Value << r.verified_J << YAML::Key << "wall_seconds" << YAML::Value
+      << r.wall_seconds << YAML::EndMap;
   }
   e << YAML::EndSeq;
   e << YAML::EndMap;

@@ -136,7 +136,8 @@ bool wants_extremal(const Problem& p, Method method) {
 
 }  // namespace
 
-Solution solve(const Problem& problem, Method method, const SomaProgress& progress, const StopRequest& stop) {
+Solution solve(const Problem& problem, Method method, const SomaProgress& progress, const StopRequest& stop,
+               IslandSearch* islands) {
   const auto start = std::chrono::steady_clock::now();
   const auto evaluator = make_evaluator(problem, method);
   SomaOptions options = problem.optimizer;
@@ -153,14 +154,25 @@ Solution solve(const Problem& problem, Method method, const SomaProgress& progre
   SomaObserver observer;
   if (refine)
     observer = [&archive](int g, const std::vector<Eigen::VectorXd>& q, const std::vector<double>& f) { archive(g, q, f); };
-  s.search = soma.evolve(objective, evaluator->search_space(), progress, {}, observer);
+  s.search = soma.evolve(objective, evaluator->search_space(), progress, {}, observer,
+                         islands ? &islands->migration() : nullptr);
+  // The refinement's starts: the best route classes of the archive, or of every island's archive.
+  std::vector<RouteArchive::Entry> best_routes = archive.archive().best(problem.refine.starts);
+  int routes_seen = archive.archive().size();
+  if (islands) {
+    if (!islands->gather(s.search, best_routes, s.islands)) return s;  // island 0 goes on alone
+    RouteArchive merged;
+    for (const RouteArchive::Entry& e : best_routes) merged.offer(e.route, e.value, e.q);
+    best_routes = merged.best(problem.refine.starts);
+    routes_seen = merged.size();
+  }
   s.interrupted = s.search.stop == SomaStop::kInterrupted;
   s.failed_evaluations = objective.failures();
   s.q = s.search.best;
   finish_solution(*evaluator, s);
   if (refine && !s.interrupted && !(stop && stop())) {
     std::vector<RefinementCandidate> candidates =
-        candidates_from_archive(*evaluator, archive.archive().best(problem.refine.starts));
+        candidates_from_archive(*evaluator, best_routes);
     if (problem.refine.geometric_starts) {
       // Timed by the layout and by the search's best: which pace suits a crowded layout differs.
       const double paced = 1.25 * layout_travel_time(problem.group), searched = s.evaluation.t_f;
@@ -172,7 +184,7 @@ Solution solve(const Problem& problem, Method method, const SomaProgress& progre
         }
     }
     s.refinement = refine_candidates(problem, candidates, problem.refine, stop);
-    s.refinement.routes_seen = archive.archive().size();
+    s.refinement.routes_seen = routes_seen;
     if (s.refinement.winner >= 0) adopt_refined(problem, s);
     if (s.refined && s.status == SolutionStatus::kLocallyOptimal && wants_extremal(problem, method) && !(stop && stop())) {
       IndirectShootingSettings is;

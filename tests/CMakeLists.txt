@@ -43,3 +43,20 @@ find_program(OCP_DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME figures_from_run
   COMMAND ${CMAKE_COMMAND} -E env OCP_GROUP_EXE=$<TARGET_FILE:ocp_group> OCP_PYTHON=${OCP_DEBIAN_PYTHON}
           bash ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/figures-check)
+
+# The MPI island model through the command: 2 ranks, oversubscribed (the machine may have fewer
+# cores), as root with --allow-run-as-root (check_mpi.sh decides). OpenMPI's own allocations are
+# never freed before exit, so LeakSanitizer is off for these (the rest of ASan and UBSan stay on).
+if(OCP_GROUP_MPI)
+  find_program(OCP_MPIRUN NAMES mpirun)
+  if(NOT OCP_MPIRUN)
+    message(FATAL_ERROR "the MPI tests need mpirun: install the Debian package 'openmpi-bin' (or run scripts/setup.sh)")
+  endif()
+  foreach(scenario reproducible one_rank rank_exits runs_spread)
+    add_test(NAME mpi_island_${scenario}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.sh $<TARGET_FILE:ocp_group> ${scenario}
+              ${CMAKE_CURRENT_BINARY_DIR}/mpi-check-${scenario})
+    set_tests_properties(mpi_island_${scenario} PROPERTIES TIMEOUT 180
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endforeach()
+endif()

@@ -32,11 +32,29 @@ std::string summary_yaml(const Problem& problem, const Solution& solution, const
 // Writes trajectory.csv, log.csv (searches only) and summary.yaml into dir (created if needed).
 void write_run(const std::filesystem::path& dir, const Problem& problem, const Solution& solution, const RunInfo& info);
 
+// The texts of a run's files, made where the run ran and written where the output is (a series
+// spread over MPI ranks: every rank renders, rank 0 writes).
+struct RunFiles {
+  bool searched = true;  // false: no log.csv
+  std::string trajectory, log, summary;
+};
+RunFiles render_run(const Problem& problem, const Solution& solution, const RunInfo& info);
+void write_run_files(const std::filesystem::path& dir, const RunFiles& files);
+
 struct SeriesEntry {
   std::string directory;
   std::uint64_t seed = 0;
   Solution solution;
 };
+// What series.yaml says of one run.
+struct SeriesRow {
+  std::string directory;
+  std::uint64_t seed = 0;
+  std::string status;
+  double J = 0.0, t_f = 0.0, verified_J = 0.0, wall_seconds = 0.0;
+};
+SeriesRow series_row(const SeriesEntry& entry);
 std::string series_yaml(Method method, const std::vector<SeriesEntry>& runs);
+std::string series_yaml(Method method, const std::vector<SeriesRow>& runs);
 
 }  // namespace ocp_group

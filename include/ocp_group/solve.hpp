@@ -9,6 +9,7 @@
 #include "ocp_group/problem.hpp"
 #include "ocp_group/extremal_stage.hpp"
 #include "ocp_group/island_report.hpp"
+#include "ocp_group/island_search.hpp"
 #include "ocp_group/route_refinement.hpp"
 #include "ocp_group/verification.hpp"
 
@@ -53,8 +54,11 @@ struct Solution {
 // The method's generations come from the problem (pmp.generations or direct.generations). With
 // problem.refine.enabled the search keeps the best vector of every route class it meets, and the
 // best problem.refine.starts of them are refined by the NLP; `stop` (may be null) ends the NLP early.
+// With `islands` the search is one island of several (island_search.hpp): island 0 refines the best
+// of every island and returns the whole solution; another island returns after the search with
+// only its own search in `search`.
 Solution solve(const Problem& problem, Method method, const SomaProgress& progress = {},
-               const StopRequest& stop = {});
+               const StopRequest& stop = {}, IslandSearch* islands = nullptr);
 Solution evaluate_vector(const Problem& problem, Method method, const Eigen::VectorXd& q);
 
 }  // namespace ocp_group

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The MPI island model through the command, on a small budget: check_mpi.sh EXE SCENARIO WORK_DIR.
+#   reproducible  two runs of 2 islands give the same result
+#   one_rank      mpirun -np 1 gives exactly the result of a plain start
+#   rank_exits    rank 1 leaving at generation 2 ends every rank, naming the rank, without a hang
+#   runs_spread   --mpi runs --runs 3 over 2 ranks writes what a local series writes
+set -euo pipefail
+exe=$1 scenario=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+mpi=(mpirun -np 2 --oversubscribe)
+[[ $(id -u) == 0 ]] && mpi+=(--allow-run-as-root)
+args=(--method pmp --generations 24 --refine none --quiet --threads 1 --seed 5)
+# The search's result: the best vector and the search's J, without times and command lines.
+result() { grep -A40 '^best_vector:' "$1/summary.yaml" | sed '/^parameter_names/q'; grep '^J:' "$1/summary.yaml"; }
+fail() { echo "check_mpi $scenario: $*" >&2; exit 1; }
+
+case $scenario in
+  reproducible)
+    "${mpi[@]}" "$exe" "${args[@]}" --out "$work/a"
+    "${mpi[@]}" "$exe" "${args[@]}" --out "$work/b"
+    grep -q '^  ranks: 2' "$work/a/summary.yaml" || fail "summary.yaml does not record 2 ranks"
+    grep -q '^  migrations: 1' "$work/a/summary.yaml" || fail "no migration at generation 16 of 24"
+    diff <(result "$work/a") <(result "$work/b") || fail "two runs differ"
+    ;;
+  one_rank)
+    "${mpi[@]/2/1}" "$exe" "${args[@]}" --out "$work/mpi"
+    "$exe" "${args[@]}" --out "$work/plain"
+    grep -q '^  ranks: 1' "$work/mpi/summary.yaml" || fail "summary.yaml does not record 1 rank"
+    diff <(result "$work/mpi") <(result "$work/plain") || fail "one rank differs from a plain start"
+    ;;
+  rank_exits)
+    set +e
+    OCP_GROUP_TEST_EXIT_RANK=1:2 "${mpi[@]}" -x OCP_GROUP_TEST_EXIT_RANK "$exe" "${args[@]/24/100000}" \
+      --out "$work/out" 2>"$work/stderr"
+    rc=$?
+    set -e
+    cat "$work/stderr"
+    ((rc != 0)) || fail "the job succeeded though rank 1 left"
+    grep -q 'rank 1 of 2: leaving after generation 2' "$work/stderr" || fail "no message naming rank 1"
+    [[ ! -e "$work/out" ]] || fail "an output directory was written"
+    ;;
+  runs_spread)
+    "${mpi[@]}" "$exe" "${args[@]}" --mpi runs --runs 3 --out "$work/mpi"
+    "$exe" "${args[@]}" --runs 3 --out "$work/plain"
+    for run in run-01 run-02 run-03; do
+      for f in trajectory.csv summary.yaml log.csv; do [[ -f "$work/mpi/$run/$f" ]] || fail "$run/$f missing"; done
+      cmp "$work/mpi/$run/trajectory.csv" "$work/plain/$run/trajectory.csv" || fail "$run/trajectory.csv differs"
+      diff <(result "$work/mpi/$run") <(result "$work/plain/$run") || fail "$run differs"
+    done
+    # series.yaml names the output directory and the times; all else must agree.
+    strip() { sed -e "s#$work/$2#OUT#g" -e 's/wall_seconds: [0-9.e+-]*//' "$1/series.yaml"; }
+    diff <(strip "$work/mpi" mpi) <(strip "$work/plain" plain) || fail "series.yaml differs"
+    diff <(ls "$work/mpi") <(ls "$work/plain") || fail "different files"
+    ;;
+  *) fail "unknown scenario" ;;
+esac
+echo "check_mpi $scenario: ok"
