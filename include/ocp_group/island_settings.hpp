@@ -16,7 +16,7 @@ const char* to_string(IslandTopology topology);
 
 struct IslandSettings {
   int migration_interval = 16;  // generations between migrations
-  int migrants = 2;             // k: individuals each island sends (and at most replaces)
+  int migrants = 1;             // k: individuals each island sends (and at most replaces); 1 fits any population
   IslandTopology topology = IslandTopology::kRing;
 
   // True after the generations at which the islands exchange individuals (never generation 0).
