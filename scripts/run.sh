@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Quick start 1: set up, build, and run the main job on the bundled default problem: the direct
-# method on the paper's problem (about a minute on 2 cores; of the two methods it is the one that
+# method on the paper's problem (a few seconds on 2 cores once built; of the two methods it is the one that
 # reaches the targets, see docs/results.md), with its figures, into out/.
 # Arguments, if any, go to ocp_group instead.
 set -euo pipefail

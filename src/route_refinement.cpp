@@ -68,6 +68,7 @@ RefinedStart solve_verified(const Problem& p, const RefinementCandidate& candida
   out.verification = verify_controls(p, *recorded_controls(out.trajectory), nlp_value);
   const Verification& v = out.verification;
   const bool reached = v.simulated && v.terminal_error < p.cost.epsilon;
+  out.reached = reached && out.nlp.converged;
   // Soft: the penalties may trade a little clearance for time, within the problem's tolerance.
   out.feasible = reached && (ts.mode == ConstraintMode::kSoft ? !v.constraints.violated() : worst_violation(p, v) <= 0.0);
   return out;
@@ -124,14 +125,22 @@ Eigen::VectorXd fit_controls(const RobotModel& model, const Eigen::VectorXd& x_a
 
 }  // namespace
 
-std::vector<RefinementCandidate> straight_line_candidates(const Problem& p, double t_f) {
+std::vector<RefinementCandidate> straight_line_candidates(const Problem& p, double t_f, int mixed_up_to) {
   const Group& g = p.group;
-  const int n = g.state_size(), m = g.control_size(), samples = 40;
+  const int R = g.robot_count(), n = g.state_size(), m = g.control_size(), samples = 40;
   const Eigen::VectorXd x0 = g.initial_state(), xf = g.target_state();
   const Eigen::VectorXd ul = g.control_lower(), uu = g.control_upper();
+  // Bend patterns, bit j set: robot j bends right. All left and all right first, then (for small
+  // groups) every mixed pattern.
+  std::vector<unsigned> patterns = {0u, (1u << R) - 1u};
+  if (R >= 2 && R <= mixed_up_to)
+    for (unsigned b = 1; b + 1 < (1u << R); ++b) patterns.push_back(b);
   std::vector<RefinementCandidate> out;
-  for (int side : {+1, -1}) {
-    RefinementCandidate c{side > 0 ? "keep_left" : "keep_right", std::numeric_limits<double>::quiet_NaN(), {}};
+  for (unsigned pattern : patterns) {
+    std::string name = pattern == 0 ? "keep_left" : pattern == (1u << R) - 1u ? "keep_right" : "bend_";
+    if (name == "bend_")
+      for (int j = 0; j < R; ++j) name += (pattern >> j) & 1u ? 'R' : 'L';
+    RefinementCandidate c{name, std::numeric_limits<double>::quiet_NaN(), {}};
     c.trajectory.state_size = n;
     c.trajectory.control_size = m;
     // States along the bent lines, through the models' path_state (headings along the travel).
@@ -145,6 +154,7 @@ std::vector<RefinementCandidate> straight_line_candidates(const Problem& p, doub
         const double dx = xf[off + ix] - ax, dy = xf[off + iy] - ay, len = std::hypot(dx, dy);
         // Offset along the left normal of the direction of travel, half the robots' distance d mid-way.
         const double nx = len > 0.0 ? -dy / len : 0.0, ny = len > 0.0 ? dx / len : 0.0;
+        const double side = (pattern >> j) & 1u ? -1.0 : 1.0;
         const double bend = side * 0.5 * g.min_distance() * std::sin(std::numbers::pi * s);
         const double dbend = side * 0.5 * g.min_distance() * std::numbers::pi * std::cos(std::numbers::pi * s);
         const double px = ax + s * dx + nx * bend, py = ay + s * dy + ny * bend;
@@ -237,12 +247,15 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
                                    : std::numeric_limits<double>::infinity();
   int solved = 0;
   bool any_feasible = false;
+  // Soft: a converged start that reaches the targets is a local optimum of the J asked for, even
+  // when its penalties cut a corner beyond the tolerance; more finalists rarely change that.
+  bool any_reached = false;
   std::set<std::string> feasible_routes;  // route classes of the feasible finalists
   std::vector<double> feasible_screened;  // their screened values
   for (int i : order) {
     if (stopped()) break;
     const RefinementStart& sc = report.starts[i].screen;
-    if (screen && any_feasible) {
+    if (screen && (any_feasible || (!hard && any_reached && solved >= settings.finalists))) {
       // Enough finalists, or this one's basin is clearly worse: stop once something is feasible.
       if (solved >= settings.finalists || !sc.converged || screen_key(sc) > best_screened * (1.0 + settings.finalist_gap))
         break;
@@ -291,6 +304,7 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
     r.screen = std::move(screened);
     r.finalist = true;
     any_feasible = any_feasible || r.feasible;
+    any_reached = any_reached || r.reached;
     if (r.feasible && !route.empty()) {
       feasible_routes.insert(route);
       feasible_screened.push_back(screen_key(r.screen));
@@ -298,11 +312,16 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
     report.starts[i] = std::move(r);
     ++solved;
   }
-  for (int i = 0; i < count; ++i) {
-    const RefinedStart& s = report.starts[i];
-    if (!s.finalist || !s.feasible) continue;
-    const auto verified_key = [&](const RefinedStart& r) { return hard ? r.verification.t_f : r.verification.J; };
-    if (report.winner < 0 || verified_key(s) < verified_key(report.starts[report.winner])) report.winner = i;
+  // The best feasible finalist; failing that, the best that reached the targets (its status will
+  // say which constraint it violates): both are better answers than the search's.
+  const auto verified_key = [&](const RefinedStart& r) { return hard ? r.verification.t_f : r.verification.J; };
+  for (bool need_feasible : {true, false}) {
+    for (int i = 0; i < count; ++i) {
+      const RefinedStart& s = report.starts[i];
+      if (!s.finalist || !(need_feasible ? s.feasible : s.reached)) continue;
+      if (report.winner < 0 || verified_key(s) < verified_key(report.starts[report.winner])) report.winner = i;
+    }
+    if (report.winner >= 0) break;
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;

@@ -29,7 +29,7 @@ const char* to_string(ExtremalUse use);
 
 struct RefineSettings {
   bool enabled = true;          // false: the paper's pure search (--refine none)
-  int starts = 4;               // distinct routes of the search refined, best first
+  int starts = 8;               // distinct routes of the search refined, best first
   // The search only has to find the basins, so with refinement it runs at most this many
   // generations (0: the method's own generations, as --refine none always does).
   int search_generations = 48;

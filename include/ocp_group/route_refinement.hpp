@@ -19,7 +19,8 @@ struct RefinedStart {
   RefinementStart nlp;
   TranscriptionSettings transcription;  // of the final solve
   Verification verification;   // CVODE replay of the NLP's controls
-  bool feasible = false;       // targets reached; hard mode: clearances kept as well
+  bool reached = false;        // IPOPT converged and the replay reaches the targets
+  bool feasible = false;       // reached, and the constraints kept (soft: within the tolerance)
   Trajectory trajectory;       // the NLP's nodes [t, X_k, U_k]
 };
 
@@ -30,7 +31,7 @@ struct RefinementReport {
   int screen_intervals = 0;  // 0: no screening (every start solved on the full grid)
   int routes_seen = 0;  // route classes the search's archive held
   std::vector<RefinedStart> starts;
-  int winner = -1;      // index into starts, −1 if none was feasible
+  int winner = -1;      // index into starts: the best feasible, else the best reached; −1: none reached
   double seconds = 0.0;
 };
 
@@ -49,7 +50,9 @@ std::vector<RefinementCandidate> candidates_from_archive(const ShootingEvaluator
 // their left ("keep left") or all to their right ("keep right"): the two ways a group can pass
 // through itself without a collision, for any number of robots. States come from the models'
 // path_state (headings along the travel), controls from a least-squares fit of each sample step.
-std::vector<RefinementCandidate> straight_line_candidates(const Problem& problem, double t_f);
+// Groups of 2 to `mixed_up_to` robots also get every mixed pattern ("bend_LR": r1 left, r2 right):
+// which robot passes an obstacle on which side, where the two uniform patterns choose one for all.
+std::vector<RefinementCandidate> straight_line_candidates(const Problem& problem, double t_f, int mixed_up_to = 0);
 
 // The Evaluation of a result that reaches its targets exactly (an NLP or extremal solution): t_f, the
 // penalty integrals, F = P_φ + P_χ, J = t_f + F and the objective the problem minimises.
