@@ -125,43 +125,52 @@ Eigen::VectorXd fit_controls(const RobotModel& model, const Eigen::VectorXd& x_a
 
 }  // namespace
 
-std::vector<RefinementCandidate> straight_line_candidates(const Problem& p, double t_f, int mixed_up_to) {
+std::vector<RefinementCandidate> straight_line_candidates(const Problem& p, double t_f, bool priorities) {
   const Group& g = p.group;
   const int R = g.robot_count(), n = g.state_size(), m = g.control_size(), samples = 40;
   const Eigen::VectorXd x0 = g.initial_state(), xf = g.target_state();
   const Eigen::VectorXd ul = g.control_lower(), uu = g.control_upper();
-  // Bend patterns, bit j set: robot j bends right. All left and all right first, then (for small
-  // groups) every mixed pattern.
-  std::vector<unsigned> patterns = {0u, (1u << R) - 1u};
-  if (R >= 2 && R <= mixed_up_to)
-    for (unsigned b = 1; b + 1 < (1u << R); ++b) patterns.push_back(b);
+  // A pattern gives each robot a side to bend to (+1 left, −1 right, 0 straight) and a pace: the
+  // fraction of t_f in which it covers its line (then holds at its target).
+  struct Pattern {
+    std::string name;
+    std::vector<double> side, pace;
+  };
+  std::vector<Pattern> patterns = {{"keep_left", std::vector<double>(R, 1.0), std::vector<double>(R, 1.0)},
+                                   {"keep_right", std::vector<double>(R, -1.0), std::vector<double>(R, 1.0)}};
+  if (priorities && R >= 2)
+    for (int j = 0; j < R; ++j) {
+      // Who yields: robot j drives straight through in 2/3 of the time, the others keep left behind it.
+      Pattern q{"priority_" + g.robot(j).name, std::vector<double>(R, 1.0), std::vector<double>(R, 1.0)};
+      q.side[j] = 0.0;
+      q.pace[j] = 2.0 / 3.0;
+      patterns.push_back(std::move(q));
+    }
   std::vector<RefinementCandidate> out;
-  for (unsigned pattern : patterns) {
-    std::string name = pattern == 0 ? "keep_left" : pattern == (1u << R) - 1u ? "keep_right" : "bend_";
-    if (name == "bend_")
-      for (int j = 0; j < R; ++j) name += (pattern >> j) & 1u ? 'R' : 'L';
-    RefinementCandidate c{name, std::numeric_limits<double>::quiet_NaN(), {}};
+  for (const Pattern& pattern : patterns) {
+    RefinementCandidate c{pattern.name, std::numeric_limits<double>::quiet_NaN(), {}};
     c.trajectory.state_size = n;
     c.trajectory.control_size = m;
     // States along the bent lines, through the models' path_state (headings along the travel).
     std::vector<Eigen::VectorXd> states(samples + 1, Eigen::VectorXd(n));
     for (int i = 0; i <= samples; ++i) {
-      const double s = static_cast<double>(i) / samples;
       for (int j = 0; j < g.robot_count(); ++j) {
         const RobotModel& model = *g.robot(j).model;
         const int off = g.state_offset(j), ix = model.position_x_index(), iy = model.position_y_index();
+        const double time_fraction = static_cast<double>(i) / samples, s = std::min(1.0, time_fraction / pattern.pace[j]);
+        const double ds = time_fraction < pattern.pace[j] ? 1.0 / (pattern.pace[j] * t_f) : 0.0;  // ds/dt
         const double ax = x0[off + ix], ay = x0[off + iy];
         const double dx = xf[off + ix] - ax, dy = xf[off + iy] - ay, len = std::hypot(dx, dy);
         // Offset along the left normal of the direction of travel, half the robots' distance d mid-way.
         const double nx = len > 0.0 ? -dy / len : 0.0, ny = len > 0.0 ? dx / len : 0.0;
-        const double side = (pattern >> j) & 1u ? -1.0 : 1.0;
-        const double bend = side * 0.5 * g.min_distance() * std::sin(std::numbers::pi * s);
-        const double dbend = side * 0.5 * g.min_distance() * std::numbers::pi * std::cos(std::numbers::pi * s);
+        const double amplitude = pattern.side[j] * 0.5 * g.min_distance();
+        const double bend = amplitude * std::sin(std::numbers::pi * s);
+        const double dbend = amplitude * std::numbers::pi * std::cos(std::numbers::pi * s);
         const double px = ax + s * dx + nx * bend, py = ay + s * dy + ny * bend;
-        const double vx = (dx + nx * dbend) / t_f, vy = (dy + ny * dbend) / t_f;
+        const double vx = (dx + nx * dbend) * ds, vy = (dy + ny * dbend) * ds;
         Eigen::Ref<Eigen::VectorXd> xj = states[i].segment(off, model.state_size());
         if (i == 0) xj = x0.segment(off, model.state_size());
-        else if (i == samples) xj = xf.segment(off, model.state_size());
+        else if (s >= 1.0) xj = xf.segment(off, model.state_size());
         else model.path_state(x0.data() + off, px, py, vx, vy, xj.data());
       }
     }
@@ -245,7 +254,7 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
   const double best_screened = screen && !order.empty() && report.starts[order[0]].screen.converged
                                    ? screen_key(report.starts[order[0]].screen)
                                    : std::numeric_limits<double>::infinity();
-  int solved = 0;
+  int solved = 0, feasible_count = 0;
   bool any_feasible = false;
   // Soft: a converged start that reaches the targets is a local optimum of the J asked for, even
   // when its penalties cut a corner beyond the tolerance; more finalists rarely change that.
@@ -256,9 +265,12 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
     if (stopped()) break;
     const RefinementStart& sc = report.starts[i].screen;
     if (screen && (any_feasible || (!hard && any_reached && solved >= settings.finalists))) {
-      // Enough finalists, or this one's basin is clearly worse: stop once something is feasible.
-      if (solved >= settings.finalists || !sc.converged || screen_key(sc) > best_screened * (1.0 + settings.finalist_gap))
+      // Enough feasible finalists, or this one's basin is clearly worse: stop once something is
+      // feasible (an infeasible finalist does not take a finalist's place).
+      if (feasible_count >= settings.finalists || !sc.converged ||
+          screen_key(sc) > best_screened * (1.0 + settings.finalist_gap))
         break;
+      if (!any_feasible) break;  // soft, reached but not feasible: the objective's own answer
     }
     // Two starts that screened into one route class converge to one local optimum, and two whose
     // screened values tie to the screening's tolerance (1e-4) are, in practice, mirror images of one
@@ -305,6 +317,7 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
     r.finalist = true;
     any_feasible = any_feasible || r.feasible;
     any_reached = any_reached || r.reached;
+    feasible_count += r.feasible;
     if (r.feasible && !route.empty()) {
       feasible_routes.insert(route);
       feasible_screened.push_back(screen_key(r.screen));

@@ -181,7 +181,7 @@ Solution solve(const Problem& problem, Method method, const SomaProgress& progre
       const double paced = 1.25 * layout_travel_time(problem.group), searched = s.evaluation.t_f;
       const bool distinct = std::abs(searched - paced) >= 0.05 * paced;
       for (int pace = 0; pace < (distinct ? 2 : 1); ++pace)
-        for (auto& c : straight_line_candidates(problem, pace == 0 ? paced : searched, pace == 0 ? 3 : 0)) {
+        for (auto& c : straight_line_candidates(problem, pace == 0 ? paced : searched, pace == 0)) {
           if (pace == 1) c.route += "_searched_pace";
           candidates.push_back(std::move(c));
         }

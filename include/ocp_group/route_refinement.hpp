@@ -50,9 +50,10 @@ std::vector<RefinementCandidate> candidates_from_archive(const ShootingEvaluator
 // their left ("keep left") or all to their right ("keep right"): the two ways a group can pass
 // through itself without a collision, for any number of robots. States come from the models'
 // path_state (headings along the travel), controls from a least-squares fit of each sample step.
-// Groups of 2 to `mixed_up_to` robots also get every mixed pattern ("bend_LR": r1 left, r2 right):
-// which robot passes an obstacle on which side, where the two uniform patterns choose one for all.
-std::vector<RefinementCandidate> straight_line_candidates(const Problem& problem, double t_f, int mixed_up_to = 0);
+// With `priorities`, a group also gets one start per robot ("priority_<name>"): that robot drives
+// straight through in 2/3 of t_f and holds at its target, the others keep left behind it — who
+// yields, which the two uniform patterns leave to the NLP.
+std::vector<RefinementCandidate> straight_line_candidates(const Problem& problem, double t_f, bool priorities = false);
 
 // The Evaluation of a result that reaches its targets exactly (an NLP or extremal solution): t_f, the
 // penalty integrals, F = P_φ + P_χ, J = t_f + F and the objective the problem minimises.
