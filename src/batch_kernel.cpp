@@ -149,11 +149,11 @@ class HeadingKernel final : public BatchKernel {
     p.t_plus = pmp ? pr.pmp.t_plus : pr.direct.t_plus;
     p.nodes = pr.direct.node_count();
     p.node_dt = pr.direct.dt;
-    p.steps = static_cast<int>(h_.size());
-    p.h = h_.data();
-    p.check = check_.data();
+    p.steps = static_cast<int>(grid_.size());
+    p.grid = grid_.data();
     p.continuous_stop = settings.stop_check_dt == 0.0;
     p.exact_trig = options.exact_trig;
+    p.penalty_free_steps = options.penalty_free_steps;
     p.small_turns = settings.rk4_dt * max_turn <= 0.2;
   }
 
@@ -244,8 +244,7 @@ class HeadingKernel final : public BatchKernel {
         h = std::min(h, next_check - t);
         check = std::abs(t + h - next_check) < kTiny;
       }
-      h_.push_back(h);
-      check_.push_back(check ? 1.0 : 0.0);
+      grid_.push_back(check ? -h : h);
       if (t >= t_max_) break;  // one step past the longest t_lim
       t += h;
     }
@@ -256,8 +255,8 @@ class HeadingKernel final : public BatchKernel {
   LaneEntry entry_;
   lanes::LaneProblem problem_;
   double t_max_ = 0.0;
-  std::vector<double> x0_, target_, lower_, upper_, obstacles_, max_speed_, h_;
-  std::vector<double> check_;
+  std::vector<double> x0_, target_, lower_, upper_, obstacles_, max_speed_;
+  std::vector<double> grid_;  // step lengths, negated where the step tests the early stop
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "ocp_group/batch_kernel.hpp"
@@ -187,6 +188,53 @@ TEST_CASE("a vector's result does not depend on its batch or lane", "[batch]") {
       }
     }
   }
+}
+
+// The steps taken robot by robot when no penalty term can be live leave out only exact zeros and
+// must give the full step's bits (rounding included: see PmpLanes::free_step). Random vectors
+// cross obstacles' reach and leave it again; vectors near an optimum stop early; larger groups mix
+// free and full steps in every lane.
+TEST_CASE("steps without live penalty terms are bit-identical to full steps", "[batch]") {
+  auto same_bits = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  auto check = [&](const Problem& p, const std::vector<std::vector<double>>& extra, int count) {
+    const auto ev = make_evaluator(p, Method::kPmp);
+    auto qs = test::random_points(ev->search_space(), count, 13);
+    qs.insert(qs.end(), extra.begin(), extra.end());
+    const std::vector<double> batch = flat(qs);
+    for (SimdLevel level : supported_levels()) {
+      BatchKernelOptions full, robot_by_robot;
+      full.level = robot_by_robot.level = level;
+      full.penalty_free_steps = false;
+      const auto a_kernel = BatchKernel::make(*ev, p.integrator, full);
+      const auto b_kernel = BatchKernel::make(*ev, p.integrator, robot_by_robot);
+      std::vector<Evaluation> a(qs.size()), b(qs.size());
+      auto ws = a_kernel->make_workspace();
+      a_kernel->evaluate(batch, a, *ws);
+      b_kernel->evaluate(batch, b, *ws);
+      int early = 0;
+      for (std::size_t i = 0; i < qs.size(); ++i) {
+        INFO(p.source << " on " << to_string(level) << ", vector " << i);
+        REQUIRE(a[i].status == b[i].status);
+        REQUIRE(a[i].stats.steps == b[i].stats.steps);
+        for (auto [x, y] : {std::pair{a[i].t_f, b[i].t_f}, {a[i].sum_delta, b[i].sum_delta}, {a[i].p_phi, b[i].p_phi},
+                            {a[i].p_chi, b[i].p_chi}, {a[i].objective, b[i].objective}}) {
+          CAPTURE(x, y);
+          REQUIRE(same_bits(x, y));
+        }
+        early += a[i].status == EvaluationStatus::kEarlyStop;
+      }
+      if (!extra.empty()) REQUIRE(early > 0);
+    }
+  };
+  check(rk4(paper_problem()), {}, test::sanitized() ? 200 : 2000);
+  Problem stopping = rk4(paper_problem());
+  stopping.cost.epsilon = 8.0;  // Σδ starts at 28: many trajectories reach this
+  const auto space = make_evaluator(stopping, Method::kPmp)->search_space();
+  check(stopping, near(space, searched_pmp_vector(stopping), 0.002, 200), 100);
+  check(rk4(circle_swap_problem(2)), {}, 500);
+  check(rk4(circle_swap_problem(4)), {}, 300);
+  check(rk4(circle_swap_problem(4, "unicycle")), {}, 300);
+  check(rk4(circle_swap_problem(8)), {}, 100);
 }
 
 TEST_CASE("exact trigonometry matches the sincos at every stage", "[batch]") {

@@ -38,6 +38,10 @@ struct DirectLanes {
   }
   int size() const { return 3 * robots + 2; }
   int integrals() const { return 3 * robots; }
+  // The direct method's controls vary within a step; it has no penalty-free step (see PmpLanes).
+  static constexpr bool kFreeSteps = false;
+  OCP_INLINE bool penalty_free(const Liveness&) const { return false; }
+  OCP_INLINE void free_step(V*, V, V&) {}
 
   OCP_INLINE double load(int l, const double* vec, V* z) {
     q[l] = vec;

@@ -145,40 +145,45 @@ void integrate(const LaneProblem& p, LaneFeed& feed, double* work) {
       running |= busy[l];
     }
     if (!running) break;
-    int k_grid[W];
-    for (int l = 0; l < W; ++l) k_grid[l] = step[l] < p.steps ? step[l] : p.steps - 1;
-    const V h_grid = gather(p.h, k_grid), check_grid = gather(p.check, k_grid);
+    V grid;
+    for (int l = 0; l < W; ++l) grid[l] = p.grid[step[l] < p.steps ? step[l] : p.steps - 1];
+    const V h_grid = select(grid < 0.0, -grid, grid);
     const V remaining = t_end - t;
     const V h = select(remaining < h_grid, remaining, h_grid);
-    const auto check = (check_grid != 0.0) | (t + h >= t_end - kTiny);
+    const auto check = (grid < 0.0) | (t + h >= t_end - kTiny);
     if (p.continuous_stop)
       for (int i = 0; i < zs; ++i) z0[i] = z[i];
-    sys.begin_step(z, h, t);
+    const V t_full = t + h;
     Liveness live;
     find_live_terms<R>(p, z, h, live);
-    const V half = 0.5 * h, sixth = h / 6.0;
-    const V t_half = t + 0.5 * h, t_full = t + h;
-    // k1 + 2k2 + 2k3 + k4 summed as it comes, in the scalar path's order.
-    sys.rhs(0, t, z, k, live);
-    for (int i = 0; i < zs; ++i) {
-      acc[i] = k[i];
-      tmp[i] = z[i] + half * k[i];
-    }
-    sys.rhs(1, t_half, tmp, k, live);
-    for (int i = 0; i < zs; ++i) {
-      acc[i] = acc[i] + 2.0 * k[i];
-      tmp[i] = z[i] + half * k[i];
-    }
-    sys.rhs(2, t_half, tmp, k, live);
-    for (int i = 0; i < zs; ++i) {
-      acc[i] = acc[i] + 2.0 * k[i];
-      tmp[i] = z[i] + h * k[i];
-    }
-    sys.rhs(3, t_full, tmp, k, live);
     V finite_probe{};  // x·0 is NaN exactly when x is not finite
-    for (int i = 0; i < zs; ++i) {
-      z[i] += sixth * (acc[i] + k[i]);
-      finite_probe += z[i] * 0.0;
+    if (System::kFreeSteps && sys.penalty_free(live)) {
+      sys.free_step(z, h, finite_probe);
+    } else {
+      sys.begin_step(z, h, t);
+      const V half = 0.5 * h, sixth = h / 6.0;
+      const V t_half = t + 0.5 * h;
+      // k1 + 2k2 + 2k3 + k4 summed as it comes, in the scalar path's order.
+      sys.rhs(0, t, z, k, live);
+      for (int i = 0; i < zs; ++i) {
+        acc[i] = k[i];
+        tmp[i] = z[i] + half * k[i];
+      }
+      sys.rhs(1, t_half, tmp, k, live);
+      for (int i = 0; i < zs; ++i) {
+        acc[i] = acc[i] + 2.0 * k[i];
+        tmp[i] = z[i] + half * k[i];
+      }
+      sys.rhs(2, t_half, tmp, k, live);
+      for (int i = 0; i < zs; ++i) {
+        acc[i] = acc[i] + 2.0 * k[i];
+        tmp[i] = z[i] + h * k[i];
+      }
+      sys.rhs(3, t_full, tmp, k, live);
+      for (int i = 0; i < zs; ++i) {
+        z[i] += sixth * (acc[i] + k[i]);
+        finite_probe += z[i] * 0.0;
+      }
     }
     sys.end_step(z);
     const auto bad = finite_probe != finite_probe;

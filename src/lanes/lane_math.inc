@@ -38,6 +38,17 @@ OCP_INLINE bool any(Mask m) {
 #endif
 }
 
+// x as a value in a register: an expression cannot be fused (-ffp-contract) across this point, so a
+// product stays rounded where another copy of the arithmetic rounds it because it has other uses.
+OCP_INLINE V rounded(V x) {
+#if OCP_LANES == 8
+  asm("" : "+v"(x));
+#else
+  asm("" : "+x"(x));
+#endif
+  return x;
+}
+
 OCP_INLINE V vsqrt(V x) {
   V r;
   for (int l = 0; l < W; ++l) r[l] = __builtin_sqrt(x[l]);  // -fno-math-errno: one instruction
@@ -88,18 +99,4 @@ OCP_INLINE void vsincos_small(V x, V& sin_out, V& cos_out) {
   const V z = x * x;
   sin_out = x + (x * z) * (s3 + z * (s5 + z * (s7 + z * (s9 + z * s11))));
   cos_out = (1.0 - 0.5 * z) + (z * z) * (c4 + z * (c6 + z * (c8 + z * (c10 + z * c12))));
-}
-
-// base[index[l]] in lane l.
-OCP_INLINE V gather(const double* base, const int* index) {
-#if OCP_LANES == 8
-  return (V)_mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF,
-                                     _mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)), base, 8);
-#elif OCP_LANES == 4
-  const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
-  return (V)_mm256_mask_i32gather_pd(_mm256_setzero_pd(), base,
-                                     _mm_loadu_si128(reinterpret_cast<const __m128i*>(index)), all, 8);
-#else
-  return V{base[index[0]], base[index[1]]};
-#endif
 }

@@ -8,6 +8,7 @@
 constexpr int kMaxLiveObstacles = 32;
 struct Liveness {
   bool all = true;
+  bool none = false;                     // no term can be non-zero (all is false then)
   unsigned obstacle[kMaxLiveObstacles];  // bit j: robot j may be inside obstacle o
   unsigned pair[16] = {};                // bit i of pair[j]: robots j < i may be too close
 };
@@ -15,10 +16,12 @@ struct Liveness {
 template <int R>
 OCP_INLINE void find_live_terms(const LaneProblem& p, const V* z, V h, Liveness& live) {
   live.all = !(R > 0 && R <= 16 && p.obstacles <= kMaxLiveObstacles);
+  live.none = false;
   if (live.all) return;
   constexpr int robots = R > 0 ? R : 1;
   V margin[robots];
   for (int j = 0; j < robots; ++j) margin[j] = 1.5 * h * p.max_speed[j] + 1e-9;
+  unsigned any_bits = 0;
   for (int o = 0; o < p.obstacles; ++o) {
     const double* ob = p.obstacle + 3 * o;
     unsigned bits = 0;
@@ -28,6 +31,7 @@ OCP_INLINE void find_live_terms(const LaneProblem& p, const V* z, V h, Liveness&
       if (any(dx * dx + dy * dy <= reach * reach)) bits |= 1u << j;
     }
     live.obstacle[o] = bits;
+    any_bits |= bits;
   }
   for (int j = 0; j < robots; ++j) {
     unsigned bits = 0;
@@ -37,7 +41,9 @@ OCP_INLINE void find_live_terms(const LaneProblem& p, const V* z, V h, Liveness&
       if (any(dx * dx + dy * dy <= reach * reach)) bits |= 1u << i;
     }
     live.pair[j] = bits;
+    any_bits |= bits;
   }
+  live.none = any_bits == 0;
 }
 
 // Σ_j μ²(φ) and Σ μ²(χ) at the stage positions, and (PMP) their gradient added to the costate rates,

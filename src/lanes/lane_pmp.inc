@@ -53,28 +53,80 @@ struct PmpLanes {
 
   // Sample and hold: the modes from the state at the step start, then the stage angles' sines.
   OCP_INLINE void begin_step(const V* z, V h, V) {
+    for (int j = 0; j < robots; ++j) begin_robot(j, z, h);
+  }
+  // Robot j's share of begin_step.
+  OCP_INLINE void begin_robot(int j, const V* z, V h) {
     const int n = 3 * robots;
     const double e0 = p.epsilon0;
+    if (!p.exact_trig) vsincos(z[3 * j + 2], sin0[j], cos0[j]);
+    V s0, s1;
+    Model::switching(cos0[j], sin0[j], z[n + 3 * j], z[n + 3 * j + 1], z[n + 3 * j + 2], s0, s1);
+    const V sigma[2] = {s0, s1};
+    for (int i = 0; i < 2; ++i) {
+      const int c = 2 * j + i;
+      u[c] = select(sigma[i] >= e0, splat(p.upper[c]), select(sigma[i] <= -e0, splat(p.lower[c]), special[c]));
+    }
+    Model::rates(u[2 * j], u[2 * j + 1], v[j], w[j]);
+    if (p.exact_trig) {
+      // θ̇ = ω is constant over the step, so the stage angles are θ₀ + ωh/2 and θ₀ + ωh exactly.
+      V sh, ch;
+      turn(p, 0.5 * h * w[j], sh, ch);
+      cos_half[j] = cos0[j] * ch - sin0[j] * sh;
+      sin_half[j] = sin0[j] * ch + cos0[j] * sh;
+      const V cf = 1.0 - 2.0 * sh * sh, sf = 2.0 * sh * ch;
+      cos_full[j] = cos0[j] * cf - sin0[j] * sf;
+      sin_full[j] = sin0[j] * cf + cos0[j] * sf;
+    }
+  }
+
+  // Whether the step may take free_step: every penalty term is provably zero in every lane.
+  static constexpr bool kFreeSteps = true;
+  OCP_INLINE bool penalty_free(const Liveness& live) const {
+    return live.none && p.exact_trig && p.penalty_free_steps;
+  }
+
+  // The whole RK4 step (begin_step, the four rhs calls and the combination of integrate) when no
+  // penalty term is live, robot by robot: without penalties the robots do not interact, so one
+  // robot's stage values stay in registers instead of all robots' four stages at once (which spill).
+  // The dropped terms are exact zeros, and what remains is the full step's arithmetic on the same
+  // operands in the same order, so the result is bit-identical:
+  //  - ψx, ψy have zero rates: each stage point is ψ + (h/2)·0 = ψ + 0 (+0 for −0, hence the add),
+  //    and so is the step's end; the penalty integrals gain +0 and stay as they are (they are ≥ +0);
+  //  - stages 2 and 3 see the same angle θ₀ + ωh/2 and the same ψ, so k3 = k2 exactly.
+  // Adds x·0 of the new state to probe (NaN when x is not finite), as integrate does.
+  OCP_INLINE void free_step(V* z, V h, V& probe) {
+    const int n = 3 * robots;
+    const V sixth = h / 6.0;
     for (int j = 0; j < robots; ++j) {
-      if (!p.exact_trig) vsincos(z[3 * j + 2], sin0[j], cos0[j]);
-      V s0, s1;
-      Model::switching(cos0[j], sin0[j], z[n + 3 * j], z[n + 3 * j + 1], z[n + 3 * j + 2], s0, s1);
-      const V sigma[2] = {s0, s1};
-      for (int i = 0; i < 2; ++i) {
-        const int c = 2 * j + i;
-        u[c] = select(sigma[i] >= e0, splat(p.upper[c]), select(sigma[i] <= -e0, splat(p.lower[c]), special[c]));
-      }
-      Model::rates(u[2 * j], u[2 * j + 1], v[j], w[j]);
-      if (p.exact_trig) {
-        // θ̇ = ω is constant over the step, so the stage angles are θ₀ + ωh/2 and θ₀ + ωh exactly.
-        V sh, ch;
-        turn(p, 0.5 * h * w[j], sh, ch);
-        cos_half[j] = cos0[j] * ch - sin0[j] * sh;
-        sin_half[j] = sin0[j] * ch + cos0[j] * sh;
-        const V cf = 1.0 - 2.0 * sh * sh, sf = 2.0 * sh * ch;
-        cos_full[j] = cos0[j] * cf - sin0[j] * sf;
-        sin_full[j] = sin0[j] * cf + cos0[j] * sf;
-      }
+      begin_robot(j, z, h);
+      const V vj = v[j], wj = w[j];
+      const V px = z[n + 3 * j] + 0.0, py = z[n + 3 * j + 1] + 0.0;  // ψ at stages 2-4 and at the end
+      // The full step computes the stage rates in rhs, whose penalty branches end the basic block,
+      // so -ffp-contract (which fuses only within one block) leaves every rate a rounded product;
+      // the barriers keep it from fusing them into the additions here.
+      const V kx1 = rounded(vj * cos0[j]), ky1 = rounded(vj * sin0[j]);
+      const V kp1 = rounded(vj * (z[n + 3 * j] * sin0[j] - z[n + 3 * j + 1] * cos0[j]));
+      const V kx2 = rounded(vj * cos_half[j]), ky2 = rounded(vj * sin_half[j]);
+      const V kp2 = rounded(vj * (px * sin_half[j] - py * cos_half[j]));
+      const V kx4 = rounded(vj * cos_full[j]), ky4 = rounded(vj * sin_full[j]);
+      const V kp4 = rounded(vj * (px * sin_full[j] - py * cos_full[j]));
+      V ax = kx1, ay = ky1, at = wj, ap = kp1;  // k1 + 2k2 + 2k3 (+ k4 below), in integrate's order
+      ax = ax + 2.0 * kx2;
+      ay = ay + 2.0 * ky2;
+      at = at + 2.0 * wj;
+      ap = ap + 2.0 * kp2;
+      ax = ax + 2.0 * kx2;
+      ay = ay + 2.0 * ky2;
+      at = at + 2.0 * wj;
+      ap = ap + 2.0 * kp2;
+      z[3 * j] += sixth * (ax + kx4);
+      z[3 * j + 1] += sixth * (ay + ky4);
+      z[3 * j + 2] += sixth * (at + wj);
+      z[n + 3 * j] = px;
+      z[n + 3 * j + 1] = py;
+      z[n + 3 * j + 2] += sixth * (ap + kp4);
+      for (int i = 0; i < 3; ++i) probe += z[3 * j + i] * 0.0 + z[n + 3 * j + i] * 0.0;
     }
   }
   OCP_INLINE void end_step(const V*) {

@@ -36,13 +36,14 @@ struct LaneProblem {
   int nodes = 0;            // direct: K
   double node_dt = 0.0;     // direct: Δt
   // The RK4 step grid, the same for every vector until its own t_lim clamps the last step:
-  // step k has length h[k] and tests the early stop if check[k] (or if it is the last).
+  // step k has length |grid[k]| and tests the early stop if grid[k] < 0 (or if it is the last).
+  // One number per step, so that a lane's step costs one scalar load (a vector gather is slow).
   int steps = 0;
-  const double* h = nullptr;
-  const double* check = nullptr;  // 1 or 0
+  const double* grid = nullptr;
   bool continuous_stop = false;  // stop_check_dt = 0: the crossing is interpolated
   bool exact_trig = true;        // carry (cos θ, sin θ) by angle addition
   bool small_turns = false;      // every turn within a step is at most 0.2 rad (rk4_dt·|ω|max)
+  bool penalty_free_steps = true;  // PMP, exact_trig: steps without live penalty terms robot by robot
 };
 
 // What one evaluation ends with; the final z (x, then the two penalty integrals) goes to a buffer.
