@@ -99,7 +99,7 @@ void measure(const std::string& label, Problem problem, Method method, double dt
   auto run = [&](SimdLevel level, bool exact, bool penalty_free) {
     BatchKernelOptions options;
     options.exact_trig = exact;
-    options.penalty_free_steps = penalty_free;
+    options.robot_steps = penalty_free;
     options.level = level;
     const auto kernel = BatchKernel::make(*ev, problem.integrator, options);
     std::string path =

@@ -153,7 +153,7 @@ class HeadingKernel final : public BatchKernel {
     p.grid = grid_.data();
     p.continuous_stop = settings.stop_check_dt == 0.0;
     p.exact_trig = options.exact_trig;
-    p.penalty_free_steps = options.penalty_free_steps;
+    p.robot_steps = options.robot_steps;
     p.small_turns = settings.rk4_dt * max_turn <= 0.2;
   }
 

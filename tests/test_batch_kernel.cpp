@@ -190,11 +190,11 @@ TEST_CASE("a vector's result does not depend on its batch or lane", "[batch]") {
   }
 }
 
-// The steps taken robot by robot when no penalty term can be live leave out only exact zeros and
-// must give the full step's bits (rounding included: see PmpLanes::free_step). Random vectors
+// The steps taken robot by robot when no collision term can be live leave out only exact zeros and
+// must give the full step's bits (rounding included: see PmpLanes::robot_steps). Random vectors
 // cross obstacles' reach and leave it again; vectors near an optimum stop early; larger groups mix
-// free and full steps in every lane.
-TEST_CASE("steps without live penalty terms are bit-identical to full steps", "[batch]") {
+// robot-by-robot and full steps.
+TEST_CASE("steps taken robot by robot are bit-identical to full steps", "[batch]") {
   auto same_bits = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
   auto check = [&](const Problem& p, const std::vector<std::vector<double>>& extra, int count) {
     const auto ev = make_evaluator(p, Method::kPmp);
@@ -204,7 +204,7 @@ TEST_CASE("steps without live penalty terms are bit-identical to full steps", "[
     for (SimdLevel level : supported_levels()) {
       BatchKernelOptions full, robot_by_robot;
       full.level = robot_by_robot.level = level;
-      full.penalty_free_steps = false;
+      full.robot_steps = false;
       const auto a_kernel = BatchKernel::make(*ev, p.integrator, full);
       const auto b_kernel = BatchKernel::make(*ev, p.integrator, robot_by_robot);
       std::vector<Evaluation> a(qs.size()), b(qs.size());

@@ -30,10 +30,10 @@ struct BatchKernelOptions {
   // over a step under sample and hold) instead of a sincos at every stage.
   bool exact_trig = true;
   std::optional<SimdLevel> level;  // default: best_simd_level()
-  // Integrate a step in which no penalty term can be non-zero in any lane robot by robot, with the
-  // zero terms left out (PMP with exact_trig). Bit-identical to the full step, which false forces
-  // (kept for the tests and the benchmark's side-by-side column).
-  bool penalty_free_steps = true;
+  // Integrate a step in which no collision term can be non-zero in any lane robot by robot, with
+  // the zero terms left out (PMP with exact trigonometry, groups of 2, 4, 8 or 16). Bit-identical to
+  // the full step, which false forces (kept for the tests and the benchmark's side-by-side column).
+  bool robot_steps = true;
 };
 
 // A supply of search vectors that may grow as results come in (a walk's next step depends on its

@@ -39,9 +39,9 @@ struct DirectLanes {
   int size() const { return 3 * robots + 2; }
   int integrals() const { return 3 * robots; }
   // The direct method's controls vary within a step; it has no penalty-free step (see PmpLanes).
-  static constexpr bool kFreeSteps = false;
-  OCP_INLINE bool penalty_free(const Liveness&) const { return false; }
-  OCP_INLINE void free_step(V*, V, V&) {}
+  static constexpr bool kRobotSteps = false;
+  OCP_INLINE bool robot_by_robot(const Liveness&) const { return false; }
+  OCP_INLINE void robot_steps(V*, V, V&, const Liveness&) {}
 
   OCP_INLINE double load(int l, const double* vec, V* z) {
     q[l] = vec;

@@ -157,8 +157,8 @@ void integrate(const LaneProblem& p, LaneFeed& feed, double* work) {
     Liveness live;
     find_live_terms<R>(p, z, h, live);
     V finite_probe{};  // x·0 is NaN exactly when x is not finite
-    if (System::kFreeSteps && sys.penalty_free(live)) {
-      sys.free_step(z, h, finite_probe);
+    if (System::kRobotSteps && sys.robot_by_robot(live)) {
+      sys.robot_steps(z, h, finite_probe, live);
     } else {
       sys.begin_step(z, h, t);
       const V half = 0.5 * h, sixth = h / 6.0;

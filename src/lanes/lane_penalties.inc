@@ -8,7 +8,7 @@
 constexpr int kMaxLiveObstacles = 32;
 struct Liveness {
   bool all = true;
-  bool none = false;                     // no term can be non-zero (all is false then)
+  bool pairs = true;                     // some collision term may be non-zero (or all)
   unsigned obstacle[kMaxLiveObstacles];  // bit j: robot j may be inside obstacle o
   unsigned pair[16] = {};                // bit i of pair[j]: robots j < i may be too close
 };
@@ -16,12 +16,12 @@ struct Liveness {
 template <int R>
 OCP_INLINE void find_live_terms(const LaneProblem& p, const V* z, V h, Liveness& live) {
   live.all = !(R > 0 && R <= 16 && p.obstacles <= kMaxLiveObstacles);
-  live.none = false;
+  live.pairs = true;
   if (live.all) return;
   constexpr int robots = R > 0 ? R : 1;
   V margin[robots];
   for (int j = 0; j < robots; ++j) margin[j] = 1.5 * h * p.max_speed[j] + 1e-9;
-  unsigned any_bits = 0;
+  unsigned any_pair = 0;
   for (int o = 0; o < p.obstacles; ++o) {
     const double* ob = p.obstacle + 3 * o;
     unsigned bits = 0;
@@ -31,7 +31,6 @@ OCP_INLINE void find_live_terms(const LaneProblem& p, const V* z, V h, Liveness&
       if (any(dx * dx + dy * dy <= reach * reach)) bits |= 1u << j;
     }
     live.obstacle[o] = bits;
-    any_bits |= bits;
   }
   for (int j = 0; j < robots; ++j) {
     unsigned bits = 0;
@@ -41,9 +40,9 @@ OCP_INLINE void find_live_terms(const LaneProblem& p, const V* z, V h, Liveness&
       if (any(dx * dx + dy * dy <= reach * reach)) bits |= 1u << i;
     }
     live.pair[j] = bits;
-    any_bits |= bits;
+    any_pair |= bits;
   }
-  live.none = any_bits == 0;
+  live.pairs = any_pair != 0;
 }
 
 // Σ_j μ²(φ) and Σ μ²(χ) at the stage positions, and (PMP) their gradient added to the costate rates,

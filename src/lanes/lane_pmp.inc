@@ -80,54 +80,145 @@ struct PmpLanes {
     }
   }
 
-  // Whether the step may take free_step: every penalty term is provably zero in every lane.
-  static constexpr bool kFreeSteps = true;
-  OCP_INLINE bool penalty_free(const Liveness& live) const {
-    return live.none && p.exact_trig && p.penalty_free_steps;
+  // Whether the step is taken robot by robot (robot_steps): no collision term can be non-zero in
+  // any lane, so the robots interact only through the penalty integrals.
+  static constexpr bool kRobotSteps = R > 0;
+  static constexpr int kRobotStepObstacles = 8;
+  OCP_INLINE bool robot_by_robot(const Liveness& live) const {
+    return kRobotSteps && !live.all && !live.pairs && p.exact_trig && p.robot_steps &&
+           p.obstacles <= kRobotStepObstacles;
   }
 
-  // The whole RK4 step (begin_step, the four rhs calls and the combination of integrate) when no
-  // penalty term is live, robot by robot: without penalties the robots do not interact, so one
-  // robot's stage values stay in registers instead of all robots' four stages at once (which spill).
-  // The dropped terms are exact zeros, and what remains is the full step's arithmetic on the same
-  // operands in the same order, so the result is bit-identical:
-  //  - ψx, ψy have zero rates: each stage point is ψ + (h/2)·0 = ψ + 0 (+0 for −0, hence the add),
-  //    and so is the step's end; the penalty integrals gain +0 and stay as they are (they are ≥ +0);
-  //  - stages 2 and 3 see the same angle θ₀ + ωh/2 and the same ψ, so k3 = k2 exactly.
+  // The whole RK4 step (begin_step, the four rhs calls and the combination in integrate) robot by
+  // robot: one robot's stage values stay in registers, where the full step holds all robots' four
+  // stages at once and spills. It performs the full step's arithmetic on the same operands in the
+  // same order, without the terms that are exact zeros, so the result is bit-identical:
+  //  - a robot with no live obstacle term has zero ψx, ψy rates: each stage point is ψ + (h/2)·0 =
+  //    ψ + 0 (+0 for −0, hence the add), and so is the step's end; stages 2 and 3 then see the same
+  //    angle θ₀ + ωh/2 and the same ψ, so k3 = k2 exactly (free_robot);
+  //  - a robot with live obstacle terms takes the four stages of its own six states (obstacle_robot);
+  //    its μ at each stage are kept, and the obstacle integral sums them afterwards in the order of
+  //    penalties() (obstacles outer, robots inner);
+  //  - the collision integral gains +0 and stays as it is (it is ≥ +0), and so does the obstacle
+  //    integral when no obstacle term is live.
+  // Rounding: the full step computes the stage rates in rhs, whose penalty branches end the basic
+  // block, and -ffp-contract fuses a product into an addition only within one block, so there every
+  // rate is a rounded product; rounded() keeps the products here from being fused instead.
   // Adds x·0 of the new state to probe (NaN when x is not finite), as integrate does.
-  OCP_INLINE void free_step(V* z, V h, V& probe) {
+  OCP_INLINE void robot_steps(V* z, V h, V& probe, const Liveness& live) {
+    constexpr int kR = R > 0 ? R : 1;
+    V mu[4][kRobotStepObstacles][kR];  // live obstacle terms' μ per stage, obstacle and robot
+    unsigned any_obstacle = 0;
+    for (int j = 0; j < robots; ++j) {
+      unsigned near = 0;  // bit o: obstacle o's term may be non-zero for robot j
+      for (int o = 0; o < p.obstacles; ++o) near |= (live.obstacle[o] >> j & 1u) << o;
+      any_obstacle |= near;
+      begin_robot(j, z, h);
+      if (near == 0)
+        free_robot(j, z, h, probe);
+      else
+        obstacle_robot(j, z, h, near, mu, probe);
+    }
+    if (any_obstacle == 0) return;
+    V k[4];  // Σ μ²(φ) at the four stages
+    for (int stage = 0; stage < 4; ++stage) {
+      V sum{};
+      for (int o = 0; o < p.obstacles; ++o)
+        for (int j = 0; j < robots; ++j)
+          if (live.obstacle[o] >> j & 1u) sum += mu[stage][o][j] * mu[stage][o][j];
+      k[stage] = sum;
+    }
+    V& integral = z[6 * robots];
+    V acc = k[0];
+    acc = acc + 2.0 * k[1];
+    acc = acc + 2.0 * k[2];
+    integral += (h / 6.0) * (acc + k[3]);
+    probe += integral * 0.0;
+  }
+
+  // Robot j's step when none of its penalty terms can be non-zero (after begin_robot).
+  OCP_INLINE void free_robot(int j, V* z, V h, V& probe) {
     const int n = 3 * robots;
     const V sixth = h / 6.0;
-    for (int j = 0; j < robots; ++j) {
-      begin_robot(j, z, h);
-      const V vj = v[j], wj = w[j];
-      const V px = z[n + 3 * j] + 0.0, py = z[n + 3 * j + 1] + 0.0;  // ψ at stages 2-4 and at the end
-      // The full step computes the stage rates in rhs, whose penalty branches end the basic block,
-      // so -ffp-contract (which fuses only within one block) leaves every rate a rounded product;
-      // the barriers keep it from fusing them into the additions here.
-      const V kx1 = rounded(vj * cos0[j]), ky1 = rounded(vj * sin0[j]);
-      const V kp1 = rounded(vj * (z[n + 3 * j] * sin0[j] - z[n + 3 * j + 1] * cos0[j]));
-      const V kx2 = rounded(vj * cos_half[j]), ky2 = rounded(vj * sin_half[j]);
-      const V kp2 = rounded(vj * (px * sin_half[j] - py * cos_half[j]));
-      const V kx4 = rounded(vj * cos_full[j]), ky4 = rounded(vj * sin_full[j]);
-      const V kp4 = rounded(vj * (px * sin_full[j] - py * cos_full[j]));
-      V ax = kx1, ay = ky1, at = wj, ap = kp1;  // k1 + 2k2 + 2k3 (+ k4 below), in integrate's order
-      ax = ax + 2.0 * kx2;
-      ay = ay + 2.0 * ky2;
-      at = at + 2.0 * wj;
-      ap = ap + 2.0 * kp2;
-      ax = ax + 2.0 * kx2;
-      ay = ay + 2.0 * ky2;
-      at = at + 2.0 * wj;
-      ap = ap + 2.0 * kp2;
-      z[3 * j] += sixth * (ax + kx4);
-      z[3 * j + 1] += sixth * (ay + ky4);
-      z[3 * j + 2] += sixth * (at + wj);
-      z[n + 3 * j] = px;
-      z[n + 3 * j + 1] = py;
-      z[n + 3 * j + 2] += sixth * (ap + kp4);
-      for (int i = 0; i < 3; ++i) probe += z[3 * j + i] * 0.0 + z[n + 3 * j + i] * 0.0;
-    }
+    const V vj = v[j], wj = w[j];
+    const V px = z[n + 3 * j] + 0.0, py = z[n + 3 * j + 1] + 0.0;  // ψ at stages 2-4 and at the end
+    const V kx1 = rounded(vj * cos0[j]), ky1 = rounded(vj * sin0[j]);
+    const V kp1 = rounded(vj * (z[n + 3 * j] * sin0[j] - z[n + 3 * j + 1] * cos0[j]));
+    const V kx2 = rounded(vj * cos_half[j]), ky2 = rounded(vj * sin_half[j]);
+    const V kp2 = rounded(vj * (px * sin_half[j] - py * cos_half[j]));
+    const V kx4 = rounded(vj * cos_full[j]), ky4 = rounded(vj * sin_full[j]);
+    const V kp4 = rounded(vj * (px * sin_full[j] - py * cos_full[j]));
+    V ax = kx1, ay = ky1, at = wj, ap = kp1;  // k1 + 2k2 + 2k3 (+ k4 below), in integrate's order
+    ax = ax + 2.0 * kx2;
+    ay = ay + 2.0 * ky2;
+    at = at + 2.0 * wj;
+    ap = ap + 2.0 * kp2;
+    ax = ax + 2.0 * kx2;
+    ay = ay + 2.0 * ky2;
+    at = at + 2.0 * wj;
+    ap = ap + 2.0 * kp2;
+    z[3 * j] += sixth * (ax + kx4);
+    z[3 * j + 1] += sixth * (ay + ky4);
+    z[3 * j + 2] += sixth * (at + wj);
+    z[n + 3 * j] = px;
+    z[n + 3 * j + 1] = py;
+    z[n + 3 * j + 2] += sixth * (ap + kp4);
+    for (int i = 0; i < 3; ++i) probe += z[3 * j + i] * 0.0 + z[n + 3 * j + i] * 0.0;
+  }
+
+  // Robot j's step when some of its obstacle terms (bits of near) may be non-zero, but no collision
+  // term (after begin_robot): rhs and penalties() restricted to its states, the RK4 combination of
+  // integrate on them. Writes the terms' μ to mu[stage][o][j].
+  OCP_INLINE void obstacle_robot(int j, V* z, V h, unsigned near, V (*mu)[kRobotStepObstacles][R > 0 ? R : 1],
+                                 V& probe) {
+    const int n = 3 * robots;
+    const V half = 0.5 * h, sixth = h / 6.0;
+    const V vj = v[j], wj = w[j];
+    const double four_a = 4.0 * p.a;
+    const V x = z[3 * j], y = z[3 * j + 1], px = z[n + 3 * j], py = z[n + 3 * j + 1];
+    V kx, ky, kpx, kpy, kp;
+    // Robot j's rates at a stage point, as rhs with penalties().
+    auto rates = [&](int stage, V sx, V sy, V spx, V spy, V c, V s) {
+      kx = rounded(vj * c);
+      ky = rounded(vj * s);
+      kp = rounded(vj * (spx * s - spy * c));
+      kpx = V{};
+      kpy = V{};
+      for (int o = 0; o < p.obstacles; ++o) {
+        if (!(near >> o & 1u)) continue;
+        const double* ob = p.obstacle + 3 * o;
+        const V dx = ob[0] - sx, dy = ob[1] - sy;
+        const V phi = ob[2] * ob[2] - dx * dx - dy * dy;
+        const V m = select(phi > 0.0, phi, V{});
+        mu[stage][o][j] = m;
+        kpx += four_a * m * dx;
+        kpy += four_a * m * dy;
+      }
+    };
+    rates(0, x, y, px, py, cos0[j], sin0[j]);
+    V ax = kx, ay = ky, at = wj, apx = kpx, apy = kpy, ap = kp;
+    rates(1, x + half * kx, y + half * ky, px + half * kpx, py + half * kpy, cos_half[j], sin_half[j]);
+    ax = ax + 2.0 * kx;
+    ay = ay + 2.0 * ky;
+    at = at + 2.0 * wj;
+    apx = apx + 2.0 * kpx;
+    apy = apy + 2.0 * kpy;
+    ap = ap + 2.0 * kp;
+    rates(2, x + half * kx, y + half * ky, px + half * kpx, py + half * kpy, cos_half[j], sin_half[j]);
+    ax = ax + 2.0 * kx;
+    ay = ay + 2.0 * ky;
+    at = at + 2.0 * wj;
+    apx = apx + 2.0 * kpx;
+    apy = apy + 2.0 * kpy;
+    ap = ap + 2.0 * kp;
+    rates(3, x + h * kx, y + h * ky, px + h * kpx, py + h * kpy, cos_full[j], sin_full[j]);
+    z[3 * j] += sixth * (ax + kx);
+    z[3 * j + 1] += sixth * (ay + ky);
+    z[3 * j + 2] += sixth * (at + wj);
+    z[n + 3 * j] += sixth * (apx + kpx);
+    z[n + 3 * j + 1] += sixth * (apy + kpy);
+    z[n + 3 * j + 2] += sixth * (ap + kp);
+    for (int i = 0; i < 3; ++i) probe += z[3 * j + i] * 0.0 + z[n + 3 * j + i] * 0.0;
   }
   OCP_INLINE void end_step(const V*) {
     if (!p.exact_trig) return;

@@ -43,7 +43,7 @@ struct LaneProblem {
   bool continuous_stop = false;  // stop_check_dt = 0: the crossing is interpolated
   bool exact_trig = true;        // carry (cos θ, sin θ) by angle addition
   bool small_turns = false;      // every turn within a step is at most 0.2 rad (rk4_dt·|ω|max)
-  bool penalty_free_steps = true;  // PMP, exact_trig: steps without live penalty terms robot by robot
+  bool robot_steps = true;       // PMP, exact_trig: steps without live collision terms robot by robot
 };
 
 // What one evaluation ends with; the final z (x, then the two penalty integrals) goes to a buffer.
