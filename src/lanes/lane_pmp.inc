@@ -5,7 +5,8 @@ template <class Model, int R>
 struct PmpLanes {
   static constexpr int kSize = R > 0 ? 6 * R + 2 : 0;
   const LaneProblem& p;
-  const int robots;
+  const int group;  // the group size; robots() is R when fixed at compile time
+  OCP_INLINE int robots() const { return R > 0 ? R : group; }
   Store<2 * R> special_, u_;
   Store<R> v_, w_, cos0_, sin0_, cos_half_, sin_half_, cos_full_, sin_full_;
   V *special, *u, *v, *w;   // per lane: special values (m), held controls (m), rates (robots)
@@ -13,24 +14,24 @@ struct PmpLanes {
   V *cos_half, *sin_half;   // at θ + ωh/2 (stages 2 and 3)
   V *cos_full, *sin_full;   // at θ + ωh (stage 4)
 
-  PmpLanes(const LaneProblem& problem, Carver& c) : p(problem), robots(R > 0 ? R : problem.robots) {
+  PmpLanes(const LaneProblem& problem, Carver& c) : p(problem), group(problem.robots) {
     special = special_.data(c, p.m);
     u = u_.data(c, p.m);
-    v = v_.data(c, robots);
-    w = w_.data(c, robots);
-    cos0 = cos0_.data(c, robots);
-    sin0 = sin0_.data(c, robots);
-    cos_half = cos_half_.data(c, robots);
-    sin_half = sin_half_.data(c, robots);
-    cos_full = cos_full_.data(c, robots);
-    sin_full = sin_full_.data(c, robots);
+    v = v_.data(c, robots());
+    w = w_.data(c, robots());
+    cos0 = cos0_.data(c, robots());
+    sin0 = sin0_.data(c, robots());
+    cos_half = cos_half_.data(c, robots());
+    sin_half = sin_half_.data(c, robots());
+    cos_full = cos_full_.data(c, robots());
+    sin_full = sin_full_.data(c, robots());
   }
-  int size() const { return 6 * robots + 2; }
-  int integrals() const { return 6 * robots; }
+  int size() const { return 6 * robots() + 2; }
+  int integrals() const { return 6 * robots(); }
 
   // Writes z(0) of vector q into lane l; returns t_lim.
   OCP_INLINE double load(int l, const double* q, V* z) {
-    const int n = 3 * robots;
+    const int n = 3 * robots();
     double norm2 = 0.0;
     for (int i = 0; i < n; ++i) norm2 += q[i] * q[i];
     const double inv = norm2 > 0.0 ? 1.0 / __builtin_sqrt(norm2) : 0.0;  // (16): ψ(0) on the unit sphere
@@ -40,11 +41,11 @@ struct PmpLanes {
     }
     z[2 * n] = put(z[2 * n], l, 0.0);
     z[2 * n + 1] = put(z[2 * n + 1], l, 0.0);
-    for (int i = 0; i < 2 * robots; ++i) {
+    for (int i = 0; i < 2 * robots(); ++i) {
       const double s = q[n + 1 + i];
       special[i] = put(special[i], l, s < p.lower[i] ? p.lower[i] : (p.upper[i] < s ? p.upper[i] : s));
     }
-    for (int j = 0; j < robots; ++j) {
+    for (int j = 0; j < robots(); ++j) {
       cos0[j] = put(cos0[j], l, __builtin_cos(p.x0[3 * j + 2]));
       sin0[j] = put(sin0[j], l, __builtin_sin(p.x0[3 * j + 2]));
     }
@@ -53,11 +54,11 @@ struct PmpLanes {
 
   // Sample and hold: the modes from the state at the step start, then the stage angles' sines.
   OCP_INLINE void begin_step(const V* z, V h, V) {
-    for (int j = 0; j < robots; ++j) begin_robot(j, z, h);
+    for (int j = 0; j < robots(); ++j) begin_robot(j, z, h);
   }
   // Robot j's share of begin_step.
   OCP_INLINE void begin_robot(int j, const V* z, V h) {
-    const int n = 3 * robots;
+    const int n = 3 * robots();
     const double e0 = p.epsilon0;
     if (!p.exact_trig) vsincos(z[3 * j + 2], sin0[j], cos0[j]);
     V s0, s1;
@@ -109,7 +110,7 @@ struct PmpLanes {
     constexpr int kR = R > 0 ? R : 1;
     V mu[4][kRobotStepObstacles][kR];  // live obstacle terms' μ per stage, obstacle and robot
     unsigned any_obstacle = 0;
-    for (int j = 0; j < robots; ++j) {
+    for (int j = 0; j < robots(); ++j) {
       unsigned near = 0;  // bit o: obstacle o's term may be non-zero for robot j
       for (int o = 0; o < p.obstacles; ++o) near |= (live.obstacle[o] >> j & 1u) << o;
       any_obstacle |= near;
@@ -124,11 +125,11 @@ struct PmpLanes {
     for (int stage = 0; stage < 4; ++stage) {
       V sum{};
       for (int o = 0; o < p.obstacles; ++o)
-        for (int j = 0; j < robots; ++j)
+        for (int j = 0; j < robots(); ++j)
           if (live.obstacle[o] >> j & 1u) sum += mu[stage][o][j] * mu[stage][o][j];
       k[stage] = sum;
     }
-    V& integral = z[6 * robots];
+    V& integral = z[6 * robots()];
     V acc = k[0];
     acc = acc + 2.0 * k[1];
     acc = acc + 2.0 * k[2];
@@ -138,7 +139,7 @@ struct PmpLanes {
 
   // Robot j's step when none of its penalty terms can be non-zero (after begin_robot).
   OCP_INLINE void free_robot(int j, V* z, V h, V& probe) {
-    const int n = 3 * robots;
+    const int n = 3 * robots();
     const V sixth = h / 6.0;
     const V vj = v[j], wj = w[j];
     const V px = z[n + 3 * j] + 0.0, py = z[n + 3 * j + 1] + 0.0;  // ψ at stages 2-4 and at the end
@@ -171,7 +172,7 @@ struct PmpLanes {
   // integrate on them. Writes the terms' μ to mu[stage][o][j].
   OCP_INLINE void obstacle_robot(int j, V* z, V h, unsigned near, V (*mu)[kRobotStepObstacles][R > 0 ? R : 1],
                                  V& probe) {
-    const int n = 3 * robots;
+    const int n = 3 * robots();
     const V half = 0.5 * h, sixth = h / 6.0;
     const V vj = v[j], wj = w[j];
     const double four_a = 4.0 * p.a;
@@ -222,7 +223,7 @@ struct PmpLanes {
   }
   OCP_INLINE void end_step(const V*) {
     if (!p.exact_trig) return;
-    for (int j = 0; j < robots; ++j) {
+    for (int j = 0; j < robots(); ++j) {
       cos0[j] = cos_full[j];
       sin0[j] = sin_full[j];
     }
@@ -230,9 +231,9 @@ struct PmpLanes {
 
   // k = f(zs) at stage 0 (start), 1 (the two midpoints) or 2 (end).
   OCP_INLINE void rhs(int call, V, const V* zs, V* k, const Liveness& live) {
-    const int n = 3 * robots;
+    const int n = 3 * robots();
     const int stage = call == 0 ? 0 : (call == 3 ? 2 : 1);  // start, the two midpoints, end
-    for (int j = 0; j < robots; ++j) {
+    for (int j = 0; j < robots(); ++j) {
       V c, s;
       if (!p.exact_trig) {
         if (stage == 0) {
