@@ -142,6 +142,24 @@ class HeadingKernel final : public BatchKernel {
       max_turn = std::max(max_turn, model == lanes::HeadingModel::kDifferentialDrive ? 0.5 * (u0 + u1) : u1);
     }
     p.max_speed = max_speed_.data();
+    double h_max = 0.0;
+    for (double h : grid_) h_max = std::max(h_max, std::abs(h));
+    const int robots = g.robot_count();
+    std::vector<double> margin(robots);
+    for (int j = 0; j < robots; ++j) margin[j] = 1.5 * h_max * max_speed_[j] + 1e-9;
+    for (int o = 0; o < p.obstacles; ++o)
+      for (int j = 0; j < robots; ++j) {
+        const double reach = obstacles_[3 * o + 2] + margin[j];
+        obstacle_reach2_.push_back(reach * reach);
+      }
+    pair_reach2_.assign(static_cast<std::size_t>(robots) * robots, 0.0);
+    for (int j = 0; j < robots; ++j)
+      for (int i = 0; i < robots; ++i) {
+        const double reach = p.min_distance + margin[j] + margin[i];
+        pair_reach2_[static_cast<std::size_t>(robots) * j + i] = reach * reach;
+      }
+    p.obstacle_reach2 = obstacle_reach2_.data();
+    p.pair_reach2 = pair_reach2_.data();
     p.a = pr.cost.a;
     p.b = pr.cost.b;
     p.epsilon = pr.cost.epsilon;
@@ -257,6 +275,7 @@ class HeadingKernel final : public BatchKernel {
   double t_max_ = 0.0;
   std::vector<double> x0_, target_, lower_, upper_, obstacles_, max_speed_;
   std::vector<double> grid_;  // step lengths, negated where the step tests the early stop
+  std::vector<double> obstacle_reach2_, pair_reach2_;
 };
 
 }  // namespace

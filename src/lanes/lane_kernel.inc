@@ -94,6 +94,7 @@ void integrate(const LaneProblem& p, LaneFeed& feed, double* work) {
   double* state = reinterpret_cast<double*>(carve.take((n + 2 + W - 1) / W));
   for (int i = 0; i < zs; ++i) z[i] = z0[i] = V{};
   V t{}, t_end{}, g0{};
+  V active{};  // 1 in the lanes that hold a vector (busy), else 0
   int vec[W], step[W];
   bool busy[W];
   for (int l = 0; l < W; ++l) {
@@ -104,6 +105,7 @@ void integrate(const LaneProblem& p, LaneFeed& feed, double* work) {
 
   auto finish = [&](int l, int status, double t_final, long steps) {
     busy[l] = false;
+    active = put(active, l, 0.0);
     LaneOutcome o;
     o.status = status;
     o.steps = steps;
@@ -134,6 +136,7 @@ void integrate(const LaneProblem& p, LaneFeed& feed, double* work) {
       t_end = put(t_end, l, te);
       g0 = put(g0, l, g);
       busy[l] = true;
+      active = put(active, l, 1.0);
       return;
     }
   };
@@ -155,7 +158,7 @@ void integrate(const LaneProblem& p, LaneFeed& feed, double* work) {
       for (int i = 0; i < zs; ++i) z0[i] = z[i];
     const V t_full = t + h;
     Liveness live;
-    find_live_terms<R>(p, z, h, live);
+    find_live_terms<R>(p, z, active != 0.0, live);
     V finite_probe{};  // x·0 is NaN exactly when x is not finite
     if (System::kRobotSteps && sys.robot_by_robot(live)) {
       sys.robot_steps(z, h, finite_probe, live);

@@ -1,10 +1,11 @@
 // The phase-constraint penalties over lanes, and the test that lets a step skip the terms that are
 // zero. Included by lane_kernel.inc inside one instruction set's namespace.
 
-// Which penalty terms can be non-zero anywhere in a step, in any lane: a stage point lies within
-// √2·h·|v|max of the step's start, so a robot farther than r + 1.5·h·|v|max from an obstacle (or two
-// robots farther than d + both margins apart) contribute exact zeros, which the step skips. The
-// result is bit-identical to computing them.
+// Which penalty terms can be non-zero anywhere in a step, in any lane that holds a vector: a stage
+// point lies within √2·h·|v|max of the step's start, so a robot farther than r + 1.5·h·|v|max from
+// an obstacle (or two robots farther than d + both margins apart) contributes exact zeros, which the
+// step skips. The result is bit-identical to computing them. The radii squared are the problem's
+// (LaneProblem::obstacle_reach2, pair_reach2, with the grid's longest step for h).
 constexpr int kMaxLiveObstacles = 32;
 struct Liveness {
   bool all = true;
@@ -13,22 +14,21 @@ struct Liveness {
   unsigned pair[16] = {};                // bit i of pair[j]: robots j < i may be too close
 };
 
-template <int R>
-OCP_INLINE void find_live_terms(const LaneProblem& p, const V* z, V h, Liveness& live) {
+// active: the lanes that hold a vector (an idle lane's stale state must not make terms live).
+template <int R, class Mask>
+OCP_INLINE void find_live_terms(const LaneProblem& p, const V* z, Mask active, Liveness& live) {
   live.all = !(R > 0 && R <= 16 && p.obstacles <= kMaxLiveObstacles);
   live.pairs = true;
   if (live.all) return;
   constexpr int robots = R > 0 ? R : 1;
-  V margin[robots];
-  for (int j = 0; j < robots; ++j) margin[j] = 1.5 * h * p.max_speed[j] + 1e-9;
   unsigned any_pair = 0;
   for (int o = 0; o < p.obstacles; ++o) {
     const double* ob = p.obstacle + 3 * o;
+    const double* reach2 = p.obstacle_reach2 + robots * o;
     unsigned bits = 0;
     for (int j = 0; j < robots; ++j) {
       const V dx = ob[0] - z[3 * j], dy = ob[1] - z[3 * j + 1];
-      const V reach = ob[2] + margin[j];
-      if (any(dx * dx + dy * dy <= reach * reach)) bits |= 1u << j;
+      if (any(active & (dx * dx + dy * dy <= reach2[j]))) bits |= 1u << j;
     }
     live.obstacle[o] = bits;
   }
@@ -36,8 +36,7 @@ OCP_INLINE void find_live_terms(const LaneProblem& p, const V* z, V h, Liveness&
     unsigned bits = 0;
     for (int i = j + 1; i < robots; ++i) {
       const V dx = z[3 * j] - z[3 * i], dy = z[3 * j + 1] - z[3 * i + 1];
-      const V reach = p.min_distance + margin[j] + margin[i];
-      if (any(dx * dx + dy * dy <= reach * reach)) bits |= 1u << i;
+      if (any(active & (dx * dx + dy * dy <= p.pair_reach2[robots * j + i]))) bits |= 1u << i;
     }
     live.pair[j] = bits;
     any_pair |= bits;

@@ -29,6 +29,11 @@ struct LaneProblem {
   const double* obstacle = nullptr;  // x, y, r per obstacle
   double min_distance = 0.0;
   const double* max_speed = nullptr;  // per robot: the largest |v| the control bounds allow
+  // The reach of the penalty terms over one step of at most the grid's longest step h (see
+  // find_live_terms), squared: (r_o + m_j)² at [o·robots + j], (d + m_j + m_i)² at [j·robots + i],
+  // with m_j = 1.5·h·max_speed[j] + 1e-9.
+  const double* obstacle_reach2 = nullptr;
+  const double* pair_reach2 = nullptr;
   double a = 0.0, b = 0.0;  // penalty weights in the costate equation
   double epsilon = 0.0;     // early stop Σδ < ε
   double epsilon0 = 0.0;    // special-mode band
