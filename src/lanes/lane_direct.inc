@@ -7,7 +7,9 @@ template <class Model, int R>
 struct DirectLanes {
   static constexpr int kSize = R > 0 ? 3 * R + 2 : 0;
   const LaneProblem& p;
-  const int group;  // the group size; robots() is R when fixed at compile time
+  const int group;  // the group size, read only when R = 0
+  // The group size as a constant when R is fixed: a member read would be reloaded after every call
+  // out of the step (the lane refill), and the per-robot loops would not unroll into registers.
   OCP_INLINE int robots() const { return R > 0 ? R : group; }
   const double* q[W];  // each lane's search vector (the caller's batch outlives the call)
   // Per lane, the nodes k, k+1, k+2 of each control around the segment k the step starts in:

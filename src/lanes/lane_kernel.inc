@@ -160,6 +160,8 @@ void integrate(const LaneProblem& p, LaneFeed& feed, double* work) {
     Liveness live;
     find_live_terms<R>(p, z, active != 0.0, live);
     V finite_probe{};  // x·0 is NaN exactly when x is not finite
+    // Without a live collision term the robots of a PMP step are independent but for the obstacle
+    // integral: the step goes robot by robot, bit-identical to the full step below.
     if (System::kRobotSteps && sys.robot_by_robot(live)) {
       sys.robot_steps(z, h, finite_probe, live);
     } else {

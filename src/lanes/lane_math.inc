@@ -38,8 +38,9 @@ OCP_INLINE bool any(Mask m) {
 #endif
 }
 
-// x as a value in a register: an expression cannot be fused (-ffp-contract) across this point, so a
-// product stays rounded where another copy of the arithmetic rounds it because it has other uses.
+// x, through an empty asm: the compiler cannot see through it, so a product passed here is rounded
+// and not fused (-ffp-contract) into the addition that uses it. Used where a second copy of some
+// arithmetic must round exactly as the first one does (PmpLanes::robot_steps).
 OCP_INLINE V rounded(V x) {
 #if OCP_LANES == 8
   asm("" : "+v"(x));

@@ -5,7 +5,9 @@ template <class Model, int R>
 struct PmpLanes {
   static constexpr int kSize = R > 0 ? 6 * R + 2 : 0;
   const LaneProblem& p;
-  const int group;  // the group size; robots() is R when fixed at compile time
+  const int group;  // the group size, read only when R = 0
+  // The group size as a constant when R is fixed: a member read would be reloaded after every call
+  // out of the step (the lane refill), and the per-robot loops would not unroll into registers.
   OCP_INLINE int robots() const { return R > 0 ? R : group; }
   Store<2 * R> special_, u_;
   Store<R> v_, w_, cos0_, sin0_, cos_half_, sin_half_, cos_full_, sin_full_;
