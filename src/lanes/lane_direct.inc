@@ -93,6 +93,7 @@ struct DirectLanes {
     for (int j = 0; j < robots(); ++j) theta0[j] = z[3 * j + 2];
     V kf, s;
     node_of(t, kf, s);
+    const bool reloaded = any(segment < 0.0);  // some lane has just taken a new vector
     const auto moved = kf != segment;
     if (any(moved)) {
       const int K = p.nodes;
@@ -110,7 +111,18 @@ struct DirectLanes {
       }
       segment = kf;
     }
-    rates_at(t, 0);
+    // The rates at the step start are those at the last step's end: the same time t + h, bit for
+    // bit, and the same node values (a step ends at the latest on the next node, so the segment
+    // moves by at most one and the reload above keeps the nodes the last step read). Only a lane
+    // that has just taken a new vector has none, and then all lanes recompute them (equal bits).
+    if (reloaded) {
+      rates_at(t, 0);
+    } else {
+      for (int j = 0; j < robots(); ++j) {
+        v[j] = v[2 * robots() + j];
+        w[j] = w[2 * robots() + j];
+      }
+    }
     rates_at(t + 0.5 * h, 1);
     rates_at(t + h, 2);
   }
