@@ -142,6 +142,24 @@ class HeadingKernel final : public BatchKernel {
       max_turn = std::max(max_turn, model == lanes::HeadingModel::kDifferentialDrive ? 0.5 * (u0 + u1) : u1);
     }
     p.max_speed = max_speed_.data();
+    double h_max = 0.0;
+    for (double h : grid_) h_max = std::max(h_max, std::abs(h));
+    const int robots = g.robot_count();
+    std::vector<double> margin(robots);
+    for (int j = 0; j < robots; ++j) margin[j] = 1.5 * h_max * max_speed_[j] + 1e-9;
+    for (int o = 0; o < p.obstacles; ++o)
+      for (int j = 0; j < robots; ++j) {
+        const double reach = obstacles_[3 * o + 2] + margin[j];
+        obstacle_reach2_.push_back(reach * reach);
+      }
+    pair_reach2_.assign(static_cast<std::size_t>(robots) * robots, 0.0);
+    for (int j = 0; j < robots; ++j)
+      for (int i = 0; i < robots; ++i) {
+        const double reach = p.min_distance + margin[j] + margin[i];
+        pair_reach2_[static_cast<std::size_t>(robots) * j + i] = reach * reach;
+      }
+    p.obstacle_reach2 = obstacle_reach2_.data();
+    p.pair_reach2 = pair_reach2_.data();
     p.a = pr.cost.a;
     p.b = pr.cost.b;
     p.epsilon = pr.cost.epsilon;
@@ -149,11 +167,11 @@ class HeadingKernel final : public BatchKernel {
     p.t_plus = pmp ? pr.pmp.t_plus : pr.direct.t_plus;
     p.nodes = pr.direct.node_count();
     p.node_dt = pr.direct.dt;
-    p.steps = static_cast<int>(h_.size());
-    p.h = h_.data();
-    p.check = check_.data();
+    p.steps = static_cast<int>(grid_.size());
+    p.grid = grid_.data();
     p.continuous_stop = settings.stop_check_dt == 0.0;
     p.exact_trig = options.exact_trig;
+    p.robot_steps = options.robot_steps;
     p.small_turns = settings.rk4_dt * max_turn <= 0.2;
   }
 
@@ -244,8 +262,7 @@ class HeadingKernel final : public BatchKernel {
         h = std::min(h, next_check - t);
         check = std::abs(t + h - next_check) < kTiny;
       }
-      h_.push_back(h);
-      check_.push_back(check ? 1.0 : 0.0);
+      grid_.push_back(check ? -h : h);
       if (t >= t_max_) break;  // one step past the longest t_lim
       t += h;
     }
@@ -256,8 +273,9 @@ class HeadingKernel final : public BatchKernel {
   LaneEntry entry_;
   lanes::LaneProblem problem_;
   double t_max_ = 0.0;
-  std::vector<double> x0_, target_, lower_, upper_, obstacles_, max_speed_, h_;
-  std::vector<double> check_;
+  std::vector<double> x0_, target_, lower_, upper_, obstacles_, max_speed_;
+  std::vector<double> grid_;  // step lengths, negated where the step tests the early stop
+  std::vector<double> obstacle_reach2_, pair_reach2_;
 };
 
 }  // namespace

@@ -29,6 +29,11 @@ struct LaneProblem {
   const double* obstacle = nullptr;  // x, y, r per obstacle
   double min_distance = 0.0;
   const double* max_speed = nullptr;  // per robot: the largest |v| the control bounds allow
+  // The reach of the penalty terms over one step of at most the grid's longest step h (see
+  // find_live_terms), squared: (r_o + m_j)² at [o·robots + j], (d + m_j + m_i)² at [j·robots + i],
+  // with m_j = 1.5·h·max_speed[j] + 1e-9.
+  const double* obstacle_reach2 = nullptr;
+  const double* pair_reach2 = nullptr;
   double a = 0.0, b = 0.0;  // penalty weights in the costate equation
   double epsilon = 0.0;     // early stop Σδ < ε
   double epsilon0 = 0.0;    // special-mode band
@@ -36,13 +41,14 @@ struct LaneProblem {
   int nodes = 0;            // direct: K
   double node_dt = 0.0;     // direct: Δt
   // The RK4 step grid, the same for every vector until its own t_lim clamps the last step:
-  // step k has length h[k] and tests the early stop if check[k] (or if it is the last).
+  // step k has length |grid[k]| and tests the early stop if grid[k] < 0 (or if it is the last).
+  // One number per step, so that a lane's step costs one scalar load (a vector gather is slow).
   int steps = 0;
-  const double* h = nullptr;
-  const double* check = nullptr;  // 1 or 0
+  const double* grid = nullptr;
   bool continuous_stop = false;  // stop_check_dt = 0: the crossing is interpolated
   bool exact_trig = true;        // carry (cos θ, sin θ) by angle addition
   bool small_turns = false;      // every turn within a step is at most 0.2 rad (rk4_dt·|ω|max)
+  bool robot_steps = true;       // PMP, exact_trig: steps without live collision terms robot by robot
 };
 
 // What one evaluation ends with; the final z (x, then the two penalty integrals) goes to a buffer.
