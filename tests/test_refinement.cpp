@@ -237,6 +237,28 @@ TEST_CASE("straight-line starts follow their paths and converge on a coarse grid
   }
 }
 
+TEST_CASE("priority starts send one robot straight through and hold it at its target", "[refine]") {
+  const Problem p = load_problem(test::source_path("data/three_robot_crossing.yaml"));
+  const std::vector<RefinementCandidate> starts = straight_line_candidates(p, 2.0, true);
+  REQUIRE(starts.size() == 2 + 3);
+  CHECK(starts[0].route == "keep_left");
+  CHECK(starts[1].route == "keep_right");
+  const Eigen::VectorXd xf = p.group.target_state();
+  for (int j = 0; j < 3; ++j) {
+    const RefinementCandidate& c = starts[2 + j];
+    CHECK(c.route == "priority_" + p.group.robot(j).name);
+    const int off = p.group.state_offset(j);
+    for (const auto& row : c.trajectory.rows) {
+      // On its straight line (no bend) all the way, and at its target from 2/3 of t_f on.
+      const double ax = p.group.initial_state()[off], ay = p.group.initial_state()[off + 1];
+      const double cross = (row[1 + off] - ax) * (xf[off + 1] - ay) - (row[1 + off + 1] - ay) * (xf[off] - ax);
+      CHECK(std::abs(cross) < 1e-9);
+      if (row[0] >= 2.0 * 2.0 / 3.0 + 1e-9) CHECK(row[1 + off] == Approx(xf[off]).margin(1e-12));
+    }
+  }
+  CHECK(straight_line_candidates(p, 2.0).size() == 2);
+}
+
 TEST_CASE("screening on a coarse grid finds the full grid's best start", "[refine]") {
   Problem p = paper_problem();
   const DirectEvaluator ev(p);
