@@ -2,7 +2,7 @@
 # The hybrid solve (search + NLP refinement + verification) with default settings, as issue targets
 # measure it, and writes docs/results.md with figures in docs/figures/refined-*.
 #
-#   bench/run_hybrid_experiments.sh           # 10 seeds per series on the paper's problem (~10 min)
+#   bench/run_hybrid_experiments.sh           # 10 seeds per series on the paper's problem (~3 min)
 #   bench/run_hybrid_experiments.sh --quick   # 3 seeds
 #
 # Series (seeds 1..N, 2 threads, every run verified by CVODE at rtol 1e-10):
@@ -33,7 +33,7 @@ series pmp-soft $runs data/paper_two_robots.yaml --method pmp
 for f in single_robot three_robot_crossing; do
   series "layout-$f" 2 "data/$f.yaml" --method direct
 done
-for f in four_robot_swap; do  # eight_robot_circle: minutes per run, see docs/performance.md
+for f in four_robot_swap eight_robot_circle; do
   series "layout-$f" 1 "data/$f.yaml" --method direct
 done
 /usr/bin/python3 bench/hybrid_report.py "$out" docs/results.md docs/figures
