@@ -218,7 +218,6 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
   std::vector<RefinementCandidate> from = candidates;
   std::vector<int> order;  // the full grid's order of candidates
   std::vector<std::unique_ptr<ShootingTranscription>> screened_on(count);  // each start's coarse grid
-  const auto key = [&](const RefinementStart& r) { return hard ? r.t_f : r.J; };
   const auto screen_key = [&](const RefinementStart& r) { return r.J; };
   if (screen) {
     // The soft objective ranks the basins in either mode: its solves are smooth and short, where the
@@ -254,23 +253,23 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
   const double best_screened = screen && !order.empty() && report.starts[order[0]].screen.converged
                                    ? screen_key(report.starts[order[0]].screen)
                                    : std::numeric_limits<double>::infinity();
-  int solved = 0, feasible_count = 0;
+  int feasible_count = 0;
   bool any_feasible = false;
-  // Soft: a converged start that reaches the targets is a local optimum of the J asked for, even
-  // when its penalties cut a corner beyond the tolerance; more finalists rarely change that.
+  // A converged start that reaches the targets is a local optimum of the problem asked for, even
+  // when (soft) its penalties cut a corner beyond the tolerance.
   bool any_reached = false;
   std::set<std::string> feasible_routes;  // route classes of the feasible finalists
   std::vector<double> feasible_screened;  // their screened values
   for (int i : order) {
     if (stopped()) break;
     const RefinementStart& sc = report.starts[i].screen;
-    if (screen && (any_feasible || (!hard && any_reached && solved >= settings.finalists))) {
-      // Enough feasible finalists, or this one's basin is clearly worse: stop once something is
-      // feasible (an infeasible finalist does not take a finalist's place).
+    if (screen && any_reached) {
+      // Enough feasible finalists, or this one's basin is clearly worse than one that reached the
+      // targets (an infeasible finalist does not take a finalist's place; while nothing has
+      // reached the targets every screened start gets its turn).
       if (feasible_count >= settings.finalists || !sc.converged ||
           screen_key(sc) > best_screened * (1.0 + settings.finalist_gap))
         break;
-      if (!any_feasible) break;  // soft, reached but not feasible: the objective's own answer
     }
     // Two starts that screened into one route class converge to one local optimum, and two whose
     // screened values tie to the screening's tolerance (1e-4) are, in practice, mirror images of one
@@ -323,7 +322,6 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
       feasible_screened.push_back(screen_key(r.screen));
     }
     report.starts[i] = std::move(r);
-    ++solved;
   }
   // The best feasible finalist; failing that, the best that reached the targets (its status will
   // say which constraint it violates): both are better answers than the search's.
