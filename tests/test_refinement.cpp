@@ -325,6 +325,43 @@ TEST_CASE("data/single_robot.yaml: the hybrid solve reaches the closed-form mini
   CHECK(s.verification.J == Approx(T).margin(p.cost.epsilon + p.integrator.stop_check_dt));
 }
 
+// A small obstacle on the straight line: its penalty μ²(φ) is at most r⁴, so the soft J's optimum
+// drives through it. That answer is reported as what it is, constraints_violated, not replaced by
+// the search's worse one; the hard problem goes round.
+TEST_CASE("a soft optimum that cuts through a small obstacle is reported as constraints_violated", "[refine]") {
+  const std::string yaml = R"(robots:
+  - name: r1
+    model: differential_drive
+    initial: [0, 0, 0]
+    target: [6, 0, 0]
+    control_lower: [-10, -10]
+    control_upper: [10, 10]
+obstacles:
+  - {center: [3, 0.05], radius: 0.3}
+min_distance: 0
+epsilon: 0.01
+epsilon0: 0.1
+weights: {a: 2, b: 2, c: 1}
+objective: time
+)";
+  Problem p = load_problem_from_string(yaml, "small-obstacle");
+  p.optimizer.threads = 2;
+  p.refine.search_generations = 8;
+  const Solution soft = solve(p, Method::kDirect);
+  INFO(soft.FullReport());
+  REQUIRE(soft.refined);
+  CHECK(soft.status == SolutionStatus::kConstraintsViolated);
+  CHECK_THAT(soft.message, Catch::Contains("--constraints hard"));
+  CHECK(soft.verification.min_obstacle_clearance < -0.2);
+  CHECK(soft.verification.J == Approx(0.6).margin(2e-2));  // straight through: D/u_max = 0.6 s
+  p.refine.transcription.mode = ConstraintMode::kHard;
+  const Solution hard = solve(p, Method::kDirect);
+  INFO(hard.FullReport());
+  CHECK(hard.status == SolutionStatus::kLocallyOptimal);
+  CHECK(hard.verification.min_obstacle_clearance >= 0.0);
+  CHECK(hard.verification.t_f > soft.verification.t_f);
+}
+
 TEST_CASE("data/three_robot_crossing.yaml: three robots cross without touching, near their bound", "[refine][data]") {
   Problem p = load_problem(test::source_path("data/three_robot_crossing.yaml"));
   p.optimizer.threads = 2;
