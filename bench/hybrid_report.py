@@ -45,7 +45,7 @@ def winner_route(s):
 def row(s):
     v = s["verified"]
     return {
-        "seed": s["seed"], "status": s["status"], "J": v["J"], "t_f": v["t_f"],
+        "seed": s["seed"], "status": s["status"], "J": v["J"], "t_f": v["t_f"], "nlp_t_f": s["t_f"],
         "clear": v["min_obstacle_clearance"], "dist": v["min_robot_distance"], "wall": s["wall_seconds"],
         "search_J": (s.get("refinement") or {}).get("search_J", float("nan")), "route": winner_route(s),
     }
@@ -59,8 +59,9 @@ def main():
     root, out_md, fig_dir = sys.argv[1], sys.argv[2], sys.argv[3]
     lines = ["# Results: the hybrid solve", "",
              "Produced by `bench/run_hybrid_experiments.sh` on this 2-core VM (`ocp_group … --runs N --seed 1",
-             "--threads 2`, default settings: search with the route archive, IPOPT refinement of the best",
-             "routes and the two straight-line starts, CVODE verification at rtol 1e-10). Every J, t_f and",
+             "--threads 2`, default settings: search with the route archive; IPOPT refinement, every start (8",
+             "search classes, the geometric starts) screened on the coarse grid and the best converged on",
+             "the full grid; CVODE verification at rtol 1e-10). Every J, t_f and",
              "clearance below is the **verified** one. Wall time is per run, search + refinement +",
              "verification + output. The paper's pure-SOMA experiments are in",
              "[paper-experiments.md](paper-experiments.md) (`--refine none` reproduces them).", ""]
@@ -111,15 +112,17 @@ def main():
     lines += ["## Other layouts (data/)", "",
               "Files that give only the problem: the time scale comes from the layout. The bound is an",
               "independent lower bound on t_f (each robot alone in free space, by the closed form of",
-              "docs/method.md; it ignores obstacles and the other robots).", "",
-              "| problem | runs | status | verified J | t_f | lower bound of t_f | t_f / bound | min clearance | min distance (d) | wall s |",
-              "|---|---|---|---|---|---|---|---|---|---|"]
+              "docs/method.md; it ignores obstacles and the other robots). t_f is the solution's, with",
+              "the targets reached exactly; the verified t_f is where the replay's early stop (Σδ < ε,",
+              "tested every 0.01 s) ends it, so it can fall a grid step short of the bound.", "",
+              "| problem | runs | status | verified J | t_f | verified t_f | lower bound of t_f | t_f / bound | min clearance | min distance (d) | wall s |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for name, (what, bound) in BOUNDS.items():
         for s in load(root, name):
             r = row(s)
             d = s["settings"]["min_distance"]
-            lines.append(f"| {name[7:]} | seed {r['seed']} | {r['status']} | {r['J']:.5f} | {r['t_f']:.5f} | {bound:.5f} ({what}) | "
-                         f"{r['t_f'] / bound:.3f} | {fmt(r['clear'])} | {fmt(r['dist'])} ({d}) | {r['wall']:.1f} |")
+            lines.append(f"| {name[7:]} | seed {r['seed']} | {r['status']} | {r['J']:.5f} | {r['nlp_t_f']:.5f} | {r['t_f']:.5f} | "
+                         f"{bound:.5f} ({what}) | {r['nlp_t_f'] / bound:.4f} | {fmt(r['clear'])} | {fmt(r['dist'])} ({d}) | {r['wall']:.1f} |")
             best_dirs.setdefault(name, s["_dir"])
     lines += ["", "## Figures", ""]
     os.makedirs(fig_dir, exist_ok=True)
