@@ -62,6 +62,11 @@ Evaluation reached_evaluation(const Problem& problem, double t_f, double p_phi, 
 // Column names of a [t, x, u] trajectory row after t: "<robot>_<state>", then "<robot>_<control>".
 std::vector<std::string> state_control_columns(const Group& group);
 
+// The screening grid's intervals: RefineSettings::screen_intervals if set; otherwise a quarter of
+// the full grid (at least 10), or more when the layout's smallest feature (an obstacle radius, d/2)
+// needs it, so that a robot's RK4 step on the coarse grid stays within half that feature.
+int screening_intervals(const Problem& problem, const RefineSettings& settings);
+
 // Screens every candidate on a coarse grid (RefineSettings::screen_intervals), converges the best
 // few (RefineSettings::finalists) on the full grid, each from its coarse solution, verifies them
 // by the independent simulation and picks the best feasible one. A finalist that fails makes room
