@@ -64,7 +64,8 @@ def main():
              "the full grid; CVODE verification at rtol 1e-10). Every J, t_f and",
              "clearance below is the **verified** one. Wall time is per run, search + refinement +",
              "verification + output. The paper's pure-SOMA experiments are in",
-             "[paper-experiments.md](paper-experiments.md) (`--refine none` reproduces them).", ""]
+             "[paper-experiments.md](paper-experiments.md) (`--refine none` reproduces them); random",
+             "layouts against every start on the full grid in [random-layouts.md](random-layouts.md).", ""]
     paper = [("direct-soft", "direct, soft (J)"), ("direct-hard", "direct, hard (t_f)"), ("pmp-soft", "pmp, soft (J)")]
     lines += ["## The paper's problem", "",
               f"Reference: soft J* = {J_STAR} (t_f = 1.7338), hard t_f* ≈ {TF_HARD_STAR} (CasADi + IPOPT, many starts).", "",
