@@ -7,6 +7,7 @@
 #include <atomic>
 #include <charconv>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -161,6 +162,17 @@ int main(int argc, char** argv) {
     rank = session->rank();
     ranks = session->size();
   }
+#else
+  // Built without MPI (OCP_GROUP_MPI=OFF), every rank of `mpirun -np P` would do the whole work alone
+  // and write the same output: refused, before any work, by every rank (rank 0 says why).
+  for (const char* size_name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const char* size = std::getenv(size_name); size && std::atoi(size) > 1) {
+      const char* r = std::getenv(size_name[0] == 'O' ? "OMPI_COMM_WORLD_RANK" : "PMI_RANK");
+      if (!r || std::string(r) == "0")
+        fmt::print(stderr, "ocp_group: error: started by mpirun with {} processes, but this ocp_group is built "
+                   "without MPI (OCP_GROUP_MPI=OFF); run it alone, or build with MPI\n", size);
+      return kExitBadInput;
+    }
 #endif
   const bool root = rank == 0;
   CLI::App app{"ocp_group: minimum-time controls for a group of robots (indirect PMP or direct method, modified SOMA)"};

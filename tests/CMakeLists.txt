@@ -59,4 +59,14 @@ if(OCP_GROUP_MPI)
     set_tests_properties(mpi_island_${scenario} PROPERTIES TIMEOUT 180
       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endforeach()
+else()
+  # Built without MPI: the command refuses to run as P > 1 copies under mpirun (where there is one).
+  find_program(OCP_MPIRUN NAMES mpirun)
+  if(OCP_MPIRUN)
+    add_test(NAME mpirun_refused_without_mpi
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.sh $<TARGET_FILE:ocp_group> refused_without_mpi
+              ${CMAKE_CURRENT_BINARY_DIR}/mpi-check-refused_without_mpi)
+    set_tests_properties(mpirun_refused_without_mpi PROPERTIES TIMEOUT 120
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
 endif()

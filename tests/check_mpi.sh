@@ -4,6 +4,7 @@
 #   one_rank      mpirun -np 1 gives exactly the result of a plain start
 #   rank_exits    rank 1 leaving at generation 2 ends every rank, naming the rank, without a hang
 #   runs_spread   --mpi runs --runs 3 over 2 ranks writes what a local series writes
+#   refused_without_mpi  a build without MPI refuses mpirun -np 2 (exit 1, the reason, nothing written)
 set -euo pipefail
 exe=$1 scenario=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
@@ -51,6 +52,16 @@ case $scenario in
     strip() { sed -e "s#$work/$2#OUT#g" -e 's/wall_seconds: [0-9.e+-]*//' "$1/series.yaml"; }
     diff <(strip "$work/mpi" mpi) <(strip "$work/plain" plain) || fail "series.yaml differs"
     diff <(ls "$work/mpi") <(ls "$work/plain") || fail "different files"
+    ;;
+  refused_without_mpi)
+    set +e
+    "${mpi[@]}" "$exe" "${args[@]}" --out "$work/out" </dev/null 2>"$work/stderr"
+    rc=$?
+    set -e
+    cat "$work/stderr"
+    ((rc == 1)) || fail "exit code $rc, not 1"
+    grep -q 'built without MPI' "$work/stderr" || fail "no message saying the build has no MPI"
+    [[ ! -e "$work/out" ]] || fail "an output directory was written"
     ;;
   *) fail "unknown scenario" ;;
 esac
