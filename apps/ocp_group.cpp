@@ -312,8 +312,28 @@ int main(int argc, char** argv) {
                                       : "arrived after the search; the result is complete";
     return fmt::format("{} {}", signal_name(signo), what);
   };
+  // Every way out after the work began. Under mpirun the ranks first agree whether any of them had a
+  // signal; if one had, every rank ends without MPI_Finalize: mpirun, signalled itself (SIGINT,
+  // SIGTERM), passes SIGTERM on to the ranks and no longer answers their MPI_Finalize, which would
+  // hold every rank until mpirun's SIGKILL. Rank 0 has written the output by then.
+  auto finish = [&](int code) {
+#if OCP_GROUP_WITH_MPI
+    if (session) {
+      int signo = 0;
+      try {
+        signo = session->maximum(g_signal.load());
+      } catch (const std::exception& e) {
+        fmt::print(stderr, "ocp_group: rank {} of {}: error: {}; ending all ranks\n", rank, ranks, e.what());
+        std::fflush(stderr);
+        session->abort(kExitRuntimeError);
+      }
+      if (signo) session->leave_without_finalize(code != kExitOk ? code : kExitSignalBase + signo);
+    }
+#endif
+    return code;
+  };
   try {
-    if (evaluating && !root) return kExitOk;  // an evaluation is rank 0's alone
+    if (evaluating && !root) return finish(kExitOk);  // an evaluation is rank 0's alone
     if (evaluating) {
       const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(given.data(), static_cast<Eigen::Index>(given.size()));
       const Solution s = evaluate_vector(problem, method, q);
@@ -321,15 +341,22 @@ int main(int argc, char** argv) {
       output->publish();
       fmt::print("{}", s.FullReport());
       warn_unless_solved(s, out_dir);
-      if (g_signal.load()) return kExitSignalBase + g_signal.load();
-      return kExitOk;
+      return finish(g_signal.load() ? kExitSignalBase + g_signal.load() : kExitOk);
     }
     // Which runs this rank does: all of them, or under `--mpi runs` every ranks-th from its own rank.
     const bool spread = ranks > 1 && mpi_split == "runs";
     std::vector<RenderedRun> done;
     const int generations_planned = method == Method::kPmp ? problem.pmp.generations : problem.direct.generations;
     const std::uint64_t first_seed = problem.optimizer.seed;
-    for (int r = spread ? rank : 0; r < runs && !g_signal.load(); r += spread ? ranks : 1) {
+    // Islands start every run together: whether a signal ends the series is agreed by all, or one
+    // rank would wait in the next run's first generation for one that has stopped.
+    auto series_stopped = [&] {
+#if OCP_GROUP_WITH_MPI
+      if (session && !spread) return session->maximum(g_signal.load()) != 0;
+#endif
+      return g_signal.load() != 0;
+    };
+    for (int r = spread ? rank : 0; r < runs && !series_stopped(); r += spread ? ranks : 1) {
       Problem run_problem = problem;
       run_problem.optimizer.seed = first_seed + static_cast<std::uint64_t>(r);
       const std::string name = runs > 1 ? fmt::format("run-{:02d}", r + 1) : std::string();
@@ -387,7 +414,7 @@ int main(int argc, char** argv) {
       }
     }
 #endif
-    if (!root) return g_signal.load() ? kExitSignalBase + g_signal.load() : kExitOk;
+    if (!root) return finish(g_signal.load() ? kExitSignalBase + g_signal.load() : kExitOk);
     std::vector<SeriesRow> series;
     for (const RenderedRun& r : done) series.push_back(r.row);
     if (runs > 1 && !series.empty()) write_file_atomically(staging / "series.yaml", series_yaml(method, series));
@@ -396,7 +423,7 @@ int main(int argc, char** argv) {
       const bool stopped = !done.empty() && done.back().interrupted;
       fmt::print(stderr, "ocp_group: {}; {} written to {}\n", signal_info(stopped),
                  stopped ? "the best result so far is" : "the results are", out_dir);
-      return kExitSignalBase + signo;
+      return finish(kExitSignalBase + signo);
     }
   } catch (const std::exception& e) {
 #if OCP_GROUP_WITH_MPI
@@ -410,5 +437,5 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "ocp_group: error: {}\n", e.what());
     return kExitRuntimeError;
   }
-  return kExitOk;
+  return finish(kExitOk);
 }

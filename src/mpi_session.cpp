@@ -2,11 +2,13 @@
 
 #include <mpi.h>
 
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <thread>
 
 namespace ocp_group::mpi {
 
@@ -58,6 +60,25 @@ void Session::abort(int exit_code) const {
 int Session::broadcast(int value) const {
   check(MPI_Bcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Bcast");
   return value;
+}
+
+int Session::maximum(int value) const {
+  int out = value;
+  MPI_Request request = MPI_REQUEST_NULL;
+  check(MPI_Iallreduce(&value, &out, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD, &request), "MPI_Iallreduce");
+  // Waits without spinning (a blocking MPI_Allreduce polls a core): the other ranks may wait here
+  // through all of rank 0's refinement and writing.
+  for (int done = 0;;) {
+    check(MPI_Test(&request, &done, MPI_STATUS_IGNORE), "MPI_Test");
+    if (done) return out;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+void Session::leave_without_finalize(int exit_code) const {
+  std::fflush(stdout);
+  std::fflush(stderr);
+  std::_Exit(exit_code);
 }
 
 void send_bytes(const std::string& bytes, int to, int tag) {

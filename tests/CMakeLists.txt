@@ -52,7 +52,7 @@ if(OCP_GROUP_MPI)
   if(NOT OCP_MPIRUN)
     message(FATAL_ERROR "the MPI tests need mpirun: install the Debian package 'openmpi-bin' (or run scripts/setup.sh)")
   endif()
-  foreach(scenario reproducible one_rank rank_exits runs_spread)
+  foreach(scenario reproducible one_rank rank_exits runs_spread sigterm)
     add_test(NAME mpi_island_${scenario}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.sh $<TARGET_FILE:ocp_group> ${scenario}
               ${CMAKE_CURRENT_BINARY_DIR}/mpi-check-${scenario})

@@ -4,6 +4,8 @@
 #   one_rank      mpirun -np 1 gives exactly the result of a plain start
 #   rank_exits    rank 1 leaving at generation 2 ends every rank, naming the rank, without a hang
 #   runs_spread   --mpi runs --runs 3 over 2 ranks writes what a local series writes
+#   sigterm       SIGTERM to mpirun mid-search: the ranks end by themselves, before mpirun's SIGKILL,
+#                 rank 0 having written the output whole with `signal:`; mpirun's own exit code is 1
 #   refused_without_mpi  a build without MPI refuses mpirun -np 2 (exit 1, the reason, nothing written)
 set -euo pipefail
 exe=$1 scenario=$2 work=$3
@@ -52,6 +54,48 @@ case $scenario in
     strip() { sed -e "s#$work/$2#OUT#g" -e 's/wall_seconds: [0-9.e+-]*//' "$1/series.yaml"; }
     diff <(strip "$work/mpi" mpi) <(strip "$work/plain" plain) || fail "series.yaml differs"
     diff <(ls "$work/mpi") <(ls "$work/plain") || fail "different files"
+    ;;
+  sigterm)
+    # mpirun (OpenMPI 4.1) on SIGTERM: SIGCONT to every rank, SIGTERM T = odls_base_sigkill_timeout
+    # seconds later, SIGKILL T seconds after that, then exit 1. The ranks stop within a generation
+    # and exit by themselves, so mpirun ends soon after its SIGTERM, not after its SIGKILL (a rank
+    # waiting in MPI_Finalize, which a signalled mpirun no longer answers, was still there at 2T).
+    # T = 2 s here (5 s in the slower sanitized build) leaves a loaded machine time for a generation.
+    T=2
+    [[ -n ${OCP_GROUP_SANITIZED:-} ]] && T=5
+    loud=(--method pmp --generations 100000000 --refine none --threads 1 --seed 5)  # progress on stderr
+    "${mpi[@]}" --mca odls_base_sigkill_timeout $T "$exe" "${loud[@]}" --out "$work/out" \
+      </dev/null >"$work/stdout" 2>"$work/stderr" &
+    pid=$!
+    # Mid-search: rank 0 has logged generation 0 (the signal handlers are in place).
+    for ((i = 0; i < 1200; ++i)); do
+      grep -q 'generation 0/' "$work/stderr" 2>/dev/null && break
+      kill -0 $pid 2>/dev/null || break
+      sleep 0.1
+    done
+    sleep 1
+    kill -TERM $pid
+    sent=$(date +%s.%N)
+    for ((i = 0; i < 600; ++i)); do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
+    took=$(awk -v a="$sent" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
+    if kill -0 $pid 2>/dev/null; then
+      kill -KILL $pid
+      fail "mpirun still running ${took} s after SIGTERM"
+    fi
+    set +e
+    wait $pid
+    rc=$?
+    set -e
+    grep -v generation "$work/stderr" || true
+    echo "mpirun ended ${took} s after SIGTERM (ranks' SIGTERM at ${T} s, SIGKILL at $((2 * T)) s), exit code $rc"
+    ! pgrep -f -- "--out $work/out" >/dev/null || fail "a rank is still running"
+    ((rc == 1)) || fail "mpirun's exit code $rc, not 1 (OpenMPI's for a job it ended on a signal)"
+    awk -v t="$took" -v k="$T" 'BEGIN { exit !(t < 1.9 * k) }' || fail "the ranks ended only at mpirun's SIGKILL"
+    grep -q 'SIGTERM stopped the search; the best result so far is written' "$work/stderr" || fail "rank 0 did not say so"
+    grep -q '^signal: SIGTERM stopped the search' "$work/out/summary.yaml" || fail "no signal: in summary.yaml"
+    grep -q '^interrupted: true' "$work/out/summary.yaml" || fail "summary.yaml not interrupted"
+    for f in trajectory.csv log.csv; do [[ -s "$work/out/$f" ]] || fail "$f missing"; done
+    ! ls -d "$work"/.out.staging.* 2>/dev/null || fail "a staging directory is left"
     ;;
   refused_without_mpi)
     set +e

@@ -33,6 +33,12 @@ class Session {
   [[noreturn]] void abort(int exit_code) const;
   // Rank 0's value of `value` on every rank (MPI_Bcast).
   int broadcast(int value) const;
+  // The largest of every rank's `value` on every rank (MPI_Iallreduce, waited for without spinning).
+  int maximum(int value) const;
+  // Ends this rank with `exit_code` without MPI_Finalize, once every rank has agreed to (after a
+  // signal): mpirun, when it is signalled itself, tears the job down and no longer answers the
+  // MPI_Finalize of its ranks, which would wait there until its SIGKILL.
+  [[noreturn]] void leave_without_finalize(int exit_code) const;
 
  private:
   int rank_ = 0, size_ = 1;
