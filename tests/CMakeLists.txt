@@ -52,12 +52,16 @@ if(OCP_GROUP_MPI)
   if(NOT OCP_MPIRUN)
     message(FATAL_ERROR "the MPI tests need mpirun: install the Debian package 'openmpi-bin' (or run scripts/setup.sh)")
   endif()
+  # check_mpi.sh sigterm gives the slower sanitized ranks longer before mpirun's SIGKILL.
+  set(OCP_MPI_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  if(OCP_GROUP_SANITIZE)
+    list(APPEND OCP_MPI_TEST_ENV "OCP_GROUP_SANITIZED=1")
+  endif()
   foreach(scenario reproducible one_rank rank_exits runs_spread sigterm)
     add_test(NAME mpi_island_${scenario}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.sh $<TARGET_FILE:ocp_group> ${scenario}
               ${CMAKE_CURRENT_BINARY_DIR}/mpi-check-${scenario})
-    set_tests_properties(mpi_island_${scenario} PROPERTIES TIMEOUT 180
-      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+    set_tests_properties(mpi_island_${scenario} PROPERTIES TIMEOUT 180 ENVIRONMENT "${OCP_MPI_TEST_ENV}")
   endforeach()
 else()
   # Built without MPI: the command refuses to run as P > 1 copies under mpirun (where there is one).
