@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <mutex>
 #include <sstream>
 
@@ -309,7 +308,7 @@ RefinementStart solve_transcription(const ShootingTranscription& tr, const Eigen
     opt->SetNumericValue("max_cpu_time", settings.max_seconds);
     if (kind == StartKind::kWarm) {
       opt->SetStringValue("mu_strategy", "monotone");
-      opt->SetNumericValue("mu_init", std::getenv("OCP_WARM_MU") ? std::atof(std::getenv("OCP_WARM_MU")) : 1e-3);
+      opt->SetNumericValue("mu_init", 1e-3);
     } else {
       opt->SetStringValue("mu_strategy", "adaptive");
     }
