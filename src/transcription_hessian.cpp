@@ -40,6 +40,33 @@ struct TapeUse {
   bool computes(int j) const { return mode != kReplay || j == robot; }
 };
 
+namespace {
+
+// out += ∇_x of one check point's hard rows Σ λ·(‖p_j − o‖² − r²) and Σ λ·(‖p_j − p_l‖² − d²) at
+// the group state x; λ in the rows' order (robot by robot, obstacle by obstacle, then the pairs).
+void add_point_rows_gradient(const Group& g, const double* x, const double* lambda, double* out) {
+  const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
+  const auto ix = [&](int j) { return g.state_offset(j) + g.robot(j).model->position_x_index(); };
+  const auto iy = [&](int j) { return g.state_offset(j) + g.robot(j).model->position_y_index(); };
+  for (int j = 0; j < R; ++j)
+    for (int o = 0; o < O; ++o) {
+      const double l = lambda[j * O + o];
+      out[ix(j)] += l * 2.0 * (x[ix(j)] - g.obstacles()[o].x);
+      out[iy(j)] += l * 2.0 * (x[iy(j)] - g.obstacles()[o].y);
+    }
+  for (std::size_t q = 0; q < g.pairs().size(); ++q) {
+    const auto [j, l] = g.pairs()[q];
+    const double lam = lambda[R * O + static_cast<int>(q)];
+    const double ex = x[ix(j)] - x[ix(l)], ey = x[iy(j)] - x[iy(l)];
+    out[ix(j)] += lam * 2.0 * ex;
+    out[iy(j)] += lam * 2.0 * ey;
+    out[ix(l)] -= lam * 2.0 * ex;
+    out[iy(l)] -= lam * 2.0 * ey;
+  }
+}
+
+}  // namespace
+
 int ShootingTranscription::local_to_global(int k, int c) const {
   if (c < n_) return state_index(k) + c;
   if (c < n_ + m_) return control_index(k) + c - n_;
@@ -96,29 +123,7 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
     if (!soft && i + 1 == S / 2) {
       // The midpoint rows λ·(‖p − o‖² − r²) and λ·(‖p_j − p_l‖² − d²) at x^{S/2}.
       const int base = N_ * n_ + n_ + (N_ - 1) * per_point + k * per_point;
-      const Eigen::VectorXd& xm = b.x[S / 2];
-      for (int j = 0; j < R; ++j) {
-        const int ix = g.state_offset(j) + g.robot(j).model->position_x_index();
-        const int iy = g.state_offset(j) + g.robot(j).model->position_y_index();
-        for (int o = 0; o < O; ++o) {
-          const double l = lambda[base + j * O + o];
-          b.x_bar[ix] += l * 2.0 * (xm[ix] - g.obstacles()[o].x);
-          b.x_bar[iy] += l * 2.0 * (xm[iy] - g.obstacles()[o].y);
-        }
-      }
-      for (std::size_t q = 0; q < g.pairs().size(); ++q) {
-        const auto [j, l] = g.pairs()[q];
-        const int jx = g.state_offset(j) + g.robot(j).model->position_x_index();
-        const int jy = g.state_offset(j) + g.robot(j).model->position_y_index();
-        const int lx = g.state_offset(l) + g.robot(l).model->position_x_index();
-        const int ly = g.state_offset(l) + g.robot(l).model->position_y_index();
-        const double lam = lambda[base + R * O + static_cast<int>(q)];
-        const double ex = xm[jx] - xm[lx], ey = xm[jy] - xm[ly];
-        b.x_bar[jx] += lam * 2.0 * ex;
-        b.x_bar[jy] += lam * 2.0 * ey;
-        b.x_bar[lx] -= lam * 2.0 * ex;
-        b.x_bar[ly] -= lam * 2.0 * ey;
-      }
+      add_point_rows_gradient(g, b.x[S / 2].data(), lambda + base, b.x_bar.data());
     }
     // xⁱ⁺¹ = xⁱ + h/6·Σ w_s k_s
     b.sub_bar = b.x_bar;
@@ -168,29 +173,7 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
   // Node rows of node k (interior nodes only): functions of X_k.
   if (k >= 1 && k <= N_ - 1) {
     const int base = N_ * n_ + n_ + (k - 1) * per_point;
-    const double* xk = z.data() + state_index(k);
-    for (int j = 0; j < R; ++j) {
-      const int ix = g.state_offset(j) + g.robot(j).model->position_x_index();
-      const int iy = g.state_offset(j) + g.robot(j).model->position_y_index();
-      for (int o = 0; o < O; ++o) {
-        const double l = lambda[base + j * O + o];
-        out[ix] += l * 2.0 * (xk[ix] - g.obstacles()[o].x);
-        out[iy] += l * 2.0 * (xk[iy] - g.obstacles()[o].y);
-      }
-    }
-    for (std::size_t q = 0; q < g.pairs().size(); ++q) {
-      const auto [j, l] = g.pairs()[q];
-      const int jx = g.state_offset(j) + g.robot(j).model->position_x_index();
-      const int jy = g.state_offset(j) + g.robot(j).model->position_y_index();
-      const int lx = g.state_offset(l) + g.robot(l).model->position_x_index();
-      const int ly = g.state_offset(l) + g.robot(l).model->position_y_index();
-      const double lam = lambda[base + R * O + static_cast<int>(q)];
-      const double ex = xk[jx] - xk[lx], ey = xk[jy] - xk[ly];
-      out[jx] += lam * 2.0 * ex;
-      out[jy] += lam * 2.0 * ey;
-      out[lx] -= lam * 2.0 * ex;
-      out[ly] -= lam * 2.0 * ey;
-    }
+    add_point_rows_gradient(g, z.data() + state_index(k), lambda + base, out.data());
   }
 }
 
