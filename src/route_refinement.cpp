@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <set>
@@ -50,15 +51,18 @@ TranscriptionSettings around(const TranscriptionSettings& base, const Trajectory
   return ts;
 }
 
-// One solve of `ts` from z0 (from the candidate's trajectory if z0 is empty), replayed by CVODE.
+// A warm start's point on the transcription being solved (a solution of a nearby problem).
+using WarmStart = std::function<Eigen::VectorXd(const ShootingTranscription&)>;
+
+// One solve of `ts`, warm from `warm` or cold from the candidate's trajectory, replayed by CVODE.
 RefinedStart solve_verified(const Problem& p, const RefinementCandidate& candidate, const TranscriptionSettings& ts,
-                            const Eigen::VectorXd& z0, const RefineSettings& settings, WorkerPool* pool,
+                            const WarmStart& warm, const RefineSettings& settings, WorkerPool* pool,
                             const StopRequest& stop) {
   RefinedStart out;
   ShootingTranscription tr(p, ts);
   tr.use_pool(pool);
-  const Eigen::VectorXd start = z0.size() ? z0 : guess_from_trajectory(tr, candidate.trajectory);
-  out.nlp = solve_transcription(tr, start, settings, stop, z0.size() ? StartKind::kWarm : StartKind::kCold);
+  const Eigen::VectorXd start = warm ? warm(tr) : guess_from_trajectory(tr, candidate.trajectory);
+  out.nlp = solve_transcription(tr, start, settings, stop, warm ? StartKind::kWarm : StartKind::kCold);
   out.nlp.route = candidate.route;
   out.nlp.search_value = candidate.search_value;
   out.transcription = ts;
@@ -83,7 +87,8 @@ RefinedStart push_out(const Problem& p, const RefinementCandidate& candidate, Re
     if (!(v.simulated && v.terminal_error < p.cost.epsilon && out.nlp.converged)) break;
     TranscriptionSettings ts = out.transcription;
     ts.margin += 1.1 * worst_violation(p, v);
-    out = solve_verified(p, candidate, ts, out.nlp.z, settings, pool, stop);
+    const Eigen::VectorXd last = out.nlp.z;
+    out = solve_verified(p, candidate, ts, [&](const ShootingTranscription&) { return last; }, settings, pool, stop);
   }
   return out;
 }
@@ -305,7 +310,7 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
       continue;
     RefinementStart screened = std::move(report.starts[i].screen);
     TranscriptionSettings ts = around(settings.transcription, from[i].trajectory);
-    Eigen::VectorXd z0;  // empty: from the candidate's trajectory
+    WarmStart warm;  // empty: cold, from the candidate's trajectory
     if (screened.converged) {
       const ShootingTranscription& coarse = *screened_on[i];
       Eigen::VectorXd zc = screened.z;
@@ -329,11 +334,9 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Ref
           if (v.simulated) ts.margin += 1.1 * worst_violation(problem, v) * ratio * ratio;
         }
       }
-      z0 = prolong(coarse, zc, ShootingTranscription(problem, ts));
+      warm = [on = screened_on[i].get(), zc](const ShootingTranscription& fine) { return prolong(*on, zc, fine); };
     }
-    RefinedStart r = solve_verified(problem, from[i], ts, z0, settings, &pool, stop);
-    r.nlp.route = candidates[i].route;
-    r.nlp.search_value = candidates[i].search_value;
+    RefinedStart r = solve_verified(problem, from[i], ts, warm, settings, &pool, stop);
     if (hard && !r.feasible) r = push_out(problem, from[i], std::move(r), settings, &pool, stop);
     r.screen = std::move(screened);
     r.finalist = true;
