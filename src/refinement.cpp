@@ -49,11 +49,6 @@ bool RefineSettings::IsValid(std::string* why) const {
   return s.empty();
 }
 
-int RefineSettings::resolved_screen_intervals() const {
-  if (screen_intervals > 0) return screen_intervals;
-  return std::min(transcription.intervals, std::max(10, transcription.intervals / 4));
-}
-
 Eigen::VectorXd guess_from_trajectory(const ShootingTranscription& tr, const Trajectory& traj) {
   const Problem& p = tr.problem();
   const int n = p.group.state_size(), m = p.group.control_size(), N = tr.intervals();

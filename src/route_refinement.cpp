@@ -199,8 +199,8 @@ std::vector<RefinementCandidate> straight_line_candidates(const Problem& p, doub
 }
 
 int screening_intervals(const Problem& p, const RefineSettings& settings) {
-  const int base = settings.resolved_screen_intervals();
-  if (settings.screen_intervals > 0) return base;
+  if (settings.screen_intervals > 0) return settings.screen_intervals;
+  const int N = settings.transcription.intervals, base = std::min(N, std::max(10, N / 4));
   const Group& g = p.group;
   double feature = std::numeric_limits<double>::infinity(), longest = 0.0;
   for (const CircularObstacle& o : g.obstacles()) feature = std::min(feature, o.radius);
@@ -218,7 +218,7 @@ int screening_intervals(const Problem& p, const RefineSettings& settings) {
   // radii ≈ 0.5: N = 20 picked J = 1.66 where 30 found 1.50, the full grid's best).
   const double per_step = 0.5 * feature;
   const double needed = std::ceil(1.25 * longest / (settings.transcription.substeps * per_step));
-  return static_cast<int>(std::min<double>(settings.transcription.intervals, std::max<double>(base, needed)));
+  return static_cast<int>(std::min<double>(N, std::max<double>(base, needed)));
 }
 
 RefinementReport refine_candidates(const Problem& problem, const std::vector<RefinementCandidate>& candidates,

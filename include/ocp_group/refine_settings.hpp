@@ -35,9 +35,10 @@ struct RefineSettings {
   int search_generations = 48;
   bool geometric_starts = true; // also refine the straight-line "keep left" and "keep right" starts
   TranscriptionSettings transcription;
-  // Screening: every start is first solved on a grid of screen_intervals (0: a quarter of the
-  // transcription's, at least 10; equal to it: no screening), then the `finalists` best whose
-  // screened value is within finalist_gap (relative) of the best are solved on the full grid.
+  // Screening: every start is first solved on a grid of screen_intervals (0: automatic, see
+  // screening_intervals() in route_refinement.hpp; equal to intervals: no screening), then the
+  // `finalists` best whose screened value is within finalist_gap (relative) of the best are
+  // solved on the full grid.
   int screen_intervals = 0;
   int finalists = 2;
   double finalist_gap = 0.02;
@@ -56,8 +57,6 @@ struct RefineSettings {
   int extremal_substeps = 200;
 
   bool IsValid(std::string* why) const;
-  // The screening grid's intervals (screen_intervals resolved); the transcription's own for none.
-  int resolved_screen_intervals() const;
 };
 
 }  // namespace ocp_group
