@@ -56,52 +56,52 @@ endif()
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ocp_group/version.hpp @ONLY)
 
 add_library(ocp_group_lib STATIC
-  src/model_registry.cpp
-  src/group.cpp
-  src/penalty_hamiltonian.cpp
-  src/search_space.cpp
-  src/shooting_evaluator.cpp
-  src/problem.cpp
-  src/problem_validation.cpp
-  src/example_problems.cpp
-  src/problem_loader.cpp
-  src/integrator.cpp
-  src/controlled_state_system.cpp
-  src/cvode_integrator.cpp
-  src/indirect_evaluator.cpp
-  src/direct_evaluator.cpp
-  src/worker_pool.cpp
-  src/batch_kernel.cpp
-  src/lanes/lanes_sse2.cpp
-  src/lanes/lanes_avx2.cpp
-  src/lanes/lanes_avx512.cpp
-  src/modified_soma.cpp
-  src/migration.cpp
-  src/thread_islands.cpp
-  src/verification.cpp
-  src/shooting_transcription.cpp
-  src/transcription_hessian.cpp
-  src/refinement.cpp
-  src/route_class.cpp
-  src/time_scale.cpp
-  src/route_refinement.cpp
-  src/constraint_check.cpp
-  src/smoothed_hamiltonian.cpp
-  src/multiple_shooting.cpp
-  src/indirect_shooting.cpp
-  src/extremal_continuation.cpp
-  src/extremal_stage.cpp
+  src/models/model_registry.cpp
+  src/problem/group.cpp
+  src/evaluation/penalty_hamiltonian.cpp
+  src/optimizer/search_space.cpp
+  src/evaluation/shooting_evaluator.cpp
+  src/problem/problem.cpp
+  src/problem/problem_validation.cpp
+  src/problem/example_problems.cpp
+  src/problem/problem_loader.cpp
+  src/evaluation/integrator.cpp
+  src/evaluation/controlled_state_system.cpp
+  src/evaluation/cvode_integrator.cpp
+  src/evaluation/indirect_evaluator.cpp
+  src/evaluation/direct_evaluator.cpp
+  src/support/worker_pool.cpp
+  src/evaluation/batch_kernel.cpp
+  src/evaluation/lanes/lanes_sse2.cpp
+  src/evaluation/lanes/lanes_avx2.cpp
+  src/evaluation/lanes/lanes_avx512.cpp
+  src/optimizer/modified_soma.cpp
+  src/optimizer/migration.cpp
+  src/optimizer/thread_islands.cpp
+  src/evaluation/verification.cpp
+  src/refinement/transcription.cpp
+  src/refinement/transcription_hessian.cpp
+  src/refinement/nlp_solver.cpp
+  src/search/route_class.cpp
+  src/problem/time_scale.cpp
+  src/refinement/refinement_stage.cpp
+  src/evaluation/constraint_check.cpp
+  src/extremal/smoothed_hamiltonian.cpp
+  src/extremal/shooting_system.cpp
+  src/extremal/indirect_shooting.cpp
+  src/extremal/extremal_continuation.cpp
+  src/extremal/extremal_stage.cpp
   src/solve.cpp
-  src/output.cpp
-  src/output_directory.cpp
+  src/output/output.cpp
+  src/output/output_directory.cpp
 )
 add_library(ocp_group::ocp_group ALIAS ocp_group_lib)
-# The lane kernels: one copy per instruction set, picked at run time (src/batch_kernel.cpp), so the
+# The lane kernels: one copy per instruction set, picked at run time (src/evaluation/batch_kernel.cpp), so the
 # binary runs on any x86-64. Each uses its own namespace and no library header (lane_problem.hpp).
 set(OCP_LANE_FLAGS -fno-math-errno -ffp-contract=fast --param=sra-max-scalarization-size-Ospeed=16384)
-set_source_files_properties(src/lanes/lanes_sse2.cpp PROPERTIES COMPILE_OPTIONS "${OCP_LANE_FLAGS}")
-set_source_files_properties(src/lanes/lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "${OCP_LANE_FLAGS};-mavx2;-mfma")
-set_source_files_properties(src/lanes/lanes_avx512.cpp PROPERTIES
+set_source_files_properties(src/evaluation/lanes/lanes_sse2.cpp PROPERTIES COMPILE_OPTIONS "${OCP_LANE_FLAGS}")
+set_source_files_properties(src/evaluation/lanes/lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "${OCP_LANE_FLAGS};-mavx2;-mfma")
+set_source_files_properties(src/evaluation/lanes/lanes_avx512.cpp PROPERTIES
   COMPILE_OPTIONS "${OCP_LANE_FLAGS};-mavx512f;-mavx2;-mfma;-mprefer-vector-width=512")
 set_target_properties(ocp_group_lib PROPERTIES OUTPUT_NAME ocp_group EXPORT_NAME ocp_group)
 target_include_directories(ocp_group_lib PUBLIC
@@ -112,7 +112,7 @@ target_compile_options(ocp_group_lib PRIVATE ${OCP_WARNINGS})
 # MPI comes before IPOPT on the link line: IPOPT's sequential MUMPS exports stub MPI_Init & co., and
 # the first library named is the one whose symbols the program binds.
 if(OCP_GROUP_MPI)
-  target_sources(ocp_group_lib PRIVATE src/mpi_session.cpp src/mpi_islands.cpp)
+  target_sources(ocp_group_lib PRIVATE src/search/mpi_session.cpp src/search/mpi_islands.cpp)
   target_link_libraries(ocp_group_lib PRIVATE MPI::MPI_CXX)
 endif()
 target_link_libraries(ocp_group_lib

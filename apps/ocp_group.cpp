@@ -13,15 +13,15 @@
 #include <memory>
 #include <sstream>
 
-#include "ocp_group/output.hpp"
-#include "ocp_group/output_directory.hpp"
-#include "ocp_group/problem_loader.hpp"
+#include "ocp_group/output/output.hpp"
+#include "ocp_group/output/output_directory.hpp"
+#include "ocp_group/problem/problem_loader.hpp"
 #include "ocp_group/solve.hpp"
 #include "ocp_group/version.hpp"
 #include "progress.hpp"
 #if OCP_GROUP_WITH_MPI
-#include "ocp_group/mpi_islands.hpp"
-#include "ocp_group/mpi_session.hpp"
+#include "ocp_group/search/mpi_islands.hpp"
+#include "ocp_group/search/mpi_session.hpp"
 #endif
 
 namespace {

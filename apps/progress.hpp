@@ -3,7 +3,7 @@
 #include <chrono>
 #include <string>
 
-#include "ocp_group/modified_soma.hpp"
+#include "ocp_group/optimizer/modified_soma.hpp"
 
 namespace ocp_group::app {
 

@@ -19,9 +19,9 @@
 #include <memory>
 #include <string>
 
-#include "ocp_group/batch_kernel.hpp"
-#include "ocp_group/example_problems.hpp"
-#include "ocp_group/shooting_evaluator.hpp"
+#include "ocp_group/evaluation/batch_kernel.hpp"
+#include "ocp_group/problem/example_problems.hpp"
+#include "ocp_group/evaluation/shooting_evaluator.hpp"
 
 using namespace ocp_group;
 

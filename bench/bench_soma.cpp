@@ -7,8 +7,8 @@
 #include <string>
 
 #include "bench_common.hpp"
-#include "ocp_group/evaluator_objective.hpp"
-#include "ocp_group/example_problems.hpp"
+#include "ocp_group/search/evaluator_objective.hpp"
+#include "ocp_group/problem/example_problems.hpp"
 
 using namespace ocp_group;
 

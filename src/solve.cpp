@@ -7,9 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "ocp_group/evaluator_objective.hpp"
-#include "ocp_group/shooting_evaluator.hpp"
-#include "ocp_group/time_scale.hpp"
+#include "ocp_group/search/evaluator_objective.hpp"
+#include "ocp_group/evaluation/shooting_evaluator.hpp"
+#include "ocp_group/problem/time_scale.hpp"
 
 namespace ocp_group {
 
@@ -86,7 +86,7 @@ class ArchiveObserver {
 
 // The refinement's winner becomes the result; the search's best stays in s.q and s.search.
 void adopt_refined(const Problem& problem, Solution& s) {
-  const RefinedStart& w = s.refinement.starts[s.refinement.winner];
+  const StartResult& w = s.refinement.starts[s.refinement.winner];
   s.refined = true;
   s.evaluation = reached_evaluation(problem, w.nlp.t_f, w.nlp.p_phi, w.nlp.p_chi);
   s.verification = w.verification;
@@ -174,7 +174,7 @@ Solution solve(const Problem& problem, Method method, const SomaProgress& progre
   s.q = s.search.best;
   finish_solution(*evaluator, s);
   if (refine && !s.interrupted && !(stop && stop())) {
-    std::vector<RefinementCandidate> candidates =
+    std::vector<StartGuess> candidates =
         candidates_from_archive(*evaluator, best_routes);
     if (problem.refine.geometric_starts) {
       // Timed by the layout and by the search's best: which pace suits a crowded layout differs.

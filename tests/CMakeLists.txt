@@ -30,6 +30,9 @@ target_link_libraries(ocp_group_tests PRIVATE ocp_group_lib Catch2::Catch2 yaml-
 add_dependencies(ocp_group_tests ocp_group)
 catch_discover_tests(ocp_group_tests)
 
+# No file of the library includes a header of a later stage (docs/architecture.md).
+add_test(NAME include_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh ${PROJECT_SOURCE_DIR})
+
 # An outside project builds against the installed package (not under the sanitizers: the consumer
 # would need their runtime too).
 if(NOT OCP_GROUP_SANITIZE)

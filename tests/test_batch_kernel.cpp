@@ -6,10 +6,10 @@
 #include <cstring>
 #include <random>
 
-#include "ocp_group/batch_kernel.hpp"
-#include "ocp_group/evaluator_objective.hpp"
-#include "ocp_group/example_problems.hpp"
-#include "ocp_group/shooting_evaluator.hpp"
+#include "ocp_group/evaluation/batch_kernel.hpp"
+#include "ocp_group/search/evaluator_objective.hpp"
+#include "ocp_group/problem/example_problems.hpp"
+#include "ocp_group/evaluation/shooting_evaluator.hpp"
 #include "test_helpers.hpp"
 
 using namespace ocp_group;

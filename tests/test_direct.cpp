@@ -2,9 +2,9 @@
 // piecewise-linear clipped node function, and an analytic case matches to 1e-8.
 #include <catch2/catch.hpp>
 
-#include "ocp_group/direct_evaluator.hpp"
-#include "ocp_group/example_problems.hpp"
-#include "ocp_group/problem_loader.hpp"
+#include "ocp_group/evaluation/direct_evaluator.hpp"
+#include "ocp_group/problem/example_problems.hpp"
+#include "ocp_group/problem/problem_loader.hpp"
 #include "test_helpers.hpp"
 
 using namespace ocp_group;

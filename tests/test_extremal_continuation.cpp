@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "ocp_group/example_problems.hpp"
-#include "ocp_group/extremal_continuation.hpp"
-#include "ocp_group/model_registry.hpp"
+#include "ocp_group/problem/example_problems.hpp"
+#include "ocp_group/extremal/extremal_continuation.hpp"
+#include "ocp_group/models/model_registry.hpp"
 #include "test_helpers.hpp"
 
 using namespace ocp_group;

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "ocp_group/example_problems.hpp"
-#include "ocp_group/extremal_stage.hpp"
+#include "ocp_group/problem/example_problems.hpp"
+#include "ocp_group/extremal/extremal_stage.hpp"
 #include "ocp_group/solve.hpp"
 #include "test_helpers.hpp"
 
@@ -26,7 +26,7 @@ TEST_CASE("double integrator: NLP multipliers are the costates, and the extremal
   line.state_size = 4;
   line.control_size = 2;
   for (int i = 0; i <= 10; ++i) line.rows.push_back({0.3 * i, -1.0 + 0.1 * i, -1.0 + 0.1 * i, 0.0, 0.0, 0.0, 0.0});
-  RefinedStart start;
+  StartResult start;
   start.transcription = tr.settings();
   start.nlp = solve_transcription(tr, guess_from_trajectory(tr, line), p.refine);
   REQUIRE(start.nlp.converged);

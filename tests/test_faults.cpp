@@ -10,9 +10,9 @@
 #include <fstream>
 #include <system_error>
 
-#include "ocp_group/output.hpp"
-#include "ocp_group/output_directory.hpp"
-#include "ocp_group/worker_pool.hpp"
+#include "ocp_group/output/output.hpp"
+#include "ocp_group/output/output_directory.hpp"
+#include "ocp_group/support/worker_pool.hpp"
 
 using namespace ocp_group;
 namespace fs = std::filesystem;

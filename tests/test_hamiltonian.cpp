@@ -4,9 +4,9 @@
 
 #include <random>
 
-#include "ocp_group/example_problems.hpp"
-#include "ocp_group/model_registry.hpp"
-#include "ocp_group/penalty_hamiltonian.hpp"
+#include "ocp_group/problem/example_problems.hpp"
+#include "ocp_group/models/model_registry.hpp"
+#include "ocp_group/evaluation/penalty_hamiltonian.hpp"
 
 using namespace ocp_group;
 

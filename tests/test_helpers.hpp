@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "ocp_group/search_space.hpp"
+#include "ocp_group/optimizer/search_space.hpp"
 
 namespace ocp_group::test {
 

@@ -4,9 +4,9 @@
 
 #include <thread>
 
-#include "ocp_group/example_problems.hpp"
-#include "ocp_group/indirect_evaluator.hpp"
-#include "ocp_group/model_registry.hpp"
+#include "ocp_group/problem/example_problems.hpp"
+#include "ocp_group/evaluation/indirect_evaluator.hpp"
+#include "ocp_group/models/model_registry.hpp"
 #include "test_helpers.hpp"
 
 using namespace ocp_group;

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <random>
 
-#include "ocp_group/indirect_shooting.hpp"
-#include "ocp_group/integrator.hpp"
-#include "ocp_group/model_registry.hpp"
-#include "ocp_group/multiple_shooting.hpp"
-#include "ocp_group/smoothed_hamiltonian.hpp"
+#include "ocp_group/extremal/indirect_shooting.hpp"
+#include "ocp_group/evaluation/integrator.hpp"
+#include "ocp_group/models/model_registry.hpp"
+#include "ocp_group/extremal/shooting_system.hpp"
+#include "ocp_group/extremal/smoothed_hamiltonian.hpp"
 
 using namespace ocp_group;
 

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "ocp_group/island_settings.hpp"
-#include "ocp_group/migration.hpp"
-#include "ocp_group/thread_islands.hpp"
+#include "ocp_group/optimizer/island_settings.hpp"
+#include "ocp_group/optimizer/migration.hpp"
+#include "ocp_group/optimizer/thread_islands.hpp"
 
 using namespace ocp_group;
 

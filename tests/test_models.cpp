@@ -6,8 +6,8 @@
 #include <random>
 #include <set>
 
-#include "ocp_group/example_problems.hpp"
-#include "ocp_group/model_registry.hpp"
+#include "ocp_group/problem/example_problems.hpp"
+#include "ocp_group/models/model_registry.hpp"
 
 using namespace ocp_group;
 

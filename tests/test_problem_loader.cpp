@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "ocp_group/output.hpp"
-#include "ocp_group/problem_loader.hpp"
+#include "ocp_group/output/output.hpp"
+#include "ocp_group/problem/problem_loader.hpp"
 #include "test_helpers.hpp"
 
 using namespace ocp_group;

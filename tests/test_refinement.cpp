@@ -5,15 +5,15 @@
 #include <cmath>
 #include <numbers>
 
-#include "ocp_group/direct_evaluator.hpp"
-#include "ocp_group/example_problems.hpp"
-#include "ocp_group/model_registry.hpp"
-#include "ocp_group/problem_loader.hpp"
+#include "ocp_group/evaluation/direct_evaluator.hpp"
+#include "ocp_group/problem/example_problems.hpp"
+#include "ocp_group/models/model_registry.hpp"
+#include "ocp_group/problem/problem_loader.hpp"
 #include "ocp_group/solve.hpp"
-#include "ocp_group/refinement.hpp"
-#include "ocp_group/route_class.hpp"
-#include "ocp_group/route_refinement.hpp"
-#include "ocp_group/verification.hpp"
+#include "ocp_group/refinement/nlp_solver.hpp"
+#include "ocp_group/search/route_class.hpp"
+#include "ocp_group/refinement/refinement_stage.hpp"
+#include "ocp_group/evaluation/verification.hpp"
 #include "test_helpers.hpp"
 
 using namespace ocp_group;
@@ -155,7 +155,7 @@ TEST_CASE("single robot in free space refines to the rotate-drive-rotate minimum
     const double s = i / 10.0;
     guess.rows.push_back({2 * T * s, 6.0 * s, 3.0 * s, 0.5 * s, 1.0, 1.0});
   }
-  const RefinementStart out = solve_transcription(tr, guess_from_trajectory(tr, guess), p.refine);
+  const NlpSolution out = solve_transcription(tr, guess_from_trajectory(tr, guess), p.refine);
   INFO(out.message);
   REQUIRE(out.converged);
   // Piecewise-constant controls on 60 intervals reproduce bang-bang spins and a straight run up to
@@ -180,7 +180,7 @@ TEST_CASE("the paper's direct solution refines into its basin's local optimum, s
       RouteArchive::Entry start{"paper", 2.04975, Eigen::Map<const Eigen::VectorXd>(test::kPaperDirect.data(), 45)};
       const RefinementReport r = refine_candidates(p, candidates_from_archive(ev, {start}), p.refine);
       REQUIRE(r.starts.size() == 1);
-      const RefinedStart& s = r.starts[0];
+      const StartResult& s = r.starts[0];
       INFO(s.nlp.message << "; verified J " << s.verification.J << " t_f " << s.verification.t_f);
       REQUIRE(s.nlp.converged);
       REQUIRE(s.feasible);
@@ -201,9 +201,9 @@ TEST_CASE("the paper's direct solution refines into its basin's local optimum, s
 
 TEST_CASE("straight-line starts follow their paths and converge on a coarse grid", "[refine]") {
   const Problem p = paper_problem();
-  const std::vector<RefinementCandidate> starts = straight_line_candidates(p, 1.8);
+  const std::vector<StartGuess> starts = straight_line_candidates(p, 1.8);
   REQUIRE(starts.size() == 2);
-  for (const RefinementCandidate& c : starts) {
+  for (const StartGuess& c : starts) {
     DYNAMIC_SECTION(c.route) {
       // Headings along the travel and fitted controls: the interior samples step by what their
       // controls drive (to the midpoint rule's O(h³) and the bend's curvature), where zero
@@ -228,7 +228,7 @@ TEST_CASE("straight-line starts follow their paths and converge on a coarse grid
       TranscriptionSettings ts = p.refine.transcription;
       ts.intervals = 20;
       ShootingTranscription tr(p, ts);
-      const RefinementStart r = solve_transcription(tr, guess_from_trajectory(tr, c.trajectory), p.refine);
+      const NlpSolution r = solve_transcription(tr, guess_from_trajectory(tr, c.trajectory), p.refine);
       INFO(r.message);
       REQUIRE(r.converged);
       // The coarse grid's J of the best route (1.7575 measured; 1.7449 at N = 80).
@@ -239,13 +239,13 @@ TEST_CASE("straight-line starts follow their paths and converge on a coarse grid
 
 TEST_CASE("priority starts send one robot straight through and hold it at its target", "[refine]") {
   const Problem p = load_problem(test::source_path("data/three_robot_crossing.yaml"));
-  const std::vector<RefinementCandidate> starts = straight_line_candidates(p, 2.0, true);
+  const std::vector<StartGuess> starts = straight_line_candidates(p, 2.0, true);
   REQUIRE(starts.size() == 2 + 3);
   CHECK(starts[0].route == "keep_left");
   CHECK(starts[1].route == "keep_right");
   const Eigen::VectorXd xf = p.group.target_state();
   for (int j = 0; j < 3; ++j) {
-    const RefinementCandidate& c = starts[2 + j];
+    const StartGuess& c = starts[2 + j];
     CHECK(c.route == "priority_" + p.group.robot(j).name);
     const int off = p.group.state_offset(j);
     for (const auto& row : c.trajectory.rows) {
@@ -263,7 +263,7 @@ TEST_CASE("screening on a coarse grid finds the full grid's best start", "[refin
   Problem p = paper_problem();
   const DirectEvaluator ev(p);
   RouteArchive::Entry paper{"paper", 2.04975, Eigen::Map<const Eigen::VectorXd>(test::kPaperDirect.data(), 45)};
-  std::vector<RefinementCandidate> candidates = candidates_from_archive(ev, {paper});
+  std::vector<StartGuess> candidates = candidates_from_archive(ev, {paper});
   for (auto& c : straight_line_candidates(p, 1.8)) candidates.push_back(std::move(c));
   p.refine.finalists = 1;
   const RefinementReport screened = refine_candidates(p, candidates, p.refine);
@@ -273,8 +273,8 @@ TEST_CASE("screening on a coarse grid finds the full grid's best start", "[refin
   REQUIRE(full.screen_intervals == 0);
   REQUIRE(screened.winner >= 0);
   REQUIRE(full.winner >= 0);
-  const RefinedStart& a = screened.starts[screened.winner];
-  const RefinedStart& b = full.starts[full.winner];
+  const StartResult& a = screened.starts[screened.winner];
+  const StartResult& b = full.starts[full.winner];
   // The paper's route (1.9119 at N = 80) is screened out; a straight line's 1.7449 wins both ways.
   CHECK(screened.starts[0].screen.converged);
   CHECK(screened.starts[0].screen.J > 1.9);
@@ -284,8 +284,8 @@ TEST_CASE("screening on a coarse grid finds the full grid's best start", "[refin
   CHECK(a.verification.J == Approx(b.verification.J).margin(1e-5));
   CHECK(a.verification.J == Approx(1.7449).margin(1e-3));
   int finalists = 0, full_solves = 0;
-  for (const RefinedStart& s : screened.starts) finalists += s.finalist;
-  for (const RefinedStart& s : full.starts) full_solves += s.finalist;
+  for (const StartResult& s : screened.starts) finalists += s.finalist;
+  for (const StartResult& s : full.starts) full_solves += s.finalist;
   CHECK(finalists == 1);
   CHECK(full_solves == 3);
   // The finalist starts from its coarse solution: a few iterations, not a cold start's.

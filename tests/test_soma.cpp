@@ -5,9 +5,9 @@
 #include <atomic>
 #include <mutex>
 
-#include "ocp_group/evaluator_objective.hpp"
-#include "ocp_group/example_problems.hpp"
-#include "ocp_group/indirect_evaluator.hpp"
+#include "ocp_group/search/evaluator_objective.hpp"
+#include "ocp_group/problem/example_problems.hpp"
+#include "ocp_group/evaluation/indirect_evaluator.hpp"
 #include "test_helpers.hpp"
 
 using namespace ocp_group;

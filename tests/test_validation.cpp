@@ -2,7 +2,7 @@
 // by IsValid, by the evaluators and by solve(), and every bound on work names its limit.
 #include <catch2/catch.hpp>
 
-#include "ocp_group/problem_loader.hpp"
+#include "ocp_group/problem/problem_loader.hpp"
 #include "ocp_group/solve.hpp"
 #include "test_helpers.hpp"
 

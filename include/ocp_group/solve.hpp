@@ -5,13 +5,13 @@
 #include <functional>
 #include <string>
 
-#include "ocp_group/modified_soma.hpp"
-#include "ocp_group/problem.hpp"
-#include "ocp_group/extremal_stage.hpp"
-#include "ocp_group/island_report.hpp"
-#include "ocp_group/island_search.hpp"
-#include "ocp_group/route_refinement.hpp"
-#include "ocp_group/verification.hpp"
+#include "ocp_group/optimizer/modified_soma.hpp"
+#include "ocp_group/problem/problem.hpp"
+#include "ocp_group/extremal/extremal_stage.hpp"
+#include "ocp_group/search/island_report.hpp"
+#include "ocp_group/search/island_search.hpp"
+#include "ocp_group/refinement/refinement_stage.hpp"
+#include "ocp_group/evaluation/verification.hpp"
 
 namespace ocp_group {
 

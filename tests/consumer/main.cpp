@@ -2,8 +2,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include <ocp_group/direct_evaluator.hpp>
-#include <ocp_group/example_problems.hpp>
+#include <ocp_group/evaluation/direct_evaluator.hpp>
+#include <ocp_group/problem/example_problems.hpp>
 
 int main() {
   const ocp_group::Problem p = ocp_group::paper_problem();

@@ -1,0 +1,80 @@
+#pragma once
+// A group of robots with their obstacles: the layout of the stacked state and control vectors,
+// the robot pairs, and the phase-constraint penalties of SPEC §1–2.
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ocp_group/models/robot_model.hpp"
+
+namespace ocp_group {
+
+struct CircularObstacle {
+  double x = 0.0;
+  double y = 0.0;
+  double radius = 0.0;
+};
+
+struct Robot {
+  std::string name;
+  std::shared_ptr<const RobotModel> model;
+  Eigen::VectorXd initial;
+  Eigen::VectorXd target;
+  Eigen::VectorXd control_lower;
+  Eigen::VectorXd control_upper;
+};
+
+class Group {
+ public:
+  Group() = default;
+  Group(std::vector<Robot> robots, std::vector<CircularObstacle> obstacles, double min_distance);
+
+  int robot_count() const { return static_cast<int>(robots_.size()); }
+  int state_size() const { return state_size_; }      // n = Σ n_j
+  int control_size() const { return control_size_; }  // m = Σ m_j
+  const Robot& robot(int j) const { return robots_[j]; }
+  const std::vector<Robot>& robots() const { return robots_; }
+  int state_offset(int j) const { return state_offsets_[j]; }
+  int control_offset(int j) const { return control_offsets_[j]; }
+  const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }  // all j < k
+  const std::vector<CircularObstacle>& obstacles() const { return obstacles_; }
+  double min_distance() const { return min_distance_; }
+
+  Eigen::VectorXd initial_state() const;
+  Eigen::VectorXd target_state() const;
+  Eigen::VectorXd control_lower() const;
+  Eigen::VectorXd control_upper() const;
+
+  // Σ_i Σ_j μ²(φ_i(x^j)) and Σ_{j<k} μ²(χ(x^j, x^k)) for the stacked state x.
+  double obstacle_penalty(const double* x) const;
+  double collision_penalty(const double* x) const;
+  // One pass over robots, obstacles and pairs: grad += ∂/∂x [a·obstacle_penalty + b·collision_penalty]
+  // and the two penalty sums themselves, each wherever its pointer is not null.
+  void penalties(const double* x, double a, double b, double* grad, double* obstacle_sum,
+                 double* collision_sum) const;
+  // δ_j = ‖x^j − x^{j,f}‖ for robot j, and Σ_j δ_j.
+  double terminal_error(const double* x, int j) const;
+  double terminal_error_sum(const double* x) const;
+  // Distance from robot j to the nearest obstacle edge (negative inside) and to the nearest other robot.
+  double obstacle_clearance(const double* x, int j) const;
+  double nearest_robot_distance(const double* x, int j) const;
+
+ private:
+  double px(const double* x, int j) const { return x[state_offsets_[j] + pos_x_[j]]; }
+  double py(const double* x, int j) const { return x[state_offsets_[j] + pos_y_[j]]; }
+
+  std::vector<Robot> robots_;
+  std::vector<CircularObstacle> obstacles_;
+  double min_distance_ = 0.0;
+  int state_size_ = 0;
+  int control_size_ = 0;
+  std::vector<int> state_offsets_;
+  std::vector<int> control_offsets_;
+  std::vector<int> pos_x_;
+  std::vector<int> pos_y_;
+  std::vector<std::pair<int, int>> pairs_;
+};
+
+}  // namespace ocp_group

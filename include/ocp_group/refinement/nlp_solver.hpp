@@ -1,0 +1,58 @@
+#pragma once
+// The refinement stage: a trajectory found by the search (any method) is converged by IPOPT on the
+// multiple-shooting transcription (shooting_transcription.hpp). The search chooses the route (which
+// side of each obstacle, who yields); the NLP converges inside it.
+#include <Eigen/Dense>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ocp_group/problem/evaluation.hpp"
+#include "ocp_group/refinement/transcription.hpp"
+
+namespace ocp_group {
+
+// A starting guess: samples of a trajectory, [t, x (n), u (m), …] as in Trajectory::rows.
+// t_f is the last sample's time.
+Eigen::VectorXd guess_from_trajectory(const ShootingTranscription& transcription, const Trajectory& trajectory);
+
+// A coarse solution zc on a finer grid (fine.intervals() a multiple of coarse.intervals()): the same
+// controls, the coarse nodes kept, the nodes between them by integrating the controls on the fine
+// grid, so the guess's defects are the two grids' integration differences only. Other ratios fall
+// back to guess_from_trajectory.
+Eigen::VectorXd prolong(const ShootingTranscription& coarse, const Eigen::VectorXd& zc, const ShootingTranscription& fine);
+
+struct NlpSolution {
+  std::string route;          // the route class of the start (route_class.hpp)
+  double search_value = 0.0;  // the search's objective for this start
+  std::string status;         // IPOPT's return status
+  bool converged = false;     // IPOPT reports a (locally) optimal point
+  int iterations = 0;
+  double seconds = 0.0;
+  double margin = 0.0;        // hard mode: the margin of the final solve
+  // The NLP's values at its solution (discretised): t_f, the penalty integrals and J = t_f + penalties.
+  double t_f = 0.0, p_phi = 0.0, p_chi = 0.0, J = 0.0;
+  double constraint_violation = 0.0;  // max |defect| or bound violation at the solution
+  Eigen::VectorXd z;                  // the NLP variables (layout: ShootingTranscription)
+  Eigen::VectorXd multipliers;        // IPOPT's constraint multipliers λ (same order as g)
+  std::string message;
+};
+
+// How far z0 is from a solution. A cold start lets IPOPT choose its barrier parameter (adaptive);
+// a warm start (z0 a solution of a nearby problem: a coarser grid, a smaller margin) starts the
+// barrier small and decreases it monotonically, so the first iterations do not push the point
+// back into the interior, away from the constraints it already touches, and then spend a hundred
+// iterations coming back (measured on the hard problem: 230 iterations cold, 33–60 warm).
+enum class StartKind { kCold, kWarm };
+
+// Solves the NLP from z0. `stop` (may be null) is polled every iteration: true ends the solve.
+// IPOPT's linear solver (MUMPS) is not thread-safe, so concurrent calls are serialised inside.
+NlpSolution solve_transcription(const ShootingTranscription& transcription, const Eigen::VectorXd& z0,
+                                    const RefineSettings& settings, const StopRequest& stop = {},
+                                    StartKind kind = StartKind::kCold);
+
+// The group's piecewise-constant controls of a solution z as a trajectory to replay: one row
+// [t_k, X_k, U_k] per node (the last node repeats the last control).
+Trajectory trajectory_of(const ShootingTranscription& transcription, const Eigen::VectorXd& z);
+
+}  // namespace ocp_group

@@ -1,0 +1,97 @@
+#pragma once
+// The group problem as a smooth NLP by multiple shooting (the refinement stage's transcription).
+//
+// Variables z = [X_0 … X_N (n each), U_0 … U_{N−1} (m each), t_f]: node states, one control per
+// interval held constant over it, and the final time (time scaling: every interval lasts t_f/N).
+// Each interval is integrated by `substeps` RK4 steps, with forward sensitivities to (X_k, U_k, t_f)
+// computed from the models' Jacobians, so all first derivatives are exact for the discretisation.
+//
+//   soft: minimise t_f + a∫Σμ²(φ) + b∫Σμ²(χ)  (SPEC §2, with the targets reached exactly)
+//   hard: minimise t_f subject to φ ≤ 0, χ ≤ 0 (with a margin) at every node and interval midpoint
+// subject to the defects X_{k+1} − Φ(X_k, U_k, t_f) = 0, X_N = x_f, X_0 = x_0 and u within its bounds.
+//
+// The transcription holds a reference to the problem: the problem must outlive it.
+#include <Eigen/Dense>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ocp_group/problem/problem.hpp"
+#include "ocp_group/problem/refine_settings.hpp"
+#include "ocp_group/support/worker_pool.hpp"
+
+namespace ocp_group {
+
+struct StageBuffers;
+struct AdjointBuffers;
+struct TapeUse;
+
+// One sparse constraint-Jacobian entry (row, column), in the order values are written.
+struct JacobianEntry {
+  int row = 0;
+  int col = 0;
+};
+
+class ShootingTranscription {
+ public:
+  // Throws std::invalid_argument if the settings are invalid.
+  ShootingTranscription(const Problem& problem, const TranscriptionSettings& settings);
+
+  const Problem& problem() const { return problem_; }
+  const TranscriptionSettings& settings() const { return settings_; }
+  int intervals() const { return N_; }
+  int variable_count() const { return (N_ + 1) * n_ + N_ * m_ + 1; }
+  int constraint_count() const { return N_ * n_ + n_ + inequality_count(); }
+  int inequality_count() const;  // hard mode: (2N − 1)·(robots·obstacles + pairs); soft: 0
+
+  int state_index(int k) const { return k * n_; }                    // X_k
+  int control_index(int k) const { return (N_ + 1) * n_ + k * m_; }  // U_k
+  int time_index() const { return variable_count() - 1; }            // t_f
+
+  void bounds(Eigen::VectorXd& z_lower, Eigen::VectorXd& z_upper, Eigen::VectorXd& g_lower,
+              Eigen::VectorXd& g_upper) const;
+  const std::vector<JacobianEntry>& jacobian_structure() const { return structure_; }
+
+  // Everything at one point z: objective, its gradient, constraints, Jacobian values (in the order
+  // of jacobian_structure()). Any output may be null. Returns false if the integration produced a
+  // non-finite number.
+  bool evaluate(const Eigen::VectorXd& z, double* objective, Eigen::VectorXd* gradient, Eigen::VectorXd* g,
+                std::vector<double>* jacobian) const;
+
+  // The Hessian of the Lagrangian σ·f + λᵀg (lower triangle, entries unique): per interval, central
+  // differences of the exact gradient of that interval's share of the Lagrangian with respect to its
+  // own variables (X_k, U_k, t_f), the gradient by one adjoint sweep (its cost does not grow with
+  // the number of variables, as forward sensitivities' does). Every other term is linear.
+  const std::vector<JacobianEntry>& hessian_structure() const { return hessian_structure_; }
+  void hessian(const Eigen::VectorXd& z, double sigma, const double* lambda, std::vector<double>& values) const;
+
+  // Intervals are integrated in parallel on `pool` (not owned; null: on the calling thread). The
+  // results do not depend on the pool: every interval is computed alone and sums run in order.
+  void use_pool(WorkerPool* pool) { pool_ = pool; }
+
+  // The penalty integrals a∫Σμ²(φ) and b∫Σμ²(χ) of z's discretisation.
+  void penalty_integrals(const Eigen::VectorXd& z, double* p_phi, double* p_chi) const;
+
+ private:
+  struct Work;  // per-call buffers
+  void propagate(const Eigen::VectorXd& z, int k, Work& w, StageBuffers& b, bool sensitivities) const;
+  int workers() const { return pool_ ? pool_->size() : 1; }
+  void for_each_interval(const std::function<void(int interval, int worker)>& task) const;
+  int local_size() const { return n_ + m_ + 1; }
+  int local_to_global(int k, int c) const;  // interval k's local variable c → index in z
+  // ∇ over interval k's local variables of σ·L_k − λ_kᵀΦ_k + the hard rows that depend on them, by
+  // the discrete adjoint of the interval's RK4 steps (transcription_hessian.cpp).
+  void local_lagrangian_gradient(const Eigen::VectorXd& z, int k, double sigma, const double* lambda,
+                                 AdjointBuffers& b, Eigen::VectorXd& out, const TapeUse& tape) const;
+  void build_hessian_structure();
+
+  const Problem& problem_;
+  TranscriptionSettings settings_;
+  int N_, n_, m_;
+  std::vector<JacobianEntry> structure_;
+  std::vector<JacobianEntry> hessian_structure_;
+  std::vector<std::vector<int>> hessian_slots_;  // per interval: lower-triangle local (a ≥ b) → entry
+  WorkerPool* pool_ = nullptr;
+};
+
+}  // namespace ocp_group

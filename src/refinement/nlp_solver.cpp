@@ -1,0 +1,338 @@
+#include "ocp_group/refinement/nlp_solver.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <sstream>
+
+namespace ocp_group {
+
+const char* to_string(ExtremalUse use) {
+  switch (use) {
+    case ExtremalUse::kAuto: return "auto";
+    case ExtremalUse::kAlways: return "always";
+    case ExtremalUse::kNever: return "never";
+  }
+  return "unknown";
+}
+
+bool RefineSettings::IsValid(std::string* why) const {
+  std::ostringstream err;
+  std::string t;
+  if (!transcription.IsValid(&t)) err << t << "; ";
+  if (starts < 1 || starts > 64) err << "starts must be in [1, 64], got " << starts << "; ";
+  if (max_iterations < 1 || max_iterations > 100000)
+    err << "max_iterations must be in [1, 100000], got " << max_iterations << "; ";
+  if (!(tolerance > 0.0 && tolerance < 1.0)) err << "tolerance must be in (0, 1), got " << tolerance << "; ";
+  if (!(max_seconds > 0.0 && max_seconds <= 86400.0))
+    err << "max_seconds must be in (0, 86400], got " << max_seconds << "; ";
+  if (search_generations < 0) err << "search_generations must be >= 0 (0: the method's), got " << search_generations << "; ";
+  if (!(extremal_epsilon >= 1e-8 && extremal_epsilon <= 1.0))
+    err << "extremal_epsilon must be in [1e-8, 1], got " << extremal_epsilon << "; ";
+  if (extremal_intervals < 1 || extremal_intervals > 2000)
+    err << "extremal_intervals must be in [1, 2000], got " << extremal_intervals << "; ";
+  if (extremal_substeps < 1 || extremal_substeps > 100000)
+    err << "extremal_substeps must be in [1, 100000], got " << extremal_substeps << "; ";
+  if (screen_intervals < 0 || screen_intervals > transcription.intervals)
+    err << "screen_intervals must be in [0, intervals = " << transcription.intervals << "] (0: automatic), got "
+        << screen_intervals << "; ";
+  if (screen_intervals == 1) err << "screen_intervals must not be 1 (a grid needs 2 intervals), got 1; ";
+  if (finalists < 1 || finalists > 64) err << "finalists must be in [1, 64], got " << finalists << "; ";
+  if (!(finalist_gap >= 0.0 && finalist_gap <= 10.0)) err << "finalist_gap must be in [0, 10], got " << finalist_gap << "; ";
+  if (margin_rounds < 0 || margin_rounds > 10) err << "margin_rounds must be in [0, 10], got " << margin_rounds << "; ";
+  const std::string s = err.str();
+  if (why) *why = s.empty() ? "" : s.substr(0, s.size() - 2);
+  return s.empty();
+}
+
+Eigen::VectorXd guess_from_trajectory(const ShootingTranscription& tr, const Trajectory& traj) {
+  const Problem& p = tr.problem();
+  const int n = p.group.state_size(), m = p.group.control_size(), N = tr.intervals();
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(tr.variable_count());
+  const auto& rows = traj.rows;
+  const double t_f = rows.empty() ? 1.0 : std::max(rows.back()[0], 1e-3);
+  z[tr.time_index()] = std::clamp(t_f, tr.settings().t_f_lower, tr.settings().t_f_upper);
+  if (rows.empty()) {
+    for (int k = 0; k <= N; ++k) z.segment(tr.state_index(k), n) = p.group.initial_state();
+    return z;
+  }
+  // States: linear interpolation between samples. Controls: the mean over the interval's samples
+  // (a chattering sliding mode of the PMP search becomes its average, which is what it effects).
+  std::size_t r = 0;
+  for (int k = 0; k <= N; ++k) {
+    const double t = t_f * k / N;
+    while (r + 1 < rows.size() && rows[r + 1][0] <= t) ++r;
+    const auto& a = rows[r];
+    const auto& b = rows[std::min(r + 1, rows.size() - 1)];
+    const double span = b[0] - a[0];
+    const double s = span > 0.0 ? std::clamp((t - a[0]) / span, 0.0, 1.0) : 0.0;
+    for (int i = 0; i < n; ++i) z[tr.state_index(k) + i] = a[1 + i] + s * (b[1 + i] - a[1 + i]);
+  }
+  z.segment(tr.state_index(0), n) = p.group.initial_state();
+  const Eigen::VectorXd ul = p.group.control_lower(), uu = p.group.control_upper();
+  std::size_t first = 0;
+  for (int k = 0; k < N; ++k) {
+    const double t0 = t_f * k / N, t1 = t_f * (k + 1) / N;
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(m);
+    int count = 0;
+    while (first < rows.size() && rows[first][0] < t0) ++first;
+    for (std::size_t i = first; i < rows.size() && rows[i][0] < t1; ++i, ++count)
+      for (int c = 0; c < m; ++c) sum[c] += rows[i][1 + n + c];
+    if (count == 0) {  // no sample inside: take the one before
+      const auto& row = rows[first == 0 ? 0 : first - 1];
+      for (int c = 0; c < m; ++c) sum[c] = row[1 + n + c];
+      count = 1;
+    }
+    z.segment(tr.control_index(k), m) = (sum / count).cwiseMax(ul).cwiseMin(uu);
+  }
+  return z;
+}
+
+Eigen::VectorXd prolong(const ShootingTranscription& coarse, const Eigen::VectorXd& zc,
+                        const ShootingTranscription& fine) {
+  const int Nc = coarse.intervals(), Nf = fine.intervals();
+  if (Nf % Nc != 0) return guess_from_trajectory(fine, trajectory_of(coarse, zc));
+  const int r = Nf / Nc, n = coarse.problem().group.state_size(), m = coarse.problem().group.control_size();
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(fine.variable_count());
+  z[fine.time_index()] = std::clamp(zc[coarse.time_index()], fine.settings().t_f_lower, fine.settings().t_f_upper);
+  for (int k = 0; k < Nf; ++k) z.segment(fine.control_index(k), m) = zc.segment(coarse.control_index(k / r), m);
+  for (int k = 0; k <= Nc; ++k) z.segment(fine.state_index(k * r), n) = zc.segment(coarse.state_index(k), n);
+  // Pass p fills the p-th node inside every coarse interval from the one before it: the defect of
+  // interval k is X_{k+1} − Φ(X_k), so Φ(X_k) = X_{k+1} − defect.
+  Eigen::VectorXd g;
+  for (int p = 1; p < r; ++p) {
+    fine.evaluate(z, nullptr, nullptr, &g, nullptr);
+    for (int k = 0; k < Nc; ++k) {
+      const int node = k * r + p;
+      z.segment(fine.state_index(node), n) -= g.segment((node - 1) * n, n);
+    }
+  }
+  return z;
+}
+
+Trajectory trajectory_of(const ShootingTranscription& tr, const Eigen::VectorXd& z) {
+  const Problem& p = tr.problem();
+  const int n = p.group.state_size(), m = p.group.control_size(), N = tr.intervals();
+  Trajectory t;
+  t.state_size = n;
+  t.control_size = m;
+  const double t_f = z[tr.time_index()];
+  for (int k = 0; k <= N; ++k) {
+    std::vector<double> row(1 + n + m);
+    row[0] = t_f * k / N;
+    for (int i = 0; i < n; ++i) row[1 + i] = z[tr.state_index(k) + i];
+    const int uk = std::min(k, N - 1);
+    for (int c = 0; c < m; ++c) row[1 + n + c] = z[tr.control_index(uk) + c];
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+// The transcription as IPOPT's TNLP. Values and derivatives at a point are computed together
+// (the sensitivities serve the gradient and the Jacobian) and cached until the point changes.
+class TranscriptionNlp final : public Ipopt::TNLP {
+ public:
+  TranscriptionNlp(const ShootingTranscription& tr, const Eigen::VectorXd& z0, const StopRequest& stop)
+      : tr_(tr), z0_(z0), stop_(stop) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
+    n = tr_.variable_count();
+    m = tr_.constraint_count();
+    nnz_jac = static_cast<Index>(tr_.jacobian_structure().size());
+    nnz_h = static_cast<Index>(tr_.hessian_structure().size());
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
+    Eigen::VectorXd zl, zu, gl_, gu_;
+    tr_.bounds(zl, zu, gl_, gu_);
+    std::copy(zl.data(), zl.data() + n, xl);
+    std::copy(zu.data(), zu.data() + n, xu);
+    std::copy(gl_.data(), gl_.data() + m, gl);
+    std::copy(gu_.data(), gu_.data() + m, gu);
+    return true;
+  }
+  bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+    if (init_x) std::copy(z0_.data(), z0_.data() + n, x);
+    return true;
+  }
+  bool eval_f(Index n, const Number* x, bool new_x, Number& f) override {
+    if (!update(n, x, new_x)) return false;
+    f = f_;
+    return true;
+  }
+  bool eval_grad_f(Index n, const Number* x, bool new_x, Number* grad) override {
+    if (!update(n, x, new_x)) return false;
+    std::copy(grad_.data(), grad_.data() + n, grad);
+    return true;
+  }
+  bool eval_g(Index n, const Number* x, bool new_x, Index m, Number* g) override {
+    if (!update(n, x, new_x)) return false;
+    std::copy(g_.data(), g_.data() + m, g);
+    return true;
+  }
+  bool eval_jac_g(Index n, const Number* x, bool new_x, Index, Index nele, Index* rows, Index* cols,
+                  Number* values) override {
+    if (!values) {
+      const auto& s = tr_.jacobian_structure();
+      for (Index i = 0; i < nele; ++i) {
+        rows[i] = s[i].row;
+        cols[i] = s[i].col;
+      }
+      return true;
+    }
+    if (!update(n, x, new_x)) return false;
+    std::copy(jac_.begin(), jac_.end(), values);
+    return true;
+  }
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool, Index nele,
+              Index* rows, Index* cols, Number* values) override {
+    if (!values) {
+      const auto& s = tr_.hessian_structure();
+      for (Index i = 0; i < nele; ++i) {
+        rows[i] = s[i].row;
+        cols[i] = s[i].col;
+      }
+      return true;
+    }
+    tr_.hessian(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor, lambda, hess_);
+    std::copy(hess_.begin(), hess_.end(), values);
+    return true;
+  }
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number, Number, Number,
+                             Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    iterations_ = iter;
+    return !(stop_ && stop_());
+  }
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*, Index m,
+                         const Number* g, const Number* lambda, Number obj, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    status_ = status;
+    z_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    lambda_ = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+    Eigen::VectorXd zl, zu, gl, gu;
+    tr_.bounds(zl, zu, gl, gu);
+    violation_ = 0.0;
+    for (Index i = 0; i < m; ++i) violation_ = std::max({violation_, gl[i] - g[i], g[i] - gu[i]});
+    objective_ = obj;
+  }
+
+  Ipopt::SolverReturn status() const { return status_; }
+  const Eigen::VectorXd& solution() const { return z_; }
+  const Eigen::VectorXd& multipliers() const { return lambda_; }
+  double violation() const { return violation_; }
+  int iterations() const { return iterations_; }
+
+ private:
+  bool update(Index n, const Number* x, bool new_x) {
+    if (new_x || !valid_) {
+      const Eigen::VectorXd z = Eigen::Map<const Eigen::VectorXd>(x, n);
+      valid_ = tr_.evaluate(z, &f_, &grad_, &g_, &jac_);
+    }
+    return valid_;
+  }
+
+  const ShootingTranscription& tr_;
+  Eigen::VectorXd z0_;
+  StopRequest stop_;
+  bool valid_ = false;
+  double f_ = 0.0;
+  Eigen::VectorXd grad_, g_;
+  std::vector<double> jac_, hess_;
+  Ipopt::SolverReturn status_ = Ipopt::UNASSIGNED;
+  Eigen::VectorXd z_, lambda_;
+  double violation_ = 0.0, objective_ = 0.0;
+  int iterations_ = 0;
+};
+
+const char* status_name(Ipopt::SolverReturn s) {
+  switch (s) {
+    case Ipopt::SUCCESS: return "optimal";
+    case Ipopt::MAXITER_EXCEEDED: return "iteration_limit";
+    case Ipopt::CPUTIME_EXCEEDED: return "time_limit";
+    case Ipopt::STOP_AT_TINY_STEP: return "tiny_step";
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return "acceptable";
+    case Ipopt::LOCAL_INFEASIBILITY: return "locally_infeasible";
+    case Ipopt::USER_REQUESTED_STOP: return "interrupted";
+    case Ipopt::FEASIBLE_POINT_FOUND: return "feasible_point";
+    case Ipopt::DIVERGING_ITERATES: return "diverging";
+    case Ipopt::RESTORATION_FAILURE: return "restoration_failure";
+    case Ipopt::ERROR_IN_STEP_COMPUTATION: return "step_computation_error";
+    case Ipopt::INVALID_NUMBER_DETECTED: return "invalid_number";
+    case Ipopt::TOO_FEW_DEGREES_OF_FREEDOM: return "too_few_degrees_of_freedom";
+    case Ipopt::INVALID_OPTION: return "invalid_option";
+    case Ipopt::OUT_OF_MEMORY: return "out_of_memory";
+    case Ipopt::INTERNAL_ERROR: return "internal_error";
+    case Ipopt::UNASSIGNED: return "not_run";
+  }
+  return "unknown";
+}
+
+// MUMPS, IPOPT's linear solver here, keeps global state: one solve at a time per process.
+std::mutex& ipopt_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+}  // namespace
+
+NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::VectorXd& z0,
+                                    const RefineSettings& settings, const StopRequest& stop, StartKind kind) {
+  const auto start = std::chrono::steady_clock::now();
+  NlpSolution out;
+  out.margin = tr.settings().margin;
+  Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(tr, z0, stop);
+  {
+    std::lock_guard<std::mutex> lock(ipopt_mutex());
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    auto opt = app->Options();
+    opt->SetStringValue("sb", "yes");
+    opt->SetIntegerValue("print_level", 0);
+    opt->SetIntegerValue("max_iter", settings.max_iterations);
+    opt->SetNumericValue("tol", settings.tolerance);
+    opt->SetNumericValue("max_cpu_time", settings.max_seconds);
+    if (kind == StartKind::kWarm) {
+      opt->SetStringValue("mu_strategy", "monotone");
+      opt->SetNumericValue("mu_init", 1e-3);
+    } else {
+      opt->SetStringValue("mu_strategy", "adaptive");
+    }
+    opt->SetNumericValue("bound_push", 1e-6);  // the guess's controls often sit on their bounds
+    opt->SetNumericValue("bound_frac", 1e-6);
+    if (app->Initialize() != Ipopt::Solve_Succeeded) {
+      out.status = "invalid_option";
+      out.message = "IPOPT could not be initialised";
+      return out;
+    }
+    app->OptimizeTNLP(nlp);
+  }
+  out.status = status_name(nlp->status());
+  out.converged = nlp->status() == Ipopt::SUCCESS || nlp->status() == Ipopt::STOP_AT_ACCEPTABLE_POINT;
+  out.iterations = nlp->iterations();
+  out.z = nlp->solution();
+  out.multipliers = nlp->multipliers();
+  out.constraint_violation = nlp->violation();
+  if (out.z.size() == tr.variable_count()) {
+    out.t_f = out.z[tr.time_index()];
+    tr.penalty_integrals(out.z, &out.p_phi, &out.p_chi);
+    out.J = out.t_f + out.p_phi + out.p_chi;
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::ostringstream msg;
+  msg << "IPOPT " << out.status << " after " << out.iterations << " iterations, max constraint violation "
+      << out.constraint_violation;
+  out.message = msg.str();
+  return out;
+}
+
+}  // namespace ocp_group

@@ -1,0 +1,331 @@
+#include "ocp_group/refinement/transcription.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace ocp_group {
+
+const char* to_string(ConstraintMode mode) { return mode == ConstraintMode::kSoft ? "soft" : "hard"; }
+
+bool TranscriptionSettings::IsValid(std::string* why) const {
+  std::ostringstream err;
+  if (intervals < 2 || intervals > 5000) err << "intervals must be in [2, 5000], got " << intervals << "; ";
+  if (substeps < 2 || substeps > 64 || substeps % 2 != 0)
+    err << "substeps must be even and in [2, 64], got " << substeps << "; ";
+  if (!(margin >= 0.0 && std::isfinite(margin))) err << "margin must be finite and >= 0, got " << margin << "; ";
+  if (!(t_f_lower > 0.0 && t_f_lower < t_f_upper && std::isfinite(t_f_upper)))
+    err << "final-time bounds must satisfy 0 < lower < upper < inf, got [" << t_f_lower << ", " << t_f_upper << "]; ";
+  const std::string s = err.str();
+  if (why) *why = s.empty() ? "" : s.substr(0, s.size() - 2);
+  return s.empty();
+}
+
+// Sensitivities of one robot's state with respect to its interval parameters
+// p = [X_k^j (n_j), U_k^j (m_j), t_f]: an n_j × (n_j + m_j + 1) matrix.
+struct RobotSensitivity {
+  Eigen::VectorXd x;
+  Eigen::MatrixXd D;
+};
+
+// One thread's stage buffers for propagate().
+struct StageBuffers {
+  std::vector<RobotSensitivity> cur, stage;
+  std::vector<Eigen::VectorXd> k_prev, k_sum;
+  std::vector<Eigen::MatrixXd> dk_prev, dk_sum;
+  Eigen::MatrixXd A, B;
+  Eigen::VectorXd group_state, penalty_grad;
+  StageBuffers(int robots, int n)
+      : cur(robots), stage(robots), k_prev(robots), k_sum(robots), dk_prev(robots), dk_sum(robots),
+        group_state(Eigen::VectorXd::Zero(n)) {}
+};
+
+struct ShootingTranscription::Work {
+  // Per interval k: the end state, the midpoint state (hard mode) and their sensitivities per robot;
+  // the penalty integral over the interval and its gradient in the interval's local layout
+  // [X_k (n), U_k (m), t_f]; whether its numbers stayed finite. Each interval's slots are written by
+  // one thread only.
+  std::vector<std::vector<RobotSensitivity>> end, mid;
+  std::vector<double> obstacle_integral, collision_integral;
+  std::vector<Eigen::VectorXd> penalty_gradient;
+  std::vector<char> finite;
+  std::vector<StageBuffers> buffers;  // one per worker
+
+  Work(int intervals, int robots, int n, int workers)
+      : end(intervals), mid(intervals), obstacle_integral(intervals, 0.0), collision_integral(intervals, 0.0),
+        penalty_gradient(intervals), finite(intervals, 1), buffers(workers, StageBuffers(robots, n)) {}
+  bool all_finite() const { return std::all_of(finite.begin(), finite.end(), [](char f) { return f != 0; }); }
+};
+
+ShootingTranscription::ShootingTranscription(const Problem& problem, const TranscriptionSettings& settings)
+    : problem_(problem), settings_(settings) {
+  std::string why;
+  if (!settings_.IsValid(&why)) throw std::invalid_argument("invalid transcription settings: " + why);
+  N_ = settings_.intervals;
+  n_ = problem_.group.state_size();
+  m_ = problem_.group.control_size();
+  evaluate(Eigen::VectorXd::Zero(variable_count()), nullptr, nullptr, nullptr, nullptr);  // builds structure_
+  build_hessian_structure();
+}
+
+int ShootingTranscription::inequality_count() const {
+  if (settings_.mode == ConstraintMode::kSoft) return 0;
+  const Group& g = problem_.group;
+  const int per_point = g.robot_count() * static_cast<int>(g.obstacles().size()) + static_cast<int>(g.pairs().size());
+  return (2 * N_ - 1) * per_point;
+}
+
+void ShootingTranscription::bounds(Eigen::VectorXd& zl, Eigen::VectorXd& zu, Eigen::VectorXd& gl,
+                                   Eigen::VectorXd& gu) const {
+  const double inf = 1e20;  // IPOPT's default "no bound" threshold is 1e19
+  const Group& g = problem_.group;
+  zl.setConstant(variable_count(), -inf);
+  zu.setConstant(variable_count(), inf);
+  const Eigen::VectorXd x0 = g.initial_state();
+  zl.segment(state_index(0), n_) = x0;
+  zu.segment(state_index(0), n_) = x0;
+  const Eigen::VectorXd ul = g.control_lower(), uu = g.control_upper();
+  for (int k = 0; k < N_; ++k) {
+    zl.segment(control_index(k), m_) = ul;
+    zu.segment(control_index(k), m_) = uu;
+  }
+  zl[time_index()] = settings_.t_f_lower;
+  zu[time_index()] = settings_.t_f_upper;
+  gl.setZero(constraint_count());
+  gu.setZero(constraint_count());
+  gl.segment(N_ * n_, n_) = g.target_state();
+  gu.segment(N_ * n_, n_) = g.target_state();
+  gu.tail(inequality_count()).setConstant(inf);
+}
+
+void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, StageBuffers& buf, bool sens) const {
+  const Group& g = problem_.group;
+  const int R = g.robot_count(), S = settings_.substeps;
+  const double t_f = z[time_index()];
+  const double dh = 1.0 / (N_ * S);  // ∂h/∂t_f
+  const double h = t_f * dh;
+  const double a = problem_.cost.a, b = problem_.cost.b;
+  const double stage_c[4] = {0.0, 0.5, 0.5, 1.0};
+  const double stage_w[4] = {1.0, 2.0, 2.0, 1.0};
+
+  double obstacle_sum = 0.0, collision_sum = 0.0;
+  Eigen::VectorXd& dL = w.penalty_gradient[k];
+  dL.setZero(n_ + m_ + 1);
+  for (int j = 0; j < R; ++j) {
+    const int nj = g.robot(j).model->state_size(), mj = g.robot(j).model->control_size();
+    buf.cur[j].x = z.segment(state_index(k) + g.state_offset(j), nj);
+    buf.cur[j].D.setZero(nj, nj + mj + 1);
+    buf.cur[j].D.leftCols(nj).setIdentity();
+  }
+  for (int sub = 0; sub < S; ++sub) {
+    for (int j = 0; j < R; ++j) {
+      buf.k_sum[j].setZero(buf.cur[j].x.size());
+      buf.dk_sum[j].setZero(buf.cur[j].D.rows(), buf.cur[j].D.cols());
+    }
+    for (int s = 0; s < 4; ++s) {
+      // Stage states of every robot, then the penalty at the stage (it couples the robots).
+      for (int j = 0; j < R; ++j) {
+        RobotSensitivity& st = buf.stage[j];
+        st.x = buf.cur[j].x;
+        if (sens) st.D = buf.cur[j].D;
+        if (s > 0) {
+          st.x += stage_c[s] * h * buf.k_prev[j];
+          if (sens) {
+            st.D += stage_c[s] * h * buf.dk_prev[j];
+            st.D.col(st.D.cols() - 1) += stage_c[s] * dh * buf.k_prev[j];
+          }
+        }
+        buf.group_state.segment(g.state_offset(j), st.x.size()) = st.x;
+      }
+      double obs = 0.0, col = 0.0;
+      buf.penalty_grad.setZero(n_);
+      g.penalties(buf.group_state.data(), a, b, sens ? buf.penalty_grad.data() : nullptr, &obs, &col);
+      const double weight = stage_w[s] / 6.0;
+      obstacle_sum += weight * h * obs;
+      collision_sum += weight * h * col;
+      if (sens) {
+        const double P = a * obs + b * col;
+        dL[n_ + m_] += weight * dh * P;
+        for (int j = 0; j < R; ++j) {
+          const int nj = g.robot(j).model->state_size(), mj = g.robot(j).model->control_size();
+          const Eigen::RowVectorXd gj =
+              weight * h * buf.penalty_grad.segment(g.state_offset(j), nj).transpose() * buf.stage[j].D;
+          dL.segment(g.state_offset(j), nj) += gj.head(nj).transpose();
+          dL.segment(n_ + g.control_offset(j), mj) += gj.segment(nj, mj).transpose();
+          dL[n_ + m_] += gj[nj + mj];
+        }
+      }
+      // Stage derivatives k_s = f(ξ_s, u) and their sensitivities A dξ + B du.
+      for (int j = 0; j < R; ++j) {
+        const RobotModel& model = *g.robot(j).model;
+        const int nj = model.state_size(), mj = model.control_size();
+        const double* u = z.data() + control_index(k) + g.control_offset(j);
+        buf.k_prev[j].resize(nj);
+        model.dynamics(buf.stage[j].x.data(), u, buf.k_prev[j].data());
+        if (sens) {
+          model.jacobians(buf.stage[j].x.data(), u, buf.A, buf.B);
+          buf.dk_prev[j].noalias() = buf.A * buf.stage[j].D;
+          buf.dk_prev[j].middleCols(nj, mj) += buf.B;
+        }
+        buf.k_sum[j] += stage_w[s] * buf.k_prev[j];
+        if (sens) buf.dk_sum[j] += stage_w[s] * buf.dk_prev[j];
+      }
+    }
+    for (int j = 0; j < R; ++j) {
+      buf.cur[j].x += (h / 6.0) * buf.k_sum[j];
+      if (sens) {
+        buf.cur[j].D += (h / 6.0) * buf.dk_sum[j];
+        buf.cur[j].D.col(buf.cur[j].D.cols() - 1) += (dh / 6.0) * buf.k_sum[j];
+      }
+      if (!buf.cur[j].x.allFinite()) w.finite[k] = 0;
+    }
+    if (sub == S / 2 - 1) w.mid[k] = buf.cur;
+  }
+  w.end[k] = buf.cur;
+  w.obstacle_integral[k] = obstacle_sum;
+  w.collision_integral[k] = collision_sum;
+}
+
+bool ShootingTranscription::evaluate(const Eigen::VectorXd& z, double* objective, Eigen::VectorXd* gradient,
+                                     Eigen::VectorXd* gvec, std::vector<double>* jac) const {
+  const Group& g = problem_.group;
+  const int R = g.robot_count();
+  const bool build_structure = structure_.empty();
+  const bool sens = gradient || jac || build_structure;
+  Work w(N_, R, n_, workers());
+  for_each_interval([&](int k, int worker) { propagate(z, k, w, w.buffers[worker], sens); });
+  bool finite = w.all_finite();
+
+  const double a = problem_.cost.a, b = problem_.cost.b;
+  const bool soft = settings_.mode == ConstraintMode::kSoft;
+  if (objective) {
+    double J = z[time_index()];
+    if (soft)
+      for (int k = 0; k < N_; ++k) J += a * w.obstacle_integral[k] + b * w.collision_integral[k];
+    *objective = J;
+    if (!std::isfinite(J)) finite = false;
+  }
+  if (gradient) {
+    gradient->setZero(variable_count());
+    (*gradient)[time_index()] = 1.0;
+    if (soft)
+      for (int k = 0; k < N_; ++k) {
+        const Eigen::VectorXd& dL = w.penalty_gradient[k];
+        gradient->segment(state_index(k), n_) += dL.head(n_);
+        gradient->segment(control_index(k), m_) += dL.segment(n_, m_);
+        (*gradient)[time_index()] += dL[n_ + m_];
+      }
+  }
+
+  // Constraint rows and Jacobian entries, in one fixed order for structure and values.
+  std::vector<JacobianEntry>* structure = build_structure ? const_cast<std::vector<JacobianEntry>*>(&structure_) : nullptr;
+  std::size_t at = 0;
+  auto entry = [&](int row, int col, double value) {
+    if (structure) structure->push_back({row, col});
+    if (jac) (*jac)[at] = value;
+    ++at;
+  };
+  if (jac) jac->assign(structure_.empty() ? 0 : structure_.size(), 0.0);
+  if (gvec) gvec->setZero(constraint_count());
+  // Robot j's interval parameters [X_k^j, U_k^j, t_f] with sensitivity row `row_values` (scaled by s).
+  auto robot_params = [&](int row, int k, int j, const Eigen::RowVectorXd& d) {
+    const int nj = g.robot(j).model->state_size(), mj = g.robot(j).model->control_size();
+    for (int c = 0; c < nj; ++c) entry(row, state_index(k) + g.state_offset(j) + c, d[c]);
+    for (int c = 0; c < mj; ++c) entry(row, control_index(k) + g.control_offset(j) + c, d[nj + c]);
+  };
+
+  int row = 0;
+  for (int k = 0; k < N_; ++k)
+    for (int j = 0; j < R; ++j) {
+      const int nj = g.robot(j).model->state_size();
+      const RobotSensitivity& e = w.end[k][j];
+      for (int r = 0; r < nj; ++r, ++row) {
+        const int next = state_index(k + 1) + g.state_offset(j) + r;
+        if (gvec) (*gvec)[row] = z[next] - e.x[r];
+        robot_params(row, k, j, -e.D.row(r));
+        entry(row, time_index(), -e.D(r, e.D.cols() - 1));
+        entry(row, next, 1.0);
+      }
+    }
+  for (int i = 0; i < n_; ++i, ++row) {
+    if (gvec) (*gvec)[row] = z[state_index(N_) + i];
+    entry(row, state_index(N_) + i, 1.0);
+  }
+  if (!soft) {
+    const double margin = settings_.margin;
+    auto pos = [&](const RobotSensitivity& s, int j, Eigen::RowVectorXd* dx, Eigen::RowVectorXd* dy) {
+      const RobotModel& model = *g.robot(j).model;
+      if (dx) *dx = s.D.row(model.position_x_index());
+      if (dy) *dy = s.D.row(model.position_y_index());
+      return Eigen::Vector2d(s.x[model.position_x_index()], s.x[model.position_y_index()]);
+    };
+    // A point is node k (states only) or the midpoint of interval k (through its sensitivities).
+    auto point_rows = [&](int k, bool midpoint) {
+      std::vector<RobotSensitivity> node;
+      const std::vector<RobotSensitivity>* states = midpoint ? &w.mid[k] : nullptr;
+      if (!midpoint) {
+        node.resize(R);
+        for (int j = 0; j < R; ++j) {
+          const RobotModel& model = *g.robot(j).model;
+          const int nj = model.state_size(), mj = model.control_size();
+          node[j].x = z.segment(state_index(k) + g.state_offset(j), nj);
+          node[j].D.setZero(nj, nj + mj + 1);
+          node[j].D.leftCols(nj).setIdentity();
+        }
+        states = &node;
+      }
+      for (int j = 0; j < R; ++j) {
+        Eigen::RowVectorXd dx, dy;
+        const Eigen::Vector2d p = pos((*states)[j], j, &dx, &dy);
+        for (const CircularObstacle& o : g.obstacles()) {
+          const double ex = p.x() - o.x, ey = p.y() - o.y, r = o.radius + margin;
+          if (gvec) (*gvec)[row] = ex * ex + ey * ey - r * r;
+          const Eigen::RowVectorXd d = 2.0 * ex * dx + 2.0 * ey * dy;
+          robot_params(row, k, j, d);
+          if (midpoint) entry(row, time_index(), d[d.size() - 1]);
+          ++row;
+        }
+      }
+      for (const auto& [j, l] : g.pairs()) {
+        Eigen::RowVectorXd djx, djy, dlx, dly;
+        const Eigen::Vector2d pj = pos((*states)[j], j, &djx, &djy), pl = pos((*states)[l], l, &dlx, &dly);
+        const double ex = pj.x() - pl.x(), ey = pj.y() - pl.y(), r = g.min_distance() + margin;
+        if (gvec) (*gvec)[row] = ex * ex + ey * ey - r * r;
+        const Eigen::RowVectorXd dj = 2.0 * ex * djx + 2.0 * ey * djy;
+        const Eigen::RowVectorXd dl = -2.0 * ex * dlx - 2.0 * ey * dly;
+        robot_params(row, k, j, dj);
+        robot_params(row, k, l, dl);
+        if (midpoint) entry(row, time_index(), dj[dj.size() - 1] + dl[dl.size() - 1]);
+        ++row;
+      }
+    };
+    for (int k = 1; k < N_; ++k) point_rows(k, false);
+    for (int k = 0; k < N_; ++k) point_rows(k, true);
+  }
+  if (gvec && !gvec->allFinite()) finite = false;
+  return finite;
+}
+
+void ShootingTranscription::penalty_integrals(const Eigen::VectorXd& z, double* p_phi, double* p_chi) const {
+  Work w(N_, problem_.group.robot_count(), n_, workers());
+  for_each_interval([&](int k, int worker) { propagate(z, k, w, w.buffers[worker], false); });
+  double phi = 0.0, chi = 0.0;
+  for (int k = 0; k < N_; ++k) {
+    phi += w.obstacle_integral[k];
+    chi += w.collision_integral[k];
+  }
+  if (p_phi) *p_phi = problem_.cost.a * phi;
+  if (p_chi) *p_chi = problem_.cost.b * chi;
+}
+
+void ShootingTranscription::for_each_interval(const std::function<void(int, int)>& task) const {
+  if (pool_) {
+    pool_->run(N_, task);
+  } else {
+    for (int k = 0; k < N_; ++k) task(k, 0);
+  }
+}
+
+}  // namespace ocp_group

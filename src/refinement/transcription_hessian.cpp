@@ -1,0 +1,243 @@
+// The transcription's Lagrangian Hessian: central differences, per interval, of the gradient of the
+// interval's share of the Lagrangian, that gradient computed by the discrete adjoint of RK4.
+//
+// One interval: x⁰ = X_k; substep i: ξ_s = xⁱ + c_s·h·k_{s−1}, k_s = f(ξ_s, U_k) (s = 0…3,
+// c = 0, ½, ½, 1), xⁱ⁺¹ = xⁱ + h/6·Σ w_s k_s (w = 1, 2, 2, 1); soft: L += σ·Σ (w_s/6)·h·P(ξ_s); the
+// defect rows give −λ_kᵀ x^S, hard rows λᵀg at x^{S/2} and at X_k. h = t_f/(N·S).
+// The reverse sweep carries x̄, k̄_s, ξ̄_s back through those assignments in the opposite order.
+#include <algorithm>
+#include <cmath>
+
+#include "ocp_group/refinement/transcription.hpp"
+
+namespace ocp_group {
+
+// One thread's forward tape and adjoint vectors for one interval.
+struct AdjointBuffers {
+  std::vector<Eigen::VectorXd> x;      // xⁱ, i = 0…S
+  std::vector<Eigen::VectorXd> xi, k;  // ξ_s and k_s of substep i at [4i + s]
+  std::vector<Eigen::VectorXd> grad;   // ∇P(ξ_s) (soft)
+  std::vector<double> P;               // P(ξ_s) (soft)
+  Eigen::VectorXd x_bar, sub_bar, xi_bar, u_bar;
+  std::vector<Eigen::VectorXd> k_bar;  // 4 stages
+  // Every robot's k_s, A_s, B_s of a recorded run, at [(4i + s)·R + j]: a run in which only one
+  // robot's inputs moved (a Hessian column of its variables) recomputes that robot's model calls only.
+  std::vector<Eigen::VectorXd> k_tape;
+  std::vector<Eigen::MatrixXd> A_tape, B_tape;
+  Eigen::MatrixXd A, B;
+  AdjointBuffers(int n, int m, int substeps, int robots)
+      : x(substeps + 1, Eigen::VectorXd(n)), xi(4 * substeps, Eigen::VectorXd(n)), k(4 * substeps, Eigen::VectorXd(n)),
+        grad(4 * substeps, Eigen::VectorXd(n)), P(4 * substeps, 0.0), x_bar(n), sub_bar(n), xi_bar(n), u_bar(m),
+        k_bar(4, Eigen::VectorXd(n)), k_tape(4 * substeps * robots), A_tape(4 * substeps * robots),
+        B_tape(4 * substeps * robots) {}
+};
+
+// Which model calls a local gradient makes: all (kAll), all and taped (kRecord), or only
+// `robot`'s, the others' from the tape (kReplay).
+struct TapeUse {
+  enum Mode { kAll, kRecord, kReplay } mode = kAll;
+  int robot = -1;
+  bool computes(int j) const { return mode != kReplay || j == robot; }
+};
+
+namespace {
+
+// out += ∇_x of one check point's hard rows Σ λ·(‖p_j − o‖² − r²) and Σ λ·(‖p_j − p_l‖² − d²) at
+// the group state x; λ in the rows' order (robot by robot, obstacle by obstacle, then the pairs).
+void add_point_rows_gradient(const Group& g, const double* x, const double* lambda, double* out) {
+  const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
+  const auto ix = [&](int j) { return g.state_offset(j) + g.robot(j).model->position_x_index(); };
+  const auto iy = [&](int j) { return g.state_offset(j) + g.robot(j).model->position_y_index(); };
+  for (int j = 0; j < R; ++j)
+    for (int o = 0; o < O; ++o) {
+      const double l = lambda[j * O + o];
+      out[ix(j)] += l * 2.0 * (x[ix(j)] - g.obstacles()[o].x);
+      out[iy(j)] += l * 2.0 * (x[iy(j)] - g.obstacles()[o].y);
+    }
+  for (std::size_t q = 0; q < g.pairs().size(); ++q) {
+    const auto [j, l] = g.pairs()[q];
+    const double lam = lambda[R * O + static_cast<int>(q)];
+    const double ex = x[ix(j)] - x[ix(l)], ey = x[iy(j)] - x[iy(l)];
+    out[ix(j)] += lam * 2.0 * ex;
+    out[iy(j)] += lam * 2.0 * ey;
+    out[ix(l)] -= lam * 2.0 * ex;
+    out[iy(l)] -= lam * 2.0 * ey;
+  }
+}
+
+}  // namespace
+
+int ShootingTranscription::local_to_global(int k, int c) const {
+  if (c < n_) return state_index(k) + c;
+  if (c < n_ + m_) return control_index(k) + c - n_;
+  return time_index();
+}
+
+void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, int k, double sigma,
+                                                      const double* lambda, AdjointBuffers& b,
+                                                      Eigen::VectorXd& out, const TapeUse& tape) const {
+  const Group& g = problem_.group;
+  const int R = g.robot_count(), S = settings_.substeps;
+  const bool soft = settings_.mode == ConstraintMode::kSoft;
+  const double dh = 1.0 / (N_ * S), h = z[time_index()] * dh;
+  const double a = problem_.cost.a, bw = problem_.cost.b;
+  static constexpr double c[4] = {0.0, 0.5, 0.5, 1.0};
+  static constexpr double w[4] = {1.0, 2.0, 2.0, 1.0};
+  const double* u = z.data() + control_index(k);
+
+  // Forward: the interval's substeps, taped.
+  b.x[0] = z.segment(state_index(k), n_);
+  for (int i = 0; i < S; ++i) {
+    b.x[i + 1] = b.x[i];
+    for (int s = 0; s < 4; ++s) {
+      const int t = 4 * i + s;
+      b.xi[t] = b.x[i];
+      if (s > 0) b.xi[t] += c[s] * h * b.k[t - 1];
+      for (int j = 0; j < R; ++j) {
+        const RobotModel& model = *g.robot(j).model;
+        const int off = g.state_offset(j), nj = model.state_size(), slot = t * R + j;
+        if (tape.computes(j)) {
+          model.dynamics(b.xi[t].data() + off, u + g.control_offset(j), b.k[t].data() + off);
+          if (tape.mode == TapeUse::kRecord) b.k_tape[slot] = b.k[t].segment(off, nj);
+        } else {
+          b.k[t].segment(off, nj) = b.k_tape[slot];
+        }
+      }
+      if (soft) {
+        double obs = 0.0, col = 0.0;
+        b.grad[t].setZero();
+        g.penalties(b.xi[t].data(), a, bw, b.grad[t].data(), &obs, &col);
+        b.P[t] = a * obs + bw * col;
+      }
+      b.x[i + 1] += (h / 6.0) * w[s] * b.k[t];
+    }
+  }
+
+  // Reverse. x̄ starts as ∂/∂x^S of −λ_kᵀ x^S.
+  for (int i = 0; i < n_; ++i) b.x_bar[i] = -lambda[k * n_ + i];
+  b.u_bar.setZero();
+  double h_bar = 0.0;
+  const int O = static_cast<int>(g.obstacles().size());
+  const int per_point = R * O + static_cast<int>(g.pairs().size());
+  for (int i = S - 1; i >= 0; --i) {
+    if (!soft && i + 1 == S / 2) {
+      // The midpoint rows λ·(‖p − o‖² − r²) and λ·(‖p_j − p_l‖² − d²) at x^{S/2}.
+      const int base = N_ * n_ + n_ + (N_ - 1) * per_point + k * per_point;
+      add_point_rows_gradient(g, b.x[S / 2].data(), lambda + base, b.x_bar.data());
+    }
+    // xⁱ⁺¹ = xⁱ + h/6·Σ w_s k_s
+    b.sub_bar = b.x_bar;
+    for (int s = 0; s < 4; ++s) {
+      b.k_bar[s] = (h / 6.0) * w[s] * b.x_bar;
+      h_bar += w[s] / 6.0 * b.x_bar.dot(b.k[4 * i + s]);
+    }
+    for (int s = 3; s >= 0; --s) {
+      const int t = 4 * i + s;
+      if (soft) {
+        b.xi_bar = (sigma * w[s] / 6.0 * h) * b.grad[t];
+        h_bar += sigma * w[s] / 6.0 * b.P[t];
+      } else {
+        b.xi_bar.setZero();
+      }
+      // k_s = f(ξ_s, u): ξ̄ += Aᵀk̄, ū += Bᵀk̄, robot by robot.
+      for (int j = 0; j < R; ++j) {
+        const RobotModel& model = *g.robot(j).model;
+        const int off = g.state_offset(j), nj = model.state_size(), cu = g.control_offset(j), mj = model.control_size();
+        const int slot = t * R + j;
+        if (tape.computes(j)) {
+          model.jacobians(b.xi[t].data() + off, u + cu, b.A, b.B);
+          if (tape.mode == TapeUse::kRecord) {
+            b.A_tape[slot] = b.A;
+            b.B_tape[slot] = b.B;
+          }
+        }
+        const Eigen::MatrixXd& A = tape.computes(j) ? b.A : b.A_tape[slot];
+        const Eigen::MatrixXd& B = tape.computes(j) ? b.B : b.B_tape[slot];
+        b.xi_bar.segment(off, nj).noalias() += A.transpose() * b.k_bar[s].segment(off, nj);
+        b.u_bar.segment(cu, mj).noalias() += B.transpose() * b.k_bar[s].segment(off, nj);
+      }
+      // ξ_s = xⁱ + c_s·h·k_{s−1}
+      b.sub_bar += b.xi_bar;
+      if (s > 0) {
+        b.k_bar[s - 1] += (c[s] * h) * b.xi_bar;
+        h_bar += c[s] * b.xi_bar.dot(b.k[t - 1]);
+      }
+    }
+    b.x_bar = b.sub_bar;
+  }
+  out.resize(local_size());
+  out.head(n_) = b.x_bar;
+  out.segment(n_, m_) = b.u_bar;
+  out[n_ + m_] = h_bar * dh;
+  if (soft) return;
+  // Node rows of node k (interior nodes only): functions of X_k.
+  if (k >= 1 && k <= N_ - 1) {
+    const int base = N_ * n_ + n_ + (k - 1) * per_point;
+    add_point_rows_gradient(g, z.data() + state_index(k), lambda + base, out.data());
+  }
+}
+
+void ShootingTranscription::build_hessian_structure() {
+  const int P = local_size();
+  std::vector<std::pair<int, int>> all;
+  for (int k = 0; k < N_; ++k)
+    for (int a = 0; a < P; ++a)
+      for (int b = 0; b <= a; ++b) {
+        const int r = local_to_global(k, a), c = local_to_global(k, b);
+        all.emplace_back(std::max(r, c), std::min(r, c));
+      }
+  std::vector<std::pair<int, int>> unique = all;
+  std::sort(unique.begin(), unique.end());
+  unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
+  hessian_structure_.clear();
+  for (const auto& [r, c] : unique) hessian_structure_.push_back({r, c});
+  hessian_slots_.assign(N_, {});
+  std::size_t at = 0;
+  for (int k = 0; k < N_; ++k)
+    for (int a = 0; a < P; ++a)
+      for (int b = 0; b <= a; ++b, ++at)
+        hessian_slots_[k].push_back(
+            static_cast<int>(std::lower_bound(unique.begin(), unique.end(), all[at]) - unique.begin()));
+}
+
+void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, const double* lambda,
+                                    std::vector<double>& values) const {
+  const int P = local_size();
+  std::vector<Eigen::MatrixXd> blocks(N_, Eigen::MatrixXd(P, P));
+  std::vector<Eigen::VectorXd> points(workers(), z);
+  const Group& g = problem_.group;
+  const int R = g.robot_count();
+  std::vector<AdjointBuffers> buffers(workers(), AdjointBuffers(n_, m_, settings_.substeps, R));
+  // The robot a local variable belongs to (−1 for t_f, which moves every robot).
+  std::vector<int> owner(P, -1);
+  for (int j = 0; j < R; ++j) {
+    for (int c = 0; c < g.robot(j).model->state_size(); ++c) owner[g.state_offset(j) + c] = j;
+    for (int c = 0; c < g.robot(j).model->control_size(); ++c) owner[n_ + g.control_offset(j) + c] = j;
+  }
+  for_each_interval([&](int k, int worker) {
+    Eigen::VectorXd& zp = points[worker];
+    Eigen::VectorXd gp, gm;
+    local_lagrangian_gradient(z, k, sigma, lambda, buffers[worker], gp, {TapeUse::kRecord, -1});
+    for (int c = 0; c < P; ++c) {
+      const int i = local_to_global(k, c);
+      const double step = 1e-6 * std::max(1.0, std::abs(z[i]));
+      const TapeUse use{owner[c] >= 0 ? TapeUse::kReplay : TapeUse::kAll, owner[c]};
+      zp[i] = z[i] + step;
+      local_lagrangian_gradient(zp, k, sigma, lambda, buffers[worker], gp, use);
+      zp[i] = z[i] - step;
+      local_lagrangian_gradient(zp, k, sigma, lambda, buffers[worker], gm, use);
+      zp[i] = z[i];
+      blocks[k].col(c) = (gp - gm) / (2.0 * step);
+    }
+  });
+  // Summed in interval order on this thread: the t_f entries are shared by every interval.
+  values.assign(hessian_structure_.size(), 0.0);
+  for (int k = 0; k < N_; ++k) {
+    const Eigen::MatrixXd& H = blocks[k];
+    std::size_t at = 0;
+    for (int a = 0; a < P; ++a)
+      for (int b = 0; b <= a; ++b, ++at) values[hessian_slots_[k][at]] += 0.5 * (H(a, b) + H(b, a));
+  }
+}
+
+}  // namespace ocp_group
