@@ -96,12 +96,35 @@ TEST_CASE("transcription gradient and Jacobian match central differences", "[ref
 
 // The Hessian's per-interval gradients come from the adjoint sweep, the gradient and Jacobian here
 // from forward sensitivities: two independent derivations of the same derivatives.
+// The five-robot circle swap meets in the middle: some intervals have every pair in contact,
+// others none, so the soft Hessian's columns that skip the robots out of reach are checked too.
 TEST_CASE("transcription Hessian matches differences of the Lagrangian gradient", "[refine]") {
+  for (int robots : {2, 5})
   for (ConstraintMode mode : {ConstraintMode::kSoft, ConstraintMode::kHard}) {
-  DYNAMIC_SECTION(to_string(mode)) {
-  const Problem p = paper_with(mode, 6);
+  DYNAMIC_SECTION(robots << " robots, " << to_string(mode)) {
+  Problem p = robots == 2 ? paper_with(mode, 6) : circle_swap_problem(robots);
+  if (robots != 2) {
+    p.refine.transcription.mode = mode;
+    p.refine.transcription.intervals = 8;
+    p.refine.transcription.margin = mode == ConstraintMode::kHard ? 0.05 : 0.0;
+  }
   const ShootingTranscription tr(p, p.refine.transcription);
   const Eigen::VectorXd z = active_point(tr, 5);
+  if (robots != 2) {
+    // Some intervals with pairs in contact, some with none (the swap meets at the circle's centre).
+    int near = 0, far = 0;
+    for (int k = 0; k < tr.intervals(); ++k) {
+      const double closest = [&] {
+        double best = 1e300;
+        const Eigen::VectorXd x = z.segment(tr.state_index(k), p.group.state_size());
+        for (int j = 0; j < robots; ++j) best = std::min(best, p.group.nearest_robot_distance(x.data(), j));
+        return best;
+      }();
+      (closest < p.group.min_distance() ? near : far) += 1;
+    }
+    REQUIRE(near > 0);
+    REQUIRE(far > 0);
+  }
   Eigen::VectorXd lambda = Eigen::VectorXd::Random(tr.constraint_count());
   const double sigma = 0.7;
   std::vector<double> h;

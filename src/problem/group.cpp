@@ -63,34 +63,50 @@ double Group::collision_penalty(const double* x) const {
   return sum;
 }
 
-void Group::penalties(const double* x, double a, double b, double* grad, double* obstacle_sum,
-                      double* collision_sum) const {
-  // φ = r² − (x*−x)² − (y*−y)² gives ∂φ/∂x = 2(x*−x), so ∂(aμ²(φ))/∂x = 4aμ(φ)(x*−x);
-  // χ = d² − ‖p^j − p^k‖² gives ∂χ/∂x^j = −2(x^j − x^k) and the opposite for robot k.
-  double obstacles = 0.0, collisions = 0.0;
-  for (int j = 0; j < robot_count(); ++j) {
-    const double xj = px(x, j), yj = py(x, j);
-    for (const CircularObstacle& o : obstacles_) {
-      const double m = mu(o.radius * o.radius - (o.x - xj) * (o.x - xj) - (o.y - yj) * (o.y - yj));
-      if (m == 0.0) continue;
-      obstacles += m * m;
-      if (!grad) continue;
-      grad[state_offsets_[j] + pos_x_[j]] += 4.0 * a * m * (o.x - xj);
-      grad[state_offsets_[j] + pos_y_[j]] += 4.0 * a * m * (o.y - yj);
-    }
+// One obstacle term μ²(φ) of robot j and one pair term μ²(χ) of robots j, k, with their gradients
+// (scaled by a and b) added to grad when it is not null: the one place these formulas live.
+// φ = r² − (x*−x)² − (y*−y)² gives ∂φ/∂x = 2(x*−x), so ∂(aμ²(φ))/∂x = 4aμ(φ)(x*−x);
+// χ = d² − ‖p^j − p^k‖² gives ∂χ/∂x^j = −2(x^j − x^k) and the opposite for robot k.
+double Group::obstacle_term(const double* x, int j, const CircularObstacle& o, double a, double* grad) const {
+  const double xj = px(x, j), yj = py(x, j);
+  const double m = mu(o.radius * o.radius - (o.x - xj) * (o.x - xj) - (o.y - yj) * (o.y - yj));
+  if (m == 0.0) return 0.0;
+  if (grad) {
+    grad[state_offsets_[j] + pos_x_[j]] += 4.0 * a * m * (o.x - xj);
+    grad[state_offsets_[j] + pos_y_[j]] += 4.0 * a * m * (o.y - yj);
   }
-  const double d2 = min_distance_ * min_distance_;
-  for (const auto& [j, k] : pairs_) {
-    const double dx = px(x, j) - px(x, k), dy = py(x, j) - py(x, k);
-    const double m = mu(d2 - dx * dx - dy * dy);
-    if (m == 0.0) continue;
-    collisions += m * m;
-    if (!grad) continue;
+  return m * m;
+}
+
+double Group::pair_term(const double* x, int j, int k, double b, double* grad) const {
+  const double dx = px(x, j) - px(x, k), dy = py(x, j) - py(x, k);
+  const double m = mu(min_distance_ * min_distance_ - dx * dx - dy * dy);
+  if (m == 0.0) return 0.0;
+  if (grad) {
     grad[state_offsets_[j] + pos_x_[j]] -= 4.0 * b * m * dx;
     grad[state_offsets_[j] + pos_y_[j]] -= 4.0 * b * m * dy;
     grad[state_offsets_[k] + pos_x_[k]] += 4.0 * b * m * dx;
     grad[state_offsets_[k] + pos_y_[k]] += 4.0 * b * m * dy;
   }
+  return m * m;
+}
+
+void Group::penalties(const double* x, double a, double b, double* grad, double* obstacle_sum,
+                      double* collision_sum) const {
+  double obstacles = 0.0, collisions = 0.0;
+  for (int j = 0; j < robot_count(); ++j)
+    for (const CircularObstacle& o : obstacles_) obstacles += obstacle_term(x, j, o, a, grad);
+  for (const auto& [j, k] : pairs_) collisions += pair_term(x, j, k, b, grad);
+  if (obstacle_sum) *obstacle_sum = obstacles;
+  if (collision_sum) *collision_sum = collisions;
+}
+
+void Group::robot_penalties(int j, const std::vector<int>& partners, const double* x, double a, double b,
+                            double* grad, double* obstacle_sum, double* collision_sum) const {
+  double obstacles = 0.0, collisions = 0.0;
+  for (const CircularObstacle& o : obstacles_) obstacles += obstacle_term(x, j, o, a, grad);
+  for (int k : partners)
+    if (k != j) collisions += j < k ? pair_term(x, j, k, b, grad) : pair_term(x, k, j, b, grad);
   if (obstacle_sum) *obstacle_sum = obstacles;
   if (collision_sum) *collision_sum = collisions;
 }

@@ -34,9 +34,18 @@ struct AdjointBuffers {
 
 // Which model calls a local gradient makes: all (kAll), all and taped (kRecord), or only
 // `robot`'s, the others' from the tape (kReplay).
+//
+// A replay may also name the robots its column can move (`active`: the robot itself and the
+// partners of its pairs that come near contact in the interval). The dynamics are robot by robot,
+// so moving one robot's (X_k, U_k) moves only its own stage states; every other robot's share of
+// the gradient changes only through a pair term with it. With `active` the sweep computes only the
+// active robots' terms: what it leaves out is the same in the +step and −step sweeps and cancels
+// from their difference, so the Hessian column is the same at a fraction of the cost (soft mode,
+// where the pairs' coupling is the penalty; the hard rows couple through their multipliers).
 struct TapeUse {
   enum Mode { kAll, kRecord, kReplay } mode = kAll;
   int robot = -1;
+  const std::vector<int>* active = nullptr;  // kReplay: the robots the sweep computes; null: all
   bool computes(int j) const { return mode != kReplay || j == robot; }
 };
 
@@ -106,7 +115,10 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
       if (soft) {
         double obs = 0.0, col = 0.0;
         b.grad[t].setZero();
-        g.penalties(b.xi[t].data(), a, bw, b.grad[t].data(), &obs, &col);
+        if (tape.active)
+          g.robot_penalties(tape.robot, *tape.active, b.xi[t].data(), a, bw, b.grad[t].data(), &obs, &col);
+        else
+          g.penalties(b.xi[t].data(), a, bw, b.grad[t].data(), &obs, &col);
         b.P[t] = a * obs + bw * col;
       }
       b.x[i + 1] += (h / 6.0) * w[s] * b.k[t];
@@ -119,6 +131,22 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
   double h_bar = 0.0;
   const int O = static_cast<int>(g.obstacles().size());
   const int per_point = R * O + static_cast<int>(g.pairs().size());
+  // The robots the reverse sweep runs for, and x̄·k over their state blocks only.
+  std::vector<int> all_robots;
+  if (!tape.active) {
+    all_robots.resize(R);
+    for (int j = 0; j < R; ++j) all_robots[j] = j;
+  }
+  const std::vector<int>& robots = tape.active ? *tape.active : all_robots;
+  const auto dot = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+    if (!tape.active) return x.dot(y);
+    double sum = 0.0;
+    for (int j : robots) {
+      const int off = g.state_offset(j), nj = g.robot(j).model->state_size();
+      sum += x.segment(off, nj).dot(y.segment(off, nj));
+    }
+    return sum;
+  };
   for (int i = S - 1; i >= 0; --i) {
     if (!soft && i + 1 == S / 2) {
       // The midpoint rows λ·(‖p − o‖² − r²) and λ·(‖p_j − p_l‖² − d²) at x^{S/2}.
@@ -129,7 +157,7 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
     b.sub_bar = b.x_bar;
     for (int s = 0; s < 4; ++s) {
       b.k_bar[s] = (h / 6.0) * w[s] * b.x_bar;
-      h_bar += w[s] / 6.0 * b.x_bar.dot(b.k[4 * i + s]);
+      h_bar += w[s] / 6.0 * dot(b.x_bar, b.k[4 * i + s]);
     }
     for (int s = 3; s >= 0; --s) {
       const int t = 4 * i + s;
@@ -140,7 +168,7 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
         b.xi_bar.setZero();
       }
       // k_s = f(ξ_s, u): ξ̄ += Aᵀk̄, ū += Bᵀk̄, robot by robot.
-      for (int j = 0; j < R; ++j) {
+      for (int j : robots) {
         const RobotModel& model = *g.robot(j).model;
         const int off = g.state_offset(j), nj = model.state_size(), cu = g.control_offset(j), mj = model.control_size();
         const int slot = t * R + j;
@@ -160,7 +188,7 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
       b.sub_bar += b.xi_bar;
       if (s > 0) {
         b.k_bar[s - 1] += (c[s] * h) * b.xi_bar;
-        h_bar += c[s] * b.xi_bar.dot(b.k[t - 1]);
+        h_bar += c[s] * dot(b.xi_bar, b.k[t - 1]);
       }
     }
     b.x_bar = b.sub_bar;
@@ -174,6 +202,31 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
   if (k >= 1 && k <= N_ - 1) {
     const int base = N_ * n_ + n_ + (k - 1) * per_point;
     add_point_rows_gradient(g, z.data() + state_index(k), lambda + base, out.data());
+  }
+}
+
+void ShootingTranscription::active_robots(const AdjointBuffers& b, std::vector<std::vector<int>>& active) const {
+  const Group& g = problem_.group;
+  const int R = g.robot_count();
+  for (int j = 0; j < R; ++j) active[j].assign(1, j);
+  if (g.pairs().empty()) return;
+  // A pair is a partner when its χ = d² − ‖p_j − p_l‖² comes within 1 % of d² of activity at any
+  // stage state of the recorded sweep: the Hessian's steps (1e-6 relative) move no position that far.
+  const double d2 = g.min_distance() * g.min_distance(), near = -0.01 * d2;
+  const auto px = [&](const Eigen::VectorXd& x, int j) { return x[g.state_offset(j) + g.robot(j).model->position_x_index()]; };
+  const auto py = [&](const Eigen::VectorXd& x, int j) { return x[g.state_offset(j) + g.robot(j).model->position_y_index()]; };
+  for (const auto& [j, l] : g.pairs()) {
+    bool close = false;
+    for (const Eigen::VectorXd& xi : b.xi) {
+      const double dx = px(xi, j) - px(xi, l), dy = py(xi, j) - py(xi, l);
+      if (d2 - dx * dx - dy * dy > near) {
+        close = true;
+        break;
+      }
+    }
+    if (!close) continue;
+    active[j].push_back(l);
+    active[l].push_back(j);
   }
 }
 
@@ -214,18 +267,24 @@ void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, cons
     for (int c = 0; c < g.robot(j).model->state_size(); ++c) owner[g.state_offset(j) + c] = j;
     for (int c = 0; c < g.robot(j).model->control_size(); ++c) owner[n_ + g.control_offset(j) + c] = j;
   }
+  const bool soft = settings_.mode == ConstraintMode::kSoft;
+  std::vector<std::vector<std::vector<int>>> active(workers(), std::vector<std::vector<int>>(R));
   for_each_interval([&](int k, int worker) {
     Eigen::VectorXd& zp = points[worker];
     Eigen::VectorXd gp, gm;
-    local_lagrangian_gradient(z, k, sigma, lambda, buffers[worker], gp, {TapeUse::kRecord, -1});
+    AdjointBuffers& b = buffers[worker];
+    local_lagrangian_gradient(z, k, sigma, lambda, b, gp, {TapeUse::kRecord, -1});
+    std::vector<std::vector<int>>& moved = active[worker];
+    if (soft) active_robots(b, moved);
     for (int c = 0; c < P; ++c) {
       const int i = local_to_global(k, c);
       const double step = 1e-6 * std::max(1.0, std::abs(z[i]));
-      const TapeUse use{owner[c] >= 0 ? TapeUse::kReplay : TapeUse::kAll, owner[c]};
+      const TapeUse use{owner[c] >= 0 ? TapeUse::kReplay : TapeUse::kAll, owner[c],
+                        soft && owner[c] >= 0 ? &moved[owner[c]] : nullptr};
       zp[i] = z[i] + step;
-      local_lagrangian_gradient(zp, k, sigma, lambda, buffers[worker], gp, use);
+      local_lagrangian_gradient(zp, k, sigma, lambda, b, gp, use);
       zp[i] = z[i] - step;
-      local_lagrangian_gradient(zp, k, sigma, lambda, buffers[worker], gm, use);
+      local_lagrangian_gradient(zp, k, sigma, lambda, b, gm, use);
       zp[i] = z[i];
       blocks[k].col(c) = (gp - gm) / (2.0 * step);
     }

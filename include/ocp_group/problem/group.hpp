@@ -52,6 +52,10 @@ class Group {
   double collision_penalty(const double* x) const;
   // One pass over robots, obstacles and pairs: grad += ∂/∂x [a·obstacle_penalty + b·collision_penalty]
   // and the two penalty sums themselves, each wherever its pointer is not null.
+  // The terms of penalties() that involve robot j: its obstacle terms and its pairs with the robots
+  // listed in `partners` (others, and j itself, are skipped), with their gradient.
+  void robot_penalties(int j, const std::vector<int>& partners, const double* x, double a, double b, double* grad,
+                       double* obstacle_sum, double* collision_sum) const;
   void penalties(const double* x, double a, double b, double* grad, double* obstacle_sum,
                  double* collision_sum) const;
   // δ_j = ‖x^j − x^{j,f}‖ for robot j, and Σ_j δ_j.
@@ -62,6 +66,8 @@ class Group {
   double nearest_robot_distance(const double* x, int j) const;
 
  private:
+  double obstacle_term(const double* x, int j, const CircularObstacle& o, double a, double* grad) const;
+  double pair_term(const double* x, int j, int k, double b, double* grad) const;
   double px(const double* x, int j) const { return x[state_offsets_[j] + pos_x_[j]]; }
   double py(const double* x, int j) const { return x[state_offsets_[j] + pos_y_[j]]; }
 

@@ -83,6 +83,9 @@ class ShootingTranscription {
   // the discrete adjoint of the interval's RK4 steps (transcription_hessian.cpp).
   void local_lagrangian_gradient(const Eigen::VectorXd& z, int k, double sigma, const double* lambda,
                                  AdjointBuffers& b, Eigen::VectorXd& out, const TapeUse& tape) const;
+  // Per robot of the interval whose tape `b` holds: itself and the robots it may touch (soft mode:
+  // the partners whose pair term can be non-zero), the robots a Hessian column of it moves.
+  void active_robots(const AdjointBuffers& b, std::vector<std::vector<int>>& active) const;
   void build_hessian_structure();
 
   const Problem& problem_;
