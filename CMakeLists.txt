@@ -71,6 +71,7 @@ add_library(ocp_group_lib STATIC
   src/evaluation/indirect_evaluator.cpp
   src/evaluation/direct_evaluator.cpp
   src/support/worker_pool.cpp
+  src/support/process_pool.cpp
   src/evaluation/batch_kernel.cpp
   src/evaluation/lanes/lanes_sse2.cpp
   src/evaluation/lanes/lanes_avx2.cpp
@@ -84,6 +85,7 @@ add_library(ocp_group_lib STATIC
   src/refinement/nlp_solver.cpp
   src/search/route_class.cpp
   src/problem/time_scale.cpp
+  src/refinement/geometric_starts.cpp
   src/refinement/refinement_stage.cpp
   src/evaluation/constraint_check.cpp
   src/extremal/smoothed_hamiltonian.cpp

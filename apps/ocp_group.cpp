@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
   std::string seed_text, max_evaluations_text;
   int intervals = -1, starts = -1, screen_intervals = -1;
   double margin = -1.0;
-  int runs = 1, threads = -1, generations = -1, restart_generations = -1;
+  int runs = 1, threads = -1, generations = -1, restart_generations = -1, processes = -1;
   bool quiet = false;
   std::string mpi_split = "islands";
   app.add_option("--method", method_name, "pmp (indirect) or direct")->check(CLI::IsMember({"pmp", "direct"}));
@@ -215,6 +215,9 @@ int main(int argc, char** argv) {
                  "refinement: intervals of the coarse grid every start is screened on (0: automatic, N: no screening)")
       ->check(CLI::Range(0, 5000));
   app.add_option("--starts", starts, "refinement: distinct routes refined")->check(CLI::Range(1, 64));
+  app.add_option("--processes", processes,
+                 "refinement: worker processes for the NLP solves (default: one per thread; 1: none)")
+      ->check(CLI::Range(1, 256));
   app.add_flag("--quiet", quiet, "no progress output");
   app.add_option("--mpi", mpi_split,
                  "under mpirun: islands (every run one island model over the ranks, the islands: section) or "
@@ -244,6 +247,8 @@ int main(int argc, char** argv) {
     if (!max_evaluations_text.empty())
       problem.optimizer.max_evaluations = parse_integer("--max-evaluations", max_evaluations_text, 0, kMax);
     if (threads >= 0) problem.optimizer.threads = threads;
+    // IPOPT's solves use the cores as processes; not under MPI, whose ranks must not fork.
+    problem.refine.processes = processes > 0 ? processes : (ranks > 1 ? 1 : problem.optimizer.resolved_threads());
     if (restart_generations >= 0) problem.optimizer.restart_generations = restart_generations;
     if (generations >= 0) {  // an explicit budget is the search's, with or without refinement
       (method == Method::kPmp ? problem.pmp.generations : problem.direct.generations) = generations;
@@ -375,7 +380,8 @@ int main(int argc, char** argv) {
             progress.update(rec);
             return !g_signal.load();
           },
-          [] { return g_signal.load() != 0; }, islands.get());
+          [] { return g_signal.load() != 0; }, islands.get(),
+          [&](const std::string& message) { progress.line("refinement", message); });
       progress.finish();
       if (islands && !root) continue;  // island 0 refines, reports and writes
       RenderedRun out;

@@ -31,6 +31,12 @@ void ProgressReporter::update(const GenerationRecord& r) {
              r.generation, generations_, r.evaluations, r.best, r.median, left);
 }
 
+void ProgressReporter::line(const std::string& stage, const std::string& message) {
+  if (quiet_) return;
+  finish();
+  fmt::print(stderr, "{} {}: {}\n", label_, stage, message);
+}
+
 void ProgressReporter::finish() {
   if (!quiet_ && bar_drawn_) fmt::print(stderr, "\n");
   bar_drawn_ = false;

@@ -12,6 +12,8 @@ class ProgressReporter {
   ProgressReporter(bool quiet, int generations, std::string label);
   void update(const GenerationRecord& record);
   void finish();
+  // One line of a later stage (the refinement's screened starts and finalists), below the bar.
+  void line(const std::string& stage, const std::string& message);
 
  private:
   bool quiet_;

@@ -140,7 +140,7 @@ bool wants_extremal(const Problem& p, Method method) {
 }  // namespace
 
 Solution solve(const Problem& problem, Method method, const SomaProgress& progress, const StopRequest& stop,
-               IslandSearch* islands) {
+               IslandSearch* islands, const RefineProgress& refine_progress) {
   const auto start = std::chrono::steady_clock::now();
   const auto evaluator = make_evaluator(problem, method);
   SomaOptions options = problem.optimizer;
@@ -186,7 +186,7 @@ Solution solve(const Problem& problem, Method method, const SomaProgress& progre
           candidates.push_back(std::move(c));
         }
     }
-    s.refinement = refine_candidates(problem, candidates, problem.refine, stop);
+    s.refinement = refine_candidates(problem, candidates, problem.refine, stop, refine_progress);
     s.refinement.routes_seen = routes_seen;
     if (s.refinement.winner >= 0) adopt_refined(problem, s);
     if (s.refined && s.status == SolutionStatus::kLocallyOptimal && wants_extremal(problem, method) && !(stop && stop())) {

@@ -57,8 +57,10 @@ struct Solution {
 // With `islands` the search is one island of several (island_search.hpp): island 0 refines the best
 // of every island and returns the whole solution; another island returns after the search with
 // only its own search in `search`.
+// `refine_progress` receives the refinement stage's lines (each screened start, each finalist).
 Solution solve(const Problem& problem, Method method, const SomaProgress& progress = {},
-               const StopRequest& stop = {}, IslandSearch* islands = nullptr);
+               const StopRequest& stop = {}, IslandSearch* islands = nullptr,
+               const RefineProgress& refine_progress = {});
 Solution evaluate_vector(const Problem& problem, Method method, const Eigen::VectorXd& q);
 
 }  // namespace ocp_group

@@ -154,6 +154,7 @@ void emit_problem(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "geometric_starts" << YAML::Value << r.geometric_starts;
   e << YAML::Key << "search_generations" << YAML::Value << r.search_generations;
   e << YAML::Key << "screen_intervals" << YAML::Value << r.screen_intervals;
+  e << YAML::Key << "screen_limit" << YAML::Value << r.screen_limit;
   e << YAML::Key << "finalists" << YAML::Value << r.finalists;
   e << YAML::Key << "finalist_gap" << YAML::Value << r.finalist_gap;
   e << YAML::Key << "max_iterations" << YAML::Value << r.max_iterations;
@@ -197,11 +198,21 @@ void emit_refinement(YAML::Emitter& e, const Solution& s) {
   e << YAML::Key << "search_J" << YAML::Value << s.search.best_value;
   e << YAML::Key << "refined_J" << YAML::Value << (r.winner >= 0 ? r.starts[r.winner].verification.J : s.search.best_value);
   e << YAML::Key << "seconds" << YAML::Value << r.seconds;
+  e << YAML::Key << "processes" << YAML::Value << r.processes;
+  if (r.screen_intervals > 0) {
+    e << YAML::Key << "screened" << YAML::Value << r.screened;
+    e << YAML::Key << "screening_stop" << YAML::Value << r.screening_stop;
+    e << YAML::Key << "screen_seconds" << YAML::Value << r.screen_seconds;
+  }
+  e << YAML::Key << "converge_seconds" << YAML::Value << r.converge_seconds;
   e << YAML::Key << "starts" << YAML::Value << YAML::BeginSeq;
   for (const StartResult& st : r.starts) {
     e << YAML::Flow << YAML::BeginMap;
     e << YAML::Key << "route" << YAML::Value << st.nlp.route;
     e << YAML::Key << "J_before" << YAML::Value << st.nlp.search_value;
+    e << YAML::Key << "estimate" << YAML::Value;
+    number(e, st.estimate);
+    e << YAML::Key << "rank" << YAML::Value << st.rank;
     if (r.screen_intervals > 0) {
       e << YAML::Key << "screen_status" << YAML::Value << st.screen.status;
       e << YAML::Key << "screen_iterations" << YAML::Value << st.screen.iterations;

@@ -220,7 +220,7 @@ void fail_if_invalid(const Entry& section, const Settings& settings) {
 
 void read_refine(const Entry& e, RefineSettings& r) {
   e.expect_map({"enabled", "constraints", "intervals", "substeps", "margin", "starts", "geometric_starts",
-                "search_generations", "screen_intervals", "finalists", "finalist_gap", "max_iterations", "tolerance", "max_seconds", "margin_rounds", "extremal",
+                "search_generations", "screen_intervals", "screen_limit", "finalists", "finalist_gap", "max_iterations", "tolerance", "max_seconds", "margin_rounds", "extremal",
                 "extremal_epsilon", "extremal_intervals", "extremal_substeps"});
   auto flag = [&](const char* key, bool& out) {
     if (!e[key].defined()) return;
@@ -253,6 +253,7 @@ void read_refine(const Entry& e, RefineSettings& r) {
   e.optional("starts", r.starts);
   e.optional("search_generations", r.search_generations);
   e.optional("screen_intervals", r.screen_intervals);
+  e.optional("screen_limit", r.screen_limit);
   e.optional("finalists", r.finalists);
   e.optional("finalist_gap", r.finalist_gap);
   e.optional("max_iterations", r.max_iterations);

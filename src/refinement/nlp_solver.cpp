@@ -9,6 +9,8 @@
 #include <mutex>
 #include <sstream>
 
+#include "ocp_group/support/process_pool.hpp"
+
 namespace ocp_group {
 
 const char* to_string(ExtremalUse use) {
@@ -41,12 +43,52 @@ bool RefineSettings::IsValid(std::string* why) const {
     err << "screen_intervals must be in [0, intervals = " << transcription.intervals << "] (0: automatic), got "
         << screen_intervals << "; ";
   if (screen_intervals == 1) err << "screen_intervals must not be 1 (a grid needs 2 intervals), got 1; ";
+  if (screen_limit < 0 || screen_limit > 1000) err << "screen_limit must be in [0, 1000] (0: all), got " << screen_limit << "; ";
+  if (processes < 1 || processes > 256) err << "processes must be in [1, 256], got " << processes << "; ";
   if (finalists < 1 || finalists > 64) err << "finalists must be in [1, 64], got " << finalists << "; ";
   if (!(finalist_gap >= 0.0 && finalist_gap <= 10.0)) err << "finalist_gap must be in [0, 10], got " << finalist_gap << "; ";
   if (margin_rounds < 0 || margin_rounds > 10) err << "margin_rounds must be in [0, 10], got " << margin_rounds << "; ";
   const std::string s = err.str();
   if (why) *why = s.empty() ? "" : s.substr(0, s.size() - 2);
   return s.empty();
+}
+
+namespace {
+std::vector<double> as_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+Eigen::VectorXd as_eigen(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+}  // namespace
+
+std::string to_bytes(const NlpSolution& s) {
+  ByteWriter w;
+  w.put(s.route).put(s.search_value).put(s.status).put(static_cast<long long>(s.converged));
+  w.put(static_cast<long long>(s.iterations)).put(s.seconds).put(s.margin);
+  w.put(s.t_f).put(s.p_phi).put(s.p_chi).put(s.J).put(s.constraint_violation);
+  w.put(as_vector(s.z)).put(as_vector(s.multipliers)).put(s.message);
+  return w.take();
+}
+
+NlpSolution nlp_solution_from_bytes(const std::string& bytes) {
+  ByteReader r(bytes);
+  NlpSolution s;
+  s.route = r.text();
+  s.search_value = r.real();
+  s.status = r.text();
+  s.converged = r.integer() != 0;
+  s.iterations = static_cast<int>(r.integer());
+  s.seconds = r.real();
+  s.margin = r.real();
+  s.t_f = r.real();
+  s.p_phi = r.real();
+  s.p_chi = r.real();
+  s.J = r.real();
+  s.constraint_violation = r.real();
+  s.z = as_eigen(r.reals());
+  s.multipliers = as_eigen(r.reals());
+  s.message = r.text();
+  if (!r.done()) throw std::runtime_error("an NLP solution record has trailing bytes");
+  return s;
 }
 
 Eigen::VectorXd guess_from_trajectory(const ShootingTranscription& tr, const Trajectory& traj) {

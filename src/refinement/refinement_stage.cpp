@@ -7,7 +7,10 @@
 #include <limits>
 #include <memory>
 #include <set>
-#include <numbers>
+#include <numeric>
+#include <sstream>
+
+#include "ocp_group/support/process_pool.hpp"
 
 namespace ocp_group {
 
@@ -54,19 +57,12 @@ TranscriptionSettings around(const TranscriptionSettings& base, const Trajectory
 // A warm start's point on the transcription being solved (a solution of a nearby problem).
 using WarmStart = std::function<Eigen::VectorXd(const ShootingTranscription&)>;
 
-// One solve of `ts`, warm from `warm` or cold from the candidate's trajectory, replayed by CVODE.
-StartResult solve_verified(const Problem& p, const StartGuess& candidate, const TranscriptionSettings& ts,
-                            const WarmStart& warm, const RefineSettings& settings, WorkerPool* pool,
-                            const StopRequest& stop) {
+// The replay of an NLP solution of `ts` by CVODE, and what it shows.
+StartResult verified(const Problem& p, const TranscriptionSettings& ts, NlpSolution nlp) {
   StartResult out;
-  ShootingTranscription tr(p, ts);
-  tr.use_pool(pool);
-  const Eigen::VectorXd start = warm ? warm(tr) : guess_from_trajectory(tr, candidate.trajectory);
-  out.nlp = solve_transcription(tr, start, settings, stop, warm ? StartKind::kWarm : StartKind::kCold);
-  out.nlp.route = candidate.route;
-  out.nlp.search_value = candidate.search_value;
+  out.nlp = std::move(nlp);
   out.transcription = ts;
-  if (out.nlp.z.size() != tr.variable_count()) out.nlp.z = start;
+  const ShootingTranscription tr(p, ts);
   out.trajectory = trajectory_of(tr, out.nlp.z);
   const Evaluation nlp_value = reached_evaluation(p, out.nlp.t_f, out.nlp.p_phi, out.nlp.p_chi);
   out.verification = verify_controls(p, *recorded_controls(out.trajectory), nlp_value);
@@ -76,6 +72,27 @@ StartResult solve_verified(const Problem& p, const StartGuess& candidate, const 
   // Soft: the penalties may trade a little clearance for time, within the problem's tolerance.
   out.feasible = reached && (ts.mode == ConstraintMode::kSoft ? !v.constraints.violated() : worst_violation(p, v) <= 0.0);
   return out;
+}
+
+// One solve of `ts`, warm from `warm` or cold from the candidate's trajectory. The solution's z is
+// the start when IPOPT returned none, so that it can always be replayed.
+NlpSolution solve_nlp(const Problem& p, const StartGuess& candidate, const TranscriptionSettings& ts,
+                      const WarmStart& warm, const RefineSettings& settings, WorkerPool* pool,
+                      const StopRequest& stop) {
+  ShootingTranscription tr(p, ts);
+  tr.use_pool(pool);
+  const Eigen::VectorXd start = warm ? warm(tr) : guess_from_trajectory(tr, candidate.trajectory);
+  NlpSolution nlp = solve_transcription(tr, start, settings, stop, warm ? StartKind::kWarm : StartKind::kCold);
+  nlp.route = candidate.route;
+  nlp.search_value = candidate.search_value;
+  if (nlp.z.size() != tr.variable_count()) nlp.z = start;
+  return nlp;
+}
+
+StartResult solve_verified(const Problem& p, const StartGuess& candidate, const TranscriptionSettings& ts,
+                           const WarmStart& warm, const RefineSettings& settings, WorkerPool* pool,
+                           const StopRequest& stop) {
+  return verified(p, ts, solve_nlp(p, candidate, ts, warm, settings, pool, stop));
 }
 
 // Hard mode: while the continuous trajectory dips between the checked points, ask for more room
@@ -107,97 +124,6 @@ std::vector<StartGuess> candidates_from_archive(const ShootingEvaluator& evaluat
   return out;
 }
 
-namespace {
-
-// The controls that carry robot j from x_a to x_b in time h, in the least-squares sense of one
-// midpoint step (h·f(x_mid, u) ≈ x_b − x_a), clipped to the bounds: a few Gauss–Newton steps from
-// the middle of the box, damped so that a direction the controls cannot move keeps its value.
-Eigen::VectorXd fit_controls(const RobotModel& model, const Eigen::VectorXd& x_a, const Eigen::VectorXd& x_b,
-                             double h, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
-  const Eigen::VectorXd x_mid = 0.5 * (x_a + x_b), dx = x_b - x_a;
-  Eigen::VectorXd u = 0.5 * (lower + upper), f(model.state_size());
-  Eigen::MatrixXd A, B;
-  for (int it = 0; it < 4; ++it) {
-    model.dynamics(x_mid.data(), u.data(), f.data());
-    model.jacobians(x_mid.data(), u.data(), A, B);
-    const Eigen::VectorXd r = h * f - dx;
-    const Eigen::MatrixXd hB = h * B;
-    const Eigen::MatrixXd normal = hB.transpose() * hB + 1e-9 * Eigen::MatrixXd::Identity(u.size(), u.size());
-    u = (u - normal.ldlt().solve(hB.transpose() * r)).cwiseMax(lower).cwiseMin(upper);
-  }
-  return u;
-}
-
-}  // namespace
-
-std::vector<StartGuess> straight_line_candidates(const Problem& p, double t_f, bool priorities) {
-  const Group& g = p.group;
-  const int R = g.robot_count(), n = g.state_size(), m = g.control_size(), samples = 40;
-  const Eigen::VectorXd x0 = g.initial_state(), xf = g.target_state();
-  const Eigen::VectorXd ul = g.control_lower(), uu = g.control_upper();
-  // A pattern gives each robot a side to bend to (+1 left, −1 right, 0 straight) and a pace: the
-  // fraction of t_f in which it covers its line (then holds at its target).
-  struct Pattern {
-    std::string name;
-    std::vector<double> side, pace;
-  };
-  std::vector<Pattern> patterns = {{"keep_left", std::vector<double>(R, 1.0), std::vector<double>(R, 1.0)},
-                                   {"keep_right", std::vector<double>(R, -1.0), std::vector<double>(R, 1.0)}};
-  if (priorities && R >= 2)
-    for (int j = 0; j < R; ++j) {
-      // Who yields: robot j drives straight through in 2/3 of the time, the others keep left behind it.
-      Pattern q{"priority_" + g.robot(j).name, std::vector<double>(R, 1.0), std::vector<double>(R, 1.0)};
-      q.side[j] = 0.0;
-      q.pace[j] = 2.0 / 3.0;
-      patterns.push_back(std::move(q));
-    }
-  std::vector<StartGuess> out;
-  for (const Pattern& pattern : patterns) {
-    StartGuess c{pattern.name, std::numeric_limits<double>::quiet_NaN(), {}};
-    c.trajectory.state_size = n;
-    c.trajectory.control_size = m;
-    // States along the bent lines, through the models' path_state (headings along the travel).
-    std::vector<Eigen::VectorXd> states(samples + 1, Eigen::VectorXd(n));
-    for (int i = 0; i <= samples; ++i) {
-      for (int j = 0; j < g.robot_count(); ++j) {
-        const RobotModel& model = *g.robot(j).model;
-        const int off = g.state_offset(j), ix = model.position_x_index(), iy = model.position_y_index();
-        const double time_fraction = static_cast<double>(i) / samples, s = std::min(1.0, time_fraction / pattern.pace[j]);
-        const double ds = time_fraction < pattern.pace[j] ? 1.0 / (pattern.pace[j] * t_f) : 0.0;  // ds/dt
-        const double ax = x0[off + ix], ay = x0[off + iy];
-        const double dx = xf[off + ix] - ax, dy = xf[off + iy] - ay, len = std::hypot(dx, dy);
-        // Offset along the left normal of the direction of travel, half the robots' distance d mid-way.
-        const double nx = len > 0.0 ? -dy / len : 0.0, ny = len > 0.0 ? dx / len : 0.0;
-        const double amplitude = pattern.side[j] * 0.5 * g.min_distance();
-        const double bend = amplitude * std::sin(std::numbers::pi * s);
-        const double dbend = amplitude * std::numbers::pi * std::cos(std::numbers::pi * s);
-        const double px = ax + s * dx + nx * bend, py = ay + s * dy + ny * bend;
-        const double vx = (dx + nx * dbend) * ds, vy = (dy + ny * dbend) * ds;
-        Eigen::Ref<Eigen::VectorXd> xj = states[i].segment(off, model.state_size());
-        if (i == 0) xj = x0.segment(off, model.state_size());
-        else if (s >= 1.0) xj = xf.segment(off, model.state_size());
-        else model.path_state(x0.data() + off, px, py, vx, vy, xj.data());
-      }
-    }
-    for (int i = 0; i <= samples; ++i) {
-      std::vector<double> row(1 + n + m);
-      row[0] = t_f * i / samples;
-      for (int k = 0; k < n; ++k) row[1 + k] = states[i][k];
-      const int a = std::min(i, samples - 1);  // the last sample repeats the last control
-      for (int j = 0; j < g.robot_count(); ++j) {
-        const RobotModel& model = *g.robot(j).model;
-        const int off = g.state_offset(j), ns = model.state_size(), cu = g.control_offset(j), ms = model.control_size();
-        const Eigen::VectorXd u = fit_controls(model, states[a].segment(off, ns), states[a + 1].segment(off, ns),
-                                               t_f / samples, ul.segment(cu, ms), uu.segment(cu, ms));
-        for (int k = 0; k < ms; ++k) row[1 + n + cu + k] = u[k];
-      }
-      c.trajectory.rows.push_back(std::move(row));
-    }
-    out.push_back(std::move(c));
-  }
-  return out;
-}
-
 int screening_intervals(const Problem& p, const RefineSettings& settings) {
   if (settings.screen_intervals > 0) return settings.screen_intervals;
   const int N = settings.transcription.intervals, base = std::min(N, std::max(10, N / 4));
@@ -221,9 +147,33 @@ int screening_intervals(const Problem& p, const RefineSettings& settings) {
   return static_cast<int>(std::min<double>(N, std::max<double>(base, needed)));
 }
 
+double start_estimate(const Problem& p, const Trajectory& guess) {
+  if (guess.rows.empty()) return std::numeric_limits<double>::infinity();
+  return guess.rows.back()[0] + p.cost.c * p.group.terminal_error_sum(guess.rows.back().data() + 1);
+}
+
+namespace {
+
+// Starts screened between two looks at the screening's limit: a fixed number, so that which starts
+// are screened does not depend on how many processes screen them.
+constexpr int kScreenRound = 4;
+
+std::string seconds_text(double s) {
+  std::ostringstream o;
+  o.precision(s < 10 ? 2 : 3);
+  o << s << " s";
+  return o.str();
+}
+
+}  // namespace
+
 RefinementReport refine_candidates(const Problem& problem, const std::vector<StartGuess>& candidates,
-                                   const RefineSettings& settings, const StopRequest& stop) {
+                                   const RefineSettings& settings, const StopRequest& stop,
+                                   const RefineProgress& progress) {
   const auto start = std::chrono::steady_clock::now();
+  const auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
   const bool hard = settings.transcription.mode == ConstraintMode::kHard;
   const int screen_intervals = screening_intervals(problem, settings);
   const bool screen = screen_intervals < settings.transcription.intervals;
@@ -232,8 +182,13 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
   report.mode = settings.transcription.mode;
   report.intervals = settings.transcription.intervals;
   report.screen_intervals = screen ? screen_intervals : 0;
+  report.processes = std::max(1, settings.processes);
+  const int P = report.processes;
   WorkerPool pool(std::max(1, problem.optimizer.resolved_threads()));
   const auto stopped = [&] { return stop && stop(); };
+  const auto say = [&](const std::string& message) {
+    if (progress) progress(message);
+  };
   const int count = static_cast<int>(candidates.size());
   report.starts.resize(count);
   for (int i = 0; i < count; ++i) {
@@ -241,114 +196,213 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
     r.screen.status = r.nlp.status = "not_run";
     r.screen.route = r.nlp.route = candidates[i].route;
     r.screen.search_value = r.nlp.search_value = candidates[i].search_value;
+    r.estimate = start_estimate(problem, candidates[i].trajectory);
   }
+  // The most promising first: by each guess's duration and terminal miss (ties keep the
+  // candidates' order).
+  std::vector<int> ranked(count);
+  std::iota(ranked.begin(), ranked.end(), 0);
+  std::stable_sort(ranked.begin(), ranked.end(), [&](int a, int b) {
+    const double ea = report.starts[a].estimate, eb = report.starts[b].estimate;
+    return std::isnan(eb) ? !std::isnan(ea) : ea < eb;
+  });
+  for (int r = 0; r < count; ++r) report.starts[ranked[r]].rank = r;
+
   // What the full grid starts from: the screened solution where there is one.
   std::vector<StartGuess> from = candidates;
   std::vector<int> order;  // the full grid's order of candidates
   std::vector<std::unique_ptr<ShootingTranscription>> screened_on(count);  // each start's coarse grid
-  const auto screen_key = [&](const NlpSolution& r) { return r.J; };
   if (screen) {
+    const auto screen_start = std::chrono::steady_clock::now();
     // The soft objective ranks the basins in either mode: its solves are smooth and short, where the
     // hard mode's active sets cost several times the iterations (measured: 35 against 80 per start).
     TranscriptionSettings coarse = settings.transcription;
     coarse.intervals = screen_intervals;
     coarse.mode = ConstraintMode::kSoft;
     coarse.margin = 0.0;
+    const auto coarse_for = [&](int i) { return around(coarse, candidates[i].trajectory); };
     RefineSettings screening = settings;
     screening.tolerance = std::max(settings.tolerance, 1e-4);  // ranks basins; the full grid converges
+    const int limit = settings.screen_limit > 0 ? std::min(settings.screen_limit, count) : count;
+    say("screening " + std::to_string(limit) + " of " + std::to_string(count) + " starts on " +
+        std::to_string(screen_intervals) + " intervals, best estimate first, in " + std::to_string(P) +
+        (P == 1 ? " process" : " processes"));
     std::vector<int> failed;
-    for (int i = 0; i < count && !stopped(); ++i) {
-      screened_on[i] = std::make_unique<ShootingTranscription>(problem, around(coarse, candidates[i].trajectory));
-      ShootingTranscription& tr = *screened_on[i];
-      tr.use_pool(&pool);
-      NlpSolution& r = report.starts[i].screen;
-      r = solve_transcription(tr, guess_from_trajectory(tr, candidates[i].trajectory), screening, stop);
-      r.route = candidates[i].route;
-      r.search_value = candidates[i].search_value;
-      if (r.converged && r.z.size() == tr.variable_count()) {
-        from[i].trajectory = trajectory_of(tr, r.z);
-        order.push_back(i);
-      } else {
-        failed.push_back(i);
+    report.screening_stop = limit < count ? "the limit of " + std::to_string(limit) + " starts (refine.screen_limit)"
+                                          : "every start screened";
+    for (int r0 = 0; r0 < count; r0 += kScreenRound) {
+      if (stopped()) {
+        report.screening_stop = "interrupted";
+        break;
+      }
+      // Past the limit only while no screened start has converged: one basin at least.
+      if (r0 >= limit && !order.empty()) break;
+      const std::vector<int> batch(ranked.begin() + r0, ranked.begin() + std::min(count, r0 + kScreenRound));
+      const auto task = [&](int t, bool forked) {
+        const int i = batch[t];
+        ShootingTranscription tr(problem, coarse_for(i));
+        tr.use_pool(forked ? nullptr : &pool);  // a child has none of the parent's threads
+        return to_bytes(solve_transcription(tr, guess_from_trajectory(tr, candidates[i].trajectory), screening, stop));
+      };
+      const auto done = [&](int t, const ProcessTaskResult& res) {
+        const int i = batch[t];
+        std::ostringstream o;
+        o << "screened " << report.screened + t + 1 << "/" << limit << " " << candidates[i].route << ": ";
+        if (!res.ok) {
+          o << "failed (" << res.error << ")";
+        } else {
+          const NlpSolution s = nlp_solution_from_bytes(res.bytes);
+          o << "J = " << s.J << " (" << s.status << ", " << s.iterations << " iterations, " << seconds_text(s.seconds) << ")";
+        }
+        say(o.str());
+      };
+      const std::vector<ProcessTaskResult> results = run_tasks(static_cast<int>(batch.size()), P, task, stop, done);
+      for (std::size_t t = 0; t < batch.size(); ++t) {
+        const int i = batch[t];
+        NlpSolution& r = report.starts[i].screen;
+        if (results[t].ok) {
+          r = nlp_solution_from_bytes(results[t].bytes);
+        } else {
+          r.status = stopped() ? "not_run" : "failed";
+          r.message = results[t].error;
+        }
+        r.route = candidates[i].route;
+        r.search_value = candidates[i].search_value;
+        if (r.status == "not_run") continue;
+        ++report.screened;
+        screened_on[i] = std::make_unique<ShootingTranscription>(problem, coarse_for(i));
+        if (r.converged && r.z.size() == screened_on[i]->variable_count()) {
+          from[i].trajectory = trajectory_of(*screened_on[i], r.z);
+          order.push_back(i);
+        } else {
+          failed.push_back(i);
+        }
       }
     }
-    std::stable_sort(order.begin(), order.end(),
-                     [&](int a, int b) { return screen_key(report.starts[a].screen) < screen_key(report.starts[b].screen); });
+    const auto key = [&](int i) { return report.starts[i].screen.J; };
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
     order.insert(order.end(), failed.begin(), failed.end());  // from their own guesses, as a last resort
+    report.screen_seconds = since(screen_start);
+    say("screening done: " + std::to_string(report.screened) + " of " + std::to_string(count) + " starts (" +
+        report.screening_stop + ") in " + seconds_text(report.screen_seconds));
   } else {
-    for (int i = 0; i < count; ++i) order.push_back(i);
+    order = ranked;
   }
+
+  const auto converge_start = std::chrono::steady_clock::now();
   const double best_screened = screen && !order.empty() && report.starts[order[0]].screen.converged
-                                   ? screen_key(report.starts[order[0]].screen)
+                                   ? report.starts[order[0]].screen.J
                                    : std::numeric_limits<double>::infinity();
+  const auto within_gap = [&](const NlpSolution& sc) {
+    return sc.converged && sc.J <= best_screened * (1.0 + settings.finalist_gap);
+  };
   int feasible_count = 0;
-  bool any_feasible = false;
   // A converged start that reaches the targets is a local optimum of the problem asked for, even
   // when (soft) its penalties cut a corner beyond the tolerance.
   bool any_reached = false;
   std::set<std::string> feasible_routes;  // route classes of the feasible finalists
   std::vector<double> feasible_screened;  // their screened values
-  for (int i : order) {
-    if (stopped()) break;
-    const NlpSolution& sc = report.starts[i].screen;
-    if (screen && any_reached) {
-      // Enough feasible finalists, or this one's basin is clearly worse than one that reached the
-      // targets (an infeasible finalist does not take a finalist's place; while nothing has
-      // reached the targets every screened start gets its turn).
-      if (feasible_count >= settings.finalists || !sc.converged ||
-          screen_key(sc) > best_screened * (1.0 + settings.finalist_gap))
-        break;
+  std::size_t pos = 0;
+  // Finalists go in batches chosen from the screening alone (so that which starts are converged
+  // does not depend on how many processes converge them): the best screened start not yet tried,
+  // with the next ones within the gap, up to the feasible finalists still wanted.
+  while (pos < order.size() && !stopped()) {
+    if (screen && any_reached && (feasible_count >= settings.finalists || !within_gap(report.starts[order[pos]].screen)))
+      break;
+    const int want = screen ? std::max(1, settings.finalists - feasible_count) : P;
+    std::vector<int> batch;
+    std::vector<std::string> batch_routes;
+    while (pos < order.size() && static_cast<int>(batch.size()) < want) {
+      const int i = order[pos];
+      const NlpSolution& sc = report.starts[i].screen;
+      if (screen && !batch.empty() && !within_gap(sc)) break;
+      ++pos;
+      // Two starts that screened into one route class converge to one local optimum, and two whose
+      // screened values tie to the screening's tolerance (1e-4) are, in practice, mirror images of
+      // one optimum (the paper's layout is point-symmetric): one is enough.
+      const std::string route = sc.converged ? route_class(problem.group, from[i].trajectory) : std::string();
+      const auto tie = [&](double v) { return std::abs(v - sc.J) <= 1e-4 * std::abs(v); };
+      if (sc.converged && (feasible_routes.count(route) || std::count(batch_routes.begin(), batch_routes.end(), route)))
+        continue;
+      bool tied = std::any_of(feasible_screened.begin(), feasible_screened.end(), tie);
+      for (int b : batch) tied = tied || tie(report.starts[b].screen.J);
+      if (sc.converged && tied) continue;
+      batch.push_back(i);
+      batch_routes.push_back(route);
     }
-    // Two starts that screened into one route class converge to one local optimum, and two whose
-    // screened values tie to the screening's tolerance (1e-4) are, in practice, mirror images of one
-    // optimum (the paper's layout is point-symmetric): one is enough.
-    const std::string route = sc.converged ? route_class(problem.group, from[i].trajectory) : std::string();
-    if (sc.converged && feasible_routes.count(route)) continue;
-    if (sc.converged && std::any_of(feasible_screened.begin(), feasible_screened.end(), [&](double v) {
-          return std::abs(v - screen_key(sc)) <= 1e-4 * std::abs(v);
-        }))
-      continue;
-    NlpSolution screened = std::move(report.starts[i].screen);
-    TranscriptionSettings ts = around(settings.transcription, from[i].trajectory);
-    WarmStart warm;  // empty: cold, from the candidate's trajectory
-    if (screened.converged) {
-      const ShootingTranscription& coarse = *screened_on[i];
-      Eigen::VectorXd zc = screened.z;
-      if (hard) {
-        // The hard problem on the coarse grid first, from the soft solution (a short warm solve),
-        // so the full grid starts inside the hard problem's basin.
-        TranscriptionSettings hard_coarse = coarse.settings();
-        hard_coarse.mode = ConstraintMode::kHard;
-        hard_coarse.margin = settings.transcription.margin;
-        ShootingTranscription tr(problem, hard_coarse);
-        tr.use_pool(&pool);
-        const NlpSolution h = solve_transcription(tr, zc, settings, stop, StartKind::kWarm);
-        if (h.converged && h.z.size() == zc.size()) {
-          zc = h.z;
-          // Between two checked points a trajectory that follows a boundary cuts its chord's sagitta,
-          // ∝ (speed·spacing)²: the coarse solution's dip, scaled by the grids' squared ratio, is the
-          // margin the full grid needs, which saves the rounds of push_out.
-          const Evaluation e = reached_evaluation(problem, h.t_f, 0.0, 0.0);
-          const Verification v = verify_controls(problem, *recorded_controls(trajectory_of(tr, zc)), e);
-          const double ratio = static_cast<double>(screen_intervals) / settings.transcription.intervals;
-          if (v.simulated) ts.margin += 1.1 * worst_violation(problem, v) * ratio * ratio;
+    if (batch.empty()) break;
+    const auto task = [&](int t, bool forked) {
+      const int i = batch[t];
+      WorkerPool* use = forked ? nullptr : &pool;
+      const NlpSolution& screened = report.starts[i].screen;
+      TranscriptionSettings ts = around(settings.transcription, from[i].trajectory);
+      WarmStart warm;  // empty: cold, from the candidate's trajectory
+      if (screened.converged) {
+        const ShootingTranscription& coarse = *screened_on[i];
+        Eigen::VectorXd zc = screened.z;
+        if (hard) {
+          // The hard problem on the coarse grid first, from the soft solution (a short warm solve),
+          // so the full grid starts inside the hard problem's basin.
+          TranscriptionSettings hard_coarse = coarse.settings();
+          hard_coarse.mode = ConstraintMode::kHard;
+          hard_coarse.margin = settings.transcription.margin;
+          ShootingTranscription tr(problem, hard_coarse);
+          tr.use_pool(use);
+          const NlpSolution h = solve_transcription(tr, zc, settings, stop, StartKind::kWarm);
+          if (h.converged && h.z.size() == zc.size()) {
+            zc = h.z;
+            // Between two checked points a trajectory that follows a boundary cuts its chord's
+            // sagitta, ∝ (speed·spacing)²: the coarse solution's dip, scaled by the grids' squared
+            // ratio, is the margin the full grid needs, which saves the rounds of push_out.
+            const Evaluation e = reached_evaluation(problem, h.t_f, 0.0, 0.0);
+            const Verification v = verify_controls(problem, *recorded_controls(trajectory_of(tr, zc)), e);
+            const double ratio = static_cast<double>(screen_intervals) / settings.transcription.intervals;
+            if (v.simulated) ts.margin += 1.1 * worst_violation(problem, v) * ratio * ratio;
+          }
         }
+        warm = [&coarse, zc](const ShootingTranscription& fine) { return prolong(coarse, zc, fine); };
       }
-      warm = [on = screened_on[i].get(), zc](const ShootingTranscription& fine) { return prolong(*on, zc, fine); };
+      return to_bytes(solve_nlp(problem, from[i], ts, warm, settings, use, stop));
+    };
+    const auto done = [&](int t, const ProcessTaskResult& res) {
+      std::ostringstream o;
+      o << "converged " << candidates[batch[t]].route << " on " << settings.transcription.intervals << " intervals: ";
+      if (!res.ok) {
+        o << "failed (" << res.error << ")";
+      } else {
+        const NlpSolution s = nlp_solution_from_bytes(res.bytes);
+        o << "J = " << s.J << ", t_f = " << s.t_f << " (" << s.status << ", " << s.iterations << " iterations, "
+          << seconds_text(s.seconds) << ")";
+      }
+      say(o.str());
+    };
+    const std::vector<ProcessTaskResult> results = run_tasks(static_cast<int>(batch.size()), P, task, stop, done);
+    for (std::size_t t = 0; t < batch.size(); ++t) {
+      const int i = batch[t];
+      if (!results[t].ok) {
+        report.starts[i].nlp.status = stopped() ? "not_run" : "failed";
+        report.starts[i].nlp.message = results[t].error;
+        continue;
+      }
+      NlpSolution nlp = nlp_solution_from_bytes(results[t].bytes);
+      TranscriptionSettings ts = around(settings.transcription, from[i].trajectory);
+      ts.margin = nlp.margin;
+      StartResult r = verified(problem, ts, std::move(nlp));
+      if (hard && !r.feasible) r = push_out(problem, from[i], std::move(r), settings, &pool, stop);
+      r.screen = std::move(report.starts[i].screen);
+      r.estimate = report.starts[i].estimate;
+      r.rank = report.starts[i].rank;
+      r.finalist = true;
+      any_reached = any_reached || r.reached;
+      feasible_count += r.feasible;
+      if (r.feasible && !batch_routes[t].empty()) {
+        feasible_routes.insert(batch_routes[t]);
+        feasible_screened.push_back(r.screen.J);
+      }
+      report.starts[i] = std::move(r);
     }
-    StartResult r = solve_verified(problem, from[i], ts, warm, settings, &pool, stop);
-    if (hard && !r.feasible) r = push_out(problem, from[i], std::move(r), settings, &pool, stop);
-    r.screen = std::move(screened);
-    r.finalist = true;
-    any_feasible = any_feasible || r.feasible;
-    any_reached = any_reached || r.reached;
-    feasible_count += r.feasible;
-    if (r.feasible && !route.empty()) {
-      feasible_routes.insert(route);
-      feasible_screened.push_back(screen_key(r.screen));
-    }
-    report.starts[i] = std::move(r);
   }
+  report.converge_seconds = since(converge_start);
   // The best feasible finalist; failing that, the best that reached the targets (its status will
   // say which constraint it violates): both are better answers than the search's.
   const auto verified_key = [&](const StartResult& r) { return hard ? r.verification.t_f : r.verification.J; };
@@ -360,7 +414,7 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
     }
     if (report.winner >= 0) break;
   }
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.seconds = since(start);
   return report;
 }
 

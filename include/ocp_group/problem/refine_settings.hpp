@@ -40,6 +40,7 @@ struct RefineSettings {
   // `finalists` best whose screened value is within finalist_gap (relative) of the best are
   // solved on the full grid.
   int screen_intervals = 0;
+  int screen_limit = 8;         // screen at most this many starts, best estimate first (0: all)
   int finalists = 2;
   double finalist_gap = 0.02;
   int max_iterations = 3000;    // IPOPT iterations per start
@@ -55,6 +56,12 @@ struct RefineSettings {
   // RK4 steps per arc: the penalties' kinks cost RK4 its order, and 200 keep H_ε's drift below 1e-6
   // on the paper's problem (50 give 3e-5).
   int extremal_substeps = 200;
+
+  // Worker processes for the NLP solves (IPOPT's MUMPS is not thread-safe, so the starts use more
+  // than one core only as processes). 1: every solve in this process. A run-time choice, not a
+  // problem-file key: the library never forks unless its caller asks; the command asks for one
+  // process per thread (--processes).
+  int processes = 1;
 
   bool IsValid(std::string* why) const;
 };

@@ -38,6 +38,10 @@ struct NlpSolution {
   std::string message;
 };
 
+// An NlpSolution as bytes and back (for a solve run in a worker process, support/process_pool.hpp).
+std::string to_bytes(const NlpSolution& solution);
+NlpSolution nlp_solution_from_bytes(const std::string& bytes);
+
 // How far z0 is from a solution. A cold start lets IPOPT choose its barrier parameter (adaptive);
 // a warm start (z0 a solution of a nearby problem: a coarser grid, a smaller margin) starts the
 // barrier small and decreases it monotonically, so the first iterations do not push the point

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "ocp_group/refinement/geometric_starts.hpp"
 #include "ocp_group/refinement/nlp_solver.hpp"
 #include "ocp_group/search/route_class.hpp"
 #include "ocp_group/evaluation/shooting_evaluator.hpp"
@@ -21,6 +22,8 @@ struct StartResult {
   Verification verification;   // CVODE replay of the NLP's controls
   bool reached = false;        // IPOPT converged and the replay reaches the targets
   bool feasible = false;       // reached, and the constraints kept (soft: within the tolerance)
+  double estimate = 0.0;       // the guess's own soft J (start_estimate): how starts are ranked
+  int rank = 0;                // its place in that ranking (0: screened first)
   Trajectory trajectory;       // the NLP's nodes [t, X_k, U_k]
 };
 
@@ -30,31 +33,18 @@ struct RefinementReport {
   int intervals = 0;
   int screen_intervals = 0;  // 0: no screening (every start solved on the full grid)
   int routes_seen = 0;  // route classes the search's archive held
+  int processes = 1;    // worker processes the NLP solves ran in (RefineSettings::processes)
+  int screened = 0;     // starts screened (best estimate first)
+  std::string screening_stop;  // why the screening ended where it did
+  double screen_seconds = 0.0, converge_seconds = 0.0;
   std::vector<StartResult> starts;
   int winner = -1;      // index into starts: the best feasible, else the best reached; −1: none reached
   double seconds = 0.0;
 };
 
-// Where a refinement starts: a trajectory (rows [t, x, u, …]) and where it came from.
-struct StartGuess {
-  std::string route;          // the route class, or the name of a geometric start
-  double search_value = 0.0;  // the search's objective for it (NaN for a geometric start)
-  Trajectory trajectory;
-};
-
 // The search's archive entries replayed into their trajectories.
 std::vector<StartGuess> candidates_from_archive(const ShootingEvaluator& evaluator,
                                                         const std::vector<RouteArchive::Entry>& entries);
-// Geometric starts that need no search: every robot on the straight line from its initial to its
-// target position, over the time t_f, bent aside by half the robots' distance d mid-way, all to
-// their left ("keep left") or all to their right ("keep right"): the two ways a group can pass
-// through itself without a collision, for any number of robots. States come from the models'
-// path_state (headings along the travel), controls from a least-squares fit of each sample step.
-// With `priorities`, a group also gets one start per robot ("priority_<name>"): that robot drives
-// straight through in 2/3 of t_f and holds at its target, the others keep left behind it — who
-// yields, which the two uniform patterns leave to the NLP.
-std::vector<StartGuess> straight_line_candidates(const Problem& problem, double t_f, bool priorities = false);
-
 // The Evaluation of a result that reaches its targets exactly (an NLP or extremal solution): t_f, the
 // penalty integrals, F = P_φ + P_χ, J = t_f + F and the objective the problem minimises.
 Evaluation reached_evaluation(const Problem& problem, double t_f, double p_phi, double p_chi);
@@ -67,11 +57,25 @@ std::vector<std::string> state_control_columns(const Group& group);
 // needs it, so that a robot's RK4 step on the coarse grid stays within half that feature.
 int screening_intervals(const Problem& problem, const RefineSettings& settings);
 
-// Screens every candidate on a coarse grid (RefineSettings::screen_intervals), converges the best
-// few (RefineSettings::finalists) on the full grid, each from its coarse solution, verifies them
-// by the independent simulation and picks the best feasible one. A finalist that fails makes room
-// for the next-best screened start.
+// A start's rank before any solve: its guess's duration plus c·Σδ of its last state. The penalties
+// along the guess are left out on purpose: the NLP removes them in a few iterations, while a route
+// that misses its targets or takes long stays slow to converge and rarely wins (measured on the
+// eight-robot circle: the guesses' penalty integrals ranked the search's classes, which screened at
+// J = 3.3–4.0 in 270–500 iterations, before the geometric starts, which screened at 2.25–2.7 in
+// 60–120). Infinite for an empty guess.
+double start_estimate(const Problem& problem, const Trajectory& guess);
+
+// Progress of the stage, a line at a time (each screened start, each finalist).
+using RefineProgress = std::function<void(const std::string& line)>;
+
+// Ranks the candidates by start_estimate, screens them in that order on a coarse grid
+// (RefineSettings::screen_intervals; at most screen_limit of them), converges the best few
+// (RefineSettings::finalists) on the full grid, each from its coarse solution, verifies them by the
+// independent simulation and picks the best feasible one. A finalist that fails makes room for the
+// next-best screened start. With settings.processes > 1 the solves run in that many forked worker
+// processes (support/process_pool.hpp); the result does not depend on their number.
 RefinementReport refine_candidates(const Problem& problem, const std::vector<StartGuess>& candidates,
-                                   const RefineSettings& settings, const StopRequest& stop = {});
+                                   const RefineSettings& settings, const StopRequest& stop = {},
+                                   const RefineProgress& progress = {});
 
 }  // namespace ocp_group

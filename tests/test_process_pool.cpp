@@ -1,0 +1,133 @@
+// Worker processes for the refinement's NLP solves: results in order and the same as on the
+// calling thread, failures reported rather than thrown, and a refinement whose result does not
+// depend on how many processes ran it.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <csignal>
+#include <stdexcept>
+
+#include "ocp_group/problem/example_problems.hpp"
+#include "ocp_group/refinement/geometric_starts.hpp"
+#include "ocp_group/refinement/nlp_solver.hpp"
+#include "ocp_group/refinement/refinement_stage.hpp"
+#include "ocp_group/support/process_pool.hpp"
+
+using namespace ocp_group;
+
+namespace {
+std::string square_text(int i, bool) { return std::to_string(i * i); }
+}  // namespace
+
+TEST_CASE("tasks in worker processes return what they return on the calling thread, in order", "[process]") {
+  for (int processes : {1, 2, 5}) {
+    std::vector<int> reported;
+    const auto results = run_tasks(7, processes, square_text, {}, [&](int i, const ProcessTaskResult&) { reported.push_back(i); });
+    REQUIRE(results.size() == 7);
+    for (int i = 0; i < 7; ++i) {
+      CHECK(results[i].ok);
+      CHECK(results[i].bytes == std::to_string(i * i));
+    }
+    std::sort(reported.begin(), reported.end());
+    CHECK(reported == std::vector<int>{0, 1, 2, 3, 4, 5, 6});
+  }
+}
+
+TEST_CASE("a worker process reports the task that forked it", "[process]") {
+  const auto results = run_tasks(3, 2, [](int i, bool forked) { return std::string(forked ? "child " : "parent ") + std::to_string(i); });
+  for (int i = 0; i < 3; ++i) CHECK(results[i].bytes == "child " + std::to_string(i));
+  const auto inline_results = run_tasks(2, 1, [](int i, bool forked) { return std::string(forked ? "child " : "parent ") + std::to_string(i); });
+  CHECK(inline_results[1].bytes == "parent 1");
+}
+
+TEST_CASE("a task that throws or a worker that dies is a failed result, not an exception", "[process]") {
+  const auto task = [](int i, bool forked) -> std::string {
+    if (i == 1) throw std::runtime_error("task one fails");
+    if (i == 2 && forked) std::raise(SIGKILL);
+    if (i == 3 && forked) _exit(7);
+    return "fine";
+  };
+  const auto results = run_tasks(5, 2, task);
+  CHECK(results[0].ok);
+  CHECK_FALSE(results[1].ok);
+  CHECK(results[1].error == "task one fails");
+  CHECK_FALSE(results[2].ok);
+  CHECK(results[2].error == "worker process ended by signal 9");
+  CHECK_FALSE(results[3].ok);
+  CHECK(results[3].error == "worker process exited with status 7");
+  CHECK(results[4].ok);
+  CHECK(results[4].bytes == "fine");
+  const auto inline_results = run_tasks(2, 1, task);
+  CHECK_FALSE(inline_results[1].ok);
+  CHECK(inline_results[1].error == "task one fails");
+}
+
+TEST_CASE("a stop request starts no further task", "[process]") {
+  for (int processes : {1, 2}) {
+    int done = 0;
+    const auto results = run_tasks(6, processes, square_text, [&] { return done >= 2; },
+                                   [&](int, const ProcessTaskResult&) { ++done; });
+    int ran = 0;
+    for (const auto& r : results) ran += r.ok;
+    CHECK(ran >= 2);
+    CHECK(ran <= 2 + processes);  // those running when the stop came finish
+    CHECK(results[5].error == "not run: stopped");
+  }
+}
+
+TEST_CASE("records of numbers, strings and vectors read back whole, and a short one is refused", "[process]") {
+  ByteWriter w;
+  w.put(1.5).put(-7LL).put(std::string("a\0b", 3)).put(std::vector<double>{1, 2, 3});
+  const std::string bytes = w.take();
+  ByteReader r(bytes);
+  CHECK(r.real() == 1.5);
+  CHECK(r.integer() == -7);
+  CHECK(r.text() == std::string("a\0b", 3));
+  CHECK(r.reals() == std::vector<double>{1, 2, 3});
+  CHECK(r.done());
+  const std::string cut = bytes.substr(0, bytes.size() - 4);
+  ByteReader short_reader(cut);
+  short_reader.real();
+  short_reader.integer();
+  short_reader.text();
+  CHECK_THROWS_AS(short_reader.reals(), std::runtime_error);
+
+  NlpSolution s;
+  s.route = "keep_left";
+  s.status = "optimal";
+  s.converged = true;
+  s.iterations = 13;
+  s.J = 1.74491377135;
+  s.z = Eigen::VectorXd::LinSpaced(5, 0.0, 1.0);
+  s.multipliers = Eigen::VectorXd::Constant(2, -3.0);
+  const NlpSolution back = nlp_solution_from_bytes(to_bytes(s));
+  CHECK(back.route == s.route);
+  CHECK(back.converged);
+  CHECK(back.iterations == 13);
+  CHECK(back.J == s.J);
+  CHECK(back.z == s.z);
+  CHECK(back.multipliers == s.multipliers);
+}
+
+TEST_CASE("the refinement's result does not depend on how many processes ran it", "[process][refine]") {
+  Problem p = paper_problem();
+  p.refine.transcription.intervals = 40;
+  const std::vector<StartGuess> starts = straight_line_candidates(p, 1.8, true);
+  RefineSettings serial = p.refine, parallel = p.refine;
+  serial.processes = 1;
+  parallel.processes = 2;
+  const RefinementReport a = refine_candidates(p, starts, serial);
+  const RefinementReport b = refine_candidates(p, starts, parallel);
+  REQUIRE(a.winner >= 0);
+  CHECK(a.winner == b.winner);
+  CHECK(a.screened == b.screened);
+  CHECK(b.processes == 2);
+  for (std::size_t i = 0; i < a.starts.size(); ++i) {
+    CHECK(a.starts[i].finalist == b.starts[i].finalist);
+    CHECK(a.starts[i].screen.J == b.starts[i].screen.J);
+    CHECK(a.starts[i].nlp.J == b.starts[i].nlp.J);
+  }
+  CHECK(a.starts[a.winner].verification.J == b.starts[b.winner].verification.J);
+  CHECK(a.starts[a.winner].verification.J < 1.762);
+}
