@@ -375,6 +375,7 @@ std::string summary_yaml(const Problem& problem, const Solution& s, const RunInf
     e << YAML::Key << "generations" << YAML::Value << (s.search.log.empty() ? 0 : s.search.log.back().generation);
     e << YAML::Key << "stop_reason" << YAML::Value << to_string(s.search.stop);
     e << YAML::Key << "restarts" << YAML::Value << s.search.restarts;
+    e << YAML::Key << "search_seconds" << YAML::Value << s.search.wall_seconds;
   }
   if (s.islands.ran) emit_islands(e, s.islands);
   if (s.refinement.ran) emit_refinement(e, s);
