@@ -65,6 +65,7 @@ add_library(ocp_group_lib STATIC
   src/problem/problem_validation.cpp
   src/problem/example_problems.cpp
   src/problem/problem_loader.cpp
+  src/problem/run_overrides.cpp
   src/evaluation/integrator.cpp
   src/evaluation/controlled_state_system.cpp
   src/evaluation/cvode_integrator.cpp
@@ -103,7 +104,8 @@ set_source_files_properties(src/evaluation/lanes/lanes_sse2.cpp PROPERTIES COMPI
 set_source_files_properties(src/evaluation/lanes/lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "${OCP_LANE_FLAGS};-mavx2;-mfma")
 set_source_files_properties(src/evaluation/lanes/lanes_avx512.cpp PROPERTIES
   COMPILE_OPTIONS "${OCP_LANE_FLAGS};-mavx512f;-mavx2;-mfma;-mprefer-vector-width=512")
-set_target_properties(ocp_group_lib PROPERTIES OUTPUT_NAME ocp_group EXPORT_NAME ocp_group)
+# Position-independent, so the Python module (python/) can link the static library into a shared object.
+set_target_properties(ocp_group_lib PROPERTIES OUTPUT_NAME ocp_group EXPORT_NAME ocp_group POSITION_INDEPENDENT_CODE ON)
 target_include_directories(ocp_group_lib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
@@ -119,7 +121,7 @@ target_link_libraries(ocp_group_lib
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE SUNDIALS::cvode_static SUNDIALS::nvecserial_static yaml-cpp fmt::fmt PkgConfig::IPOPT)
 
-add_executable(ocp_group apps/ocp_group.cpp apps/progress.cpp)
+add_executable(ocp_group apps/ocp_group.cpp apps/progress.cpp apps/check.cpp)
 target_compile_options(ocp_group PRIVATE ${OCP_WARNINGS})
 target_link_libraries(ocp_group PRIVATE ocp_group_lib CLI11::CLI11 fmt::fmt)
 target_compile_definitions(ocp_group PRIVATE OCP_GROUP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -151,6 +153,27 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ocp_groupConfigVers
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ocp_groupConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/ocp_groupConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ocp_group)
+
+# The Python module `ocp_group` (python/): built when pybind11 is found (Debian: pybind11-dev), never
+# in the sanitized build (a normal python3 cannot load an ASan-instrumented extension).
+if(NOT OCP_GROUP_SANITIZE)
+  # The system's python3 (Debian's /usr/bin/python3), not one earlier on PATH, is the one the module
+  # is built for and installed into.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 QUIET COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+endif()
+if(pybind11_FOUND)
+  set(OCP_GROUP_PYTHON ON)
+  add_subdirectory(python)
+else()
+  set(OCP_GROUP_PYTHON OFF)
+endif()
+message(STATUS "ocp_group: Python module ${OCP_GROUP_PYTHON}")
 
 if(OCP_GROUP_BUILD_TESTS)
   enable_testing()

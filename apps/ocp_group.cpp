@@ -16,8 +16,10 @@
 #include "ocp_group/output/output.hpp"
 #include "ocp_group/output/output_directory.hpp"
 #include "ocp_group/problem/problem_loader.hpp"
+#include "ocp_group/problem/run_overrides.hpp"
 #include "ocp_group/solve.hpp"
 #include "ocp_group/version.hpp"
+#include "check.hpp"
 #include "progress.hpp"
 #if OCP_GROUP_WITH_MPI
 #include "ocp_group/search/mpi_islands.hpp"
@@ -183,7 +185,7 @@ int main(int argc, char** argv) {
   int intervals = -1, starts = -1, screen_intervals = -1;
   double margin = -1.0;
   int runs = 1, threads = -1, generations = -1, restart_generations = -1;
-  bool quiet = false;
+  bool quiet = false, check = false;
   std::string mpi_split = "islands";
   app.add_option("--method", method_name, "pmp (indirect) or direct")->check(CLI::IsMember({"pmp", "direct"}));
   app.add_option("problem", problem_path, "problem file (YAML, docs/problem-format.md); default: the paper's problem")
@@ -216,6 +218,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 5000));
   app.add_option("--starts", starts, "refinement: distinct routes refined")->check(CLI::Range(1, 64));
   app.add_flag("--quiet", quiet, "no progress output");
+  app.add_flag("--check", check,
+               "validate the problem file and the options, print the resolved settings and the problem's sizes, "
+               "write nothing (exit 0: valid, 1: refused)");
   app.add_option("--mpi", mpi_split,
                  "under mpirun: islands (every run one island model over the ranks, the islands: section) or "
                  "runs (the --runs spread over the ranks, each run on one rank)")
@@ -238,34 +243,25 @@ int main(int argc, char** argv) {
   try {
     problem = load_problem(problem_path);
     constexpr long long kMax = std::numeric_limits<long long>::max();
-    if (!seed_text.empty()) problem.optimizer.seed = static_cast<std::uint64_t>(parse_integer("--seed", seed_text, 0, kMax));
-    if (runs > 1 && problem.optimizer.seed > static_cast<std::uint64_t>(kMax) - static_cast<std::uint64_t>(runs - 1))
+    RunOverrides o;
+    if (!seed_text.empty()) o.seed = static_cast<std::uint64_t>(parse_integer("--seed", seed_text, 0, kMax));
+    const std::uint64_t first_seed = o.seed.value_or(problem.optimizer.seed);
+    if (runs > 1 && first_seed > static_cast<std::uint64_t>(kMax) - static_cast<std::uint64_t>(runs - 1))
       throw std::invalid_argument(fmt::format("--seed: the seeds of {} runs must stay below 2^63", runs));
-    if (!max_evaluations_text.empty())
-      problem.optimizer.max_evaluations = parse_integer("--max-evaluations", max_evaluations_text, 0, kMax);
-    if (threads >= 0) problem.optimizer.threads = threads;
-    if (restart_generations >= 0) problem.optimizer.restart_generations = restart_generations;
-    if (generations >= 0) {  // an explicit budget is the search's, with or without refinement
-      (method == Method::kPmp ? problem.pmp.generations : problem.direct.generations) = generations;
-      problem.refine.search_generations = 0;
-    }
-    if (!integrator_name.empty())
-      problem.integrator.kind = integrator_name == "cvode" ? IntegratorKind::kCvode : IntegratorKind::kRk4;
-    if (!objective_name.empty())
-      problem.cost.objective = objective_name == "time" ? ObjectiveKind::kTime : ObjectiveKind::kTerminal;
-    if (!refine_name.empty()) problem.refine.enabled = refine_name == "nlp";
-    if (!constraints_name.empty())
-      problem.refine.transcription.mode = constraints_name == "hard" ? ConstraintMode::kHard : ConstraintMode::kSoft;
-    if (margin >= 0.0) problem.refine.transcription.margin = margin;
-    if (!extremal_name.empty())
-      problem.refine.extremal = extremal_name == "auto"     ? ExtremalUse::kAuto
-                                : extremal_name == "always" ? ExtremalUse::kAlways
-                                                            : ExtremalUse::kNever;
-    if (intervals > 0) problem.refine.transcription.intervals = intervals;
-    if (starts > 0) problem.refine.starts = starts;
-    if (screen_intervals >= 0) problem.refine.screen_intervals = screen_intervals;
-    // The command line's overrides are checked by the same rules as the file.
-    if (std::string why; !problem.IsValid(&why)) throw std::invalid_argument("with the command line's options: " + why);
+    if (!max_evaluations_text.empty()) o.max_evaluations = parse_integer("--max-evaluations", max_evaluations_text, 0, kMax);
+    if (threads >= 0) o.threads = threads;
+    if (restart_generations >= 0) o.restart_generations = restart_generations;
+    if (generations >= 0) o.generations = generations;
+    if (!integrator_name.empty()) o.integrator = integrator_name;
+    if (!objective_name.empty()) o.objective = objective_name;
+    if (!refine_name.empty()) o.refine = refine_name;
+    if (!constraints_name.empty()) o.constraints = constraints_name;
+    if (margin >= 0.0) o.margin = margin;
+    if (!extremal_name.empty()) o.extremal = extremal_name;
+    if (intervals > 0) o.intervals = intervals;
+    if (starts > 0) o.starts = starts;
+    if (screen_intervals >= 0) o.screen_intervals = screen_intervals;
+    apply_overrides(problem, method, o);  // checked by the same rules as the file
     if (evaluating) {
       given = parse_vector(evaluate_text);
       const auto evaluator = make_evaluator(problem, method);
@@ -275,6 +271,7 @@ int main(int argc, char** argv) {
     if (root) fmt::print(stderr, "ocp_group: error: {}\n", e.what());  // every rank read the same input
     return kExitBadInput;
   }
+  if (check) return root ? app::print_check(problem, method, out_dir) : kExitOk;  // nothing written
 
   // The output directory is checked, and its staging directory made, before any work (by rank 0,
   // which tells the others whether to go on).

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -309,22 +310,52 @@ std::string problem_yaml(const Problem& problem) {
   return std::string(e.c_str()) + "\n";
 }
 
-std::string trajectory_csv(const Problem& problem, const Solution& s) {
+TrajectoryTable trajectory_table(const Problem& problem, const Solution& s) {
   const Group& g = problem.group;
+  std::map<std::string, std::string> kind_of{{"H_eps", "hamiltonian"}};
+  for (const Robot& r : g.robots()) {
+    for (const std::string& x : r.model->state_names()) {
+      kind_of[r.name + "_" + x] = "state";
+      kind_of[r.name + "_psi_" + x] = "costate";
+    }
+    for (const std::string& u : r.model->control_names()) {
+      kind_of[r.name + "_" + u] = "control";
+      kind_of[r.name + "_sigma_" + u] = "switching";
+    }
+  }
+  TrajectoryTable table;
+  auto add = [&](const std::string& name, const char* kind) {
+    table.columns.push_back(name);
+    table.kinds.push_back(kind);
+  };
+  add("t", "time");
+  for (const auto& c : s.trajectory_columns) {
+    const auto k = kind_of.find(c);
+    add(c, k == kind_of.end() ? "other" : k->second.c_str());
+  }
+  for (const Robot& r : g.robots()) add(r.name + "_delta", "delta");
+  for (const Robot& r : g.robots()) add(r.name + "_obstacle_clearance", "clearance");
+  for (const Robot& r : g.robots()) add(r.name + "_robot_distance", "clearance");
+  table.rows.reserve(s.trajectory.rows.size());
+  for (const auto& row : s.trajectory.rows) {
+    std::vector<double> out(row.begin(), row.end());
+    const double* x = row.data() + 1;
+    for (int j = 0; j < g.robot_count(); ++j) out.push_back(g.terminal_error(x, j));
+    for (int j = 0; j < g.robot_count(); ++j) out.push_back(g.obstacle_clearance(x, j));
+    for (int j = 0; j < g.robot_count(); ++j) out.push_back(g.nearest_robot_distance(x, j));
+    table.rows.push_back(std::move(out));
+  }
+  return table;
+}
+
+std::string trajectory_csv(const Problem& problem, const Solution& s) {
+  const TrajectoryTable table = trajectory_table(problem, s);
   std::ostringstream o;
   o << std::setprecision(12);
-  o << "t";
-  for (const auto& c : s.trajectory_columns) o << "," << c;
-  for (const Robot& r : g.robots()) o << "," << r.name << "_delta";
-  for (const Robot& r : g.robots()) o << "," << r.name << "_obstacle_clearance";
-  for (const Robot& r : g.robots()) o << "," << r.name << "_robot_distance";
+  for (std::size_t i = 0; i < table.columns.size(); ++i) o << (i ? "," : "") << table.columns[i];
   o << "\n";
-  for (const auto& row : s.trajectory.rows) {
+  for (const auto& row : table.rows) {
     for (std::size_t i = 0; i < row.size(); ++i) o << (i ? "," : "") << row[i];
-    const double* x = row.data() + 1;
-    for (int j = 0; j < g.robot_count(); ++j) o << "," << g.terminal_error(x, j);
-    for (int j = 0; j < g.robot_count(); ++j) o << "," << g.obstacle_clearance(x, j);
-    for (int j = 0; j < g.robot_count(); ++j) o << "," << g.nearest_robot_distance(x, j);
     o << "\n";
   }
   return o.str();

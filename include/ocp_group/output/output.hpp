@@ -26,6 +26,17 @@ bool write_all(int fd, std::string_view content);
 
 // The problem in the problem-file format (docs/problem-format.md); load_problem reads it back.
 std::string problem_yaml(const Problem& problem);
+// trajectory.csv as a table, one row per output time: t, the solution's trajectory columns (states,
+// controls, and for PMP costates, switching functions and H_eps), each robot's delta, distance to the
+// nearest obstacle edge and to the nearest other robot. The one source of the CSV file and of the
+// Python module's arrays.
+struct TrajectoryTable {
+  std::vector<std::string> columns;
+  // Per column: time, state, control, costate, switching, hamiltonian, delta, clearance (or other).
+  std::vector<std::string> kinds;
+  std::vector<std::vector<double>> rows;
+};
+TrajectoryTable trajectory_table(const Problem& problem, const Solution& solution);
 std::string trajectory_csv(const Problem& problem, const Solution& solution);
 std::string log_csv(const SomaResult& search);
 std::string summary_yaml(const Problem& problem, const Solution& solution, const RunInfo& info);

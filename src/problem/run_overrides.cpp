@@ -1,0 +1,79 @@
+#include "ocp_group/problem/run_overrides.hpp"
+
+#include <initializer_list>
+#include <limits>
+#include <stdexcept>
+
+namespace ocp_group {
+
+namespace {
+
+// The index of `value` among `choices`, or std::invalid_argument naming the option.
+int choose(const char* option, const std::string& value, std::initializer_list<const char*> choices) {
+  int i = 0;
+  std::string allowed;
+  for (const char* c : choices) {
+    if (value == c) return i;
+    allowed += (i ? ", " : "") + std::string(c);
+    ++i;
+  }
+  throw std::invalid_argument(std::string(option) + ": must be one of " + allowed + ", got '" + value + "'");
+}
+
+template <class T>
+void check_range(const char* option, const std::optional<T>& v, T lo, T hi) {
+  if (v && (*v < lo || *v > hi))
+    throw std::invalid_argument(std::string(option) + ": must be in [" + std::to_string(lo) + ", " +
+                                std::to_string(hi) + "], got " + std::to_string(*v));
+}
+
+}  // namespace
+
+Method parse_method(const std::string& name) {
+  return choose("method", name, {"pmp", "direct"}) == 0 ? Method::kPmp : Method::kDirect;
+}
+
+void apply_overrides(Problem& problem, Method method, const RunOverrides& o, const std::string& context) {
+  constexpr long long kMaxLong = std::numeric_limits<long long>::max();
+  check_range<long long>("max_evaluations", o.max_evaluations, 0, kMaxLong);
+  check_range("threads", o.threads, 0, 1024);
+  check_range("restart_generations", o.restart_generations, 0, std::numeric_limits<int>::max());
+  check_range("generations", o.generations, 0, std::numeric_limits<int>::max());
+  check_range("intervals", o.intervals, 2, 5000);
+  check_range("screen_intervals", o.screen_intervals, 0, 5000);
+  check_range("starts", o.starts, 1, 64);
+  check_range("margin", o.margin, 0.0, 1e3);
+  if (o.seed && *o.seed > static_cast<std::uint64_t>(kMaxLong))
+    throw std::invalid_argument("seed: must be in [0, 2^63 - 1], got " + std::to_string(*o.seed));
+
+  if (o.seed) problem.optimizer.seed = *o.seed;
+  if (o.max_evaluations) problem.optimizer.max_evaluations = *o.max_evaluations;
+  if (o.threads) problem.optimizer.threads = *o.threads;
+  if (o.restart_generations) problem.optimizer.restart_generations = *o.restart_generations;
+  if (o.generations) {  // an explicit budget is the search's, with or without refinement
+    (method == Method::kPmp ? problem.pmp.generations : problem.direct.generations) = *o.generations;
+    problem.refine.search_generations = 0;
+  }
+  if (o.integrator)
+    problem.integrator.kind = choose("integrator", *o.integrator, {"cvode", "rk4"}) == 0 ? IntegratorKind::kCvode
+                                                                                         : IntegratorKind::kRk4;
+  if (o.objective)
+    problem.cost.objective = choose("objective", *o.objective, {"time", "terminal"}) == 0 ? ObjectiveKind::kTime
+                                                                                          : ObjectiveKind::kTerminal;
+  if (o.refine) problem.refine.enabled = choose("refine", *o.refine, {"nlp", "none"}) == 0;
+  if (o.constraints)
+    problem.refine.transcription.mode =
+        choose("constraints", *o.constraints, {"soft", "hard"}) == 0 ? ConstraintMode::kSoft : ConstraintMode::kHard;
+  if (o.margin) problem.refine.transcription.margin = *o.margin;
+  if (o.extremal) {
+    const int e = choose("extremal", *o.extremal, {"auto", "always", "never"});
+    problem.refine.extremal = e == 0 ? ExtremalUse::kAuto : e == 1 ? ExtremalUse::kAlways : ExtremalUse::kNever;
+  }
+  if (o.intervals) problem.refine.transcription.intervals = *o.intervals;
+  if (o.starts) problem.refine.starts = *o.starts;
+  if (o.screen_intervals) problem.refine.screen_intervals = *o.screen_intervals;
+  // The overrides are checked by the same rules as the file.
+  if (std::string why; !problem.IsValid(&why)) throw std::invalid_argument(context + ": " + why);
+}
+
+}  // namespace ocp_group
