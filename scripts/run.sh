@@ -7,6 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
+scripts/install_python.sh
 if (($#)); then
   exec build/ocp_group "$@"
 fi

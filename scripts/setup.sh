@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages ocp_group needs (run as root; skips what is already there).
 set -euo pipefail
 packages=(cmake ninja-build g++ libeigen3-dev libsundials-dev libyaml-cpp-dev catch2 libcli11-dev libfmt-dev
-          python3 python3-matplotlib python3-yaml coinor-libipopt-dev pkg-config
+          python3 python3-dev python3-matplotlib python3-yaml python3-numpy python3-pytest python3-pil
+          pybind11-dev coinor-libipopt-dev pkg-config
           libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do

@@ -12,6 +12,7 @@ if [[ "${1:-}" == "--sanitize" ]]; then
 else
   export BUILD_DIR=build
   scripts/build.sh
+  scripts/install_python.sh  # the Release build: python3 -c "import ocp_group" from anywhere
 fi
 ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" --timeout 600
 # ctest runs each case in its own process; once more all in one process, in random order, so that

@@ -77,3 +77,18 @@ else()
       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
 endif()
+
+# The Python module (python/): its pytest suite against the built package, with the system's python3.
+if(OCP_GROUP_PYTHON)
+  add_test(NAME python_module
+    COMMAND ${CMAKE_COMMAND} -E env OCP_GROUP_PYTHON_DIR=${PROJECT_BINARY_DIR}/python
+            OCP_GROUP_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+            ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300)
+endif()
+
+# The animation of a run: ocp_group_plot.py --animate writes motion.gif (checked: frames, decodes, size).
+add_test(NAME animation_from_run
+  COMMAND ${CMAKE_COMMAND} -E env OCP_GROUP_EXE=$<TARGET_FILE:ocp_group> OCP_PYTHON=${OCP_DEBIAN_PYTHON}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/check_animation.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/animation-check)
+set_tests_properties(animation_from_run PROPERTIES TIMEOUT 300)
