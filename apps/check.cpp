@@ -25,7 +25,7 @@ std::string grid_sizes(const Problem& problem, int intervals) {
 
 }  // namespace
 
-int print_check(const Problem& problem, Method method, const std::string& out_dir) {
+int print_check(const Problem& problem, Method method, const std::string& out_dir, int runs) {
   std::string text;
   try {
     const Group& g = problem.group;
@@ -37,6 +37,8 @@ int print_check(const Problem& problem, Method method, const std::string& out_di
     o << fmt::format("problem: {}\n", problem.source.empty() ? std::string("(unnamed)") : problem.source);
     o << fmt::format("method: {}\n", to_string(method));
     o << fmt::format("output: {}  # not written by --check\n", out_dir);
+    o << fmt::format("runs: {}\nthreads: {}  # resolved from optimizer.threads\n", runs,
+                     problem.optimizer.resolved_threads());
     o << "sizes:\n";
     o << fmt::format("  robots: {}\n  pairs: {}\n  obstacles: {}\n", g.robot_count(), g.pairs().size(),
                      g.obstacles().size());

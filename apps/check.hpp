@@ -11,6 +11,6 @@ namespace ocp_group::app {
 // dimension, the refinement's NLP variables and constraints on the full and the screening grid) and
 // the resolved settings in problem-file form (every default filled in). Returns the exit code: 0, or
 // 1 when the sizes cannot be computed (the message on stderr).
-int print_check(const Problem& problem, Method method, const std::string& out_dir);
+int print_check(const Problem& problem, Method method, const std::string& out_dir, int runs);
 
 }  // namespace ocp_group::app

@@ -271,7 +271,7 @@ int main(int argc, char** argv) {
     if (root) fmt::print(stderr, "ocp_group: error: {}\n", e.what());  // every rank read the same input
     return kExitBadInput;
   }
-  if (check) return root ? app::print_check(problem, method, out_dir) : kExitOk;  // nothing written
+  if (check) return root ? app::print_check(problem, method, out_dir, runs) : kExitOk;  // nothing written
 
   // The output directory is checked, and its staging directory made, before any work (by rank 0,
   // which tells the others whether to go on).

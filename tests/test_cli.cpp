@@ -163,6 +163,63 @@ TEST_CASE("bad input exits 1 with the error on stderr and writes nothing", "[cli
   fs::remove_all(dir);
 }
 
+TEST_CASE("the check option validates the input and prints the resolved settings and sizes without writing", "[cli]") {
+  const fs::path dir = fresh_dir("check"), out = dir / "out";
+  const std::string paper = source_path("data/paper_two_robots.yaml");
+  SECTION("the paper's problem, direct") {
+    const Run r = run("--check --method direct " + paper + " --out " + out.string(), dir);
+    REQUIRE(r.code == 0);
+    const YAML::Node y = YAML::Load(r.out);
+    REQUIRE(y["check"].as<std::string>() == "ok");
+    REQUIRE(y["method"].as<std::string>() == "direct");
+    const YAML::Node sizes = y["sizes"];
+    CHECK(sizes["robots"].as<int>() == 2);
+    CHECK(sizes["pairs"].as<int>() == 1);
+    CHECK(sizes["obstacles"].as<int>() == 2);
+    CHECK(sizes["search_dimension"].as<int>() == 45);  // 2 robots x 2 controls x 11 nodes + q_T
+    // (N + 1) n + N m + 1 variables, N n + n constraints for n = 6 states, m = 4 controls.
+    CHECK(sizes["nlp_full_grid"]["intervals"].as<int>() == 80);
+    CHECK(sizes["nlp_full_grid"]["variables"].as<int>() == 81 * 6 + 80 * 4 + 1);
+    CHECK(sizes["nlp_full_grid"]["constraints"].as<int>() == 80 * 6 + 6);
+    CHECK(sizes["nlp_screening_grid"]["intervals"].as<int>() == 20);
+    CHECK(sizes["nlp_screening_grid"]["variables"].as<int>() == 21 * 6 + 20 * 4 + 1);
+    // The settings in problem-file form, defaults filled in: what load_problem reads back.
+    CHECK(y["settings"]["direct"]["generations"].as<int>() == 1024);
+    CHECK(y["settings"]["refine"].IsMap());
+    CHECK(y["runs"].as<int>() == 1);
+  }
+  SECTION("options are resolved into the settings and the sizes") {
+    const Run r = run("--check --method pmp --constraints hard --intervals 40 --screen-intervals 40 --generations 7 "
+                      "--seed 11 --threads 1 --out " + out.string(), dir);
+    REQUIRE(r.code == 0);
+    const YAML::Node y = YAML::Load(r.out);
+    CHECK(y["sizes"]["search_dimension"].as<int>() == 11);  // 6 costates + q_T + 4 special values
+    CHECK(y["sizes"]["constraints"].as<std::string>() == "hard");
+    CHECK(y["sizes"]["nlp_full_grid"]["variables"].as<int>() == 41 * 6 + 40 * 4 + 1);
+    CHECK(y["sizes"]["nlp_full_grid"]["inequalities"].as<int>() == (2 * 40 - 1) * (2 * 2 + 1));
+    CHECK(y["sizes"]["nlp_screening_grid"]["intervals"].as<int>() == 40);
+    CHECK(y["settings"]["pmp"]["generations"].as<int>() == 7);
+    CHECK(y["settings"]["optimizer"]["seed"].as<int>() == 11);
+    CHECK(y["threads"].as<int>() == 1);
+  }
+  SECTION("a bad file exits 1 with the loader's message") {
+    const Run r = run("--check " + source_path("tests/bad_problems/negative_radius.yaml") + " --out " + out.string(), dir);
+    REQUIRE(r.code == 1);
+    REQUIRE_THAT(r.err, Catch::Contains("obstacles[1].radius") && Catch::Contains("negative_radius.yaml:"));
+    REQUIRE(r.out.empty());
+  }
+  SECTION("a bad option exits 1") {
+    CHECK(run("--check --intervals 1 --out " + out.string(), dir).code == 1);
+    CHECK(run("--check --method newton --out " + out.string(), dir).code == 1);
+    const Run r = run("--check --method direct --evaluate 1,2 --out " + out.string(), dir);
+    CHECK(r.code == 1);
+    CHECK_THAT(r.err, Catch::Contains("--evaluate"));
+  }
+  REQUIRE_FALSE(fs::exists(out));
+  REQUIRE(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 2);  // stdout.txt, stderr.txt
+  fs::remove_all(dir);
+}
+
 TEST_CASE("the version and help options", "[cli]") {
   const fs::path dir = fresh_dir("version");
   Run r = run("--version", dir);
