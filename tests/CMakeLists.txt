@@ -81,7 +81,7 @@ endif()
 # The Python module (python/): its pytest suite against the built package, with the system's python3.
 if(OCP_GROUP_PYTHON)
   add_test(NAME python_module
-    COMMAND ${CMAKE_COMMAND} -E env OCP_GROUP_PYTHON_DIR=${PROJECT_BINARY_DIR}/python
+    COMMAND ${CMAKE_COMMAND} -E env OCP_GROUP_PYTHON_DIR=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
             OCP_GROUP_SOURCE_DIR=${PROJECT_SOURCE_DIR}
             ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(python_module PROPERTIES TIMEOUT 300)

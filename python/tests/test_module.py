@@ -232,3 +232,12 @@ def test_single_robot_dict_built_in_code():
     r = ocp_group.solve(d, method="direct", seed=1, threads=2)
     assert r.t_f == pytest.approx(0.72082, abs=0.01)
     assert r.states.columns == ("t", "a_x", "a_y", "a_theta")
+
+
+def test_the_package_under_test():
+    """Under ctest, the package of this build (not an installed one); its compiled part beside it."""
+    built = os.environ.get("OCP_GROUP_PYTHON_DIR")
+    if built:
+        assert os.path.realpath(ocp_group.__file__).startswith(os.path.realpath(built) + os.sep)
+    assert os.path.dirname(ocp_group._ocp_group.__file__) == os.path.dirname(ocp_group.__file__)
+    assert ocp_group.__version__ and isinstance(ocp_group.ProblemError("x"), ValueError)
