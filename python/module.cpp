@@ -258,8 +258,11 @@ py::tuple solve_py(const Problem& base, const std::string& method_name, const py
   auto result = std::make_shared<Result>();
   result->info.seed = problem.optimizer.seed;
   result->info.threads = solution.search.threads;
+  // The library stops the refinement and the extremal stage at the same flag: a solve stopped after
+  // its search is interrupted too (its result the search's best, or the best refined so far).
   if (interrupted_by_signal)
-    result->info.signal = solution.interrupted ? "SIGINT stopped the search" : "SIGINT arrived after the search";
+    result->info.signal = solution.interrupted ? "SIGINT stopped the search"
+                                               : "SIGINT stopped the solve after the search (refinement cut short)";
   if (stop.load()) solution.interrupted = solution.interrupted || solution.searched;
   result->problem = std::move(problem);
   result->solution = std::move(solution);

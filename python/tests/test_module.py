@@ -158,11 +158,28 @@ def test_interrupt_stops_cleanly_with_best_result():
     assert elapsed < 30.0
 
 
+def test_interrupt_during_the_refinement():
+    timer = threading.Timer(1.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    try:
+        with pytest.raises(ocp_group.SolveInterrupted) as info:  # a short search, a long NLP
+            ocp_group.solve(PAPER, method="direct", seed=4, threads=2, generations=2, intervals=1000,
+                            screen_intervals=1000)
+    finally:
+        timer.cancel()
+    r = info.value.result
+    assert r.interrupted and r.summary["signal"].startswith("SIGINT stopped the solve after the search")
+    assert np.isfinite(r.J) and r.trajectory.shape[0] > 10
+    assert time.monotonic() - start < 60.0
+
+
 def test_progress_callback_and_stop():
     seen = []
     r = ocp_group.solve(PAPER, method="direct", seed=4, threads=2, generations=6, refine="none",
                         progress=seen.append)
-    assert [g["generation"] for g in seen] == list(range(0, 7)) or [g["generation"] for g in seen] == list(range(1, 7))
+    assert [g["generation"] for g in seen] == list(range(0, 7))  # the initial population, then each generation
+    assert all(b["evaluations"] > a["evaluations"] for a, b in zip(seen, seen[1:]))
     assert all(set(g) == {"generation", "evaluations", "best", "median", "wall_seconds"} for g in seen)
     assert r.summary["generations"] == 6
 
