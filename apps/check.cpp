@@ -8,6 +8,7 @@
 
 #include "ocp_group/evaluation/shooting_evaluator.hpp"
 #include "ocp_group/output/output.hpp"
+#include "ocp_group/output/output_directory.hpp"
 #include "ocp_group/refinement/refinement_stage.hpp"
 #include "ocp_group/refinement/transcription.hpp"
 
@@ -28,6 +29,7 @@ std::string grid_sizes(const Problem& problem, int intervals) {
 int print_check(const Problem& problem, Method method, const std::string& out_dir, int runs) {
   std::string text;
   try {
+    OutputDirectory::check_target(out_dir);  // as a run checks it, without making its staging directory
     const Group& g = problem.group;
     const int dimension = make_evaluator(problem, method)->search_space().dimension();
     const int full = problem.refine.transcription.intervals;
@@ -36,7 +38,7 @@ int print_check(const Problem& problem, Method method, const std::string& out_di
     o << "check: ok\n";
     o << fmt::format("problem: {}\n", problem.source.empty() ? std::string("(unnamed)") : problem.source);
     o << fmt::format("method: {}\n", to_string(method));
-    o << fmt::format("output: {}  # not written by --check\n", out_dir);
+    o << fmt::format("output: {}  # usable; not written by --check\n", out_dir);
     o << fmt::format("runs: {}\nthreads: {}  # resolved from optimizer.threads\n", runs,
                      problem.optimizer.resolved_threads());
     o << "sizes:\n";

@@ -208,6 +208,15 @@ TEST_CASE("the check option validates the input and prints the resolved settings
     REQUIRE_THAT(r.err, Catch::Contains("obstacles[1].radius") && Catch::Contains("negative_radius.yaml:"));
     REQUIRE(r.out.empty());
   }
+  SECTION("an output directory a run would refuse exits 1") {
+    fs::create_directories(dir / "precious");
+    std::ofstream(dir / "precious" / "notes.txt") << "not a run\n";
+    const Run r = run("--check --out " + (dir / "precious").string(), dir);
+    CHECK(r.code == 1);
+    CHECK_THAT(r.err, Catch::Contains("precious"));
+    CHECK(fs::exists(dir / "precious" / "notes.txt"));
+    fs::remove_all(dir / "precious");
+  }
   SECTION("a bad option exits 1") {
     CHECK(run("--check --intervals 1 --out " + out.string(), dir).code == 1);
     CHECK(run("--check --method newton --out " + out.string(), dir).code == 1);

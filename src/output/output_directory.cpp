@@ -51,26 +51,32 @@ void remove_debris(const fs::path& parent, const std::string& prefix) {
 
 }  // namespace
 
-OutputDirectory::OutputDirectory(const fs::path& target) {
+fs::path OutputDirectory::check_target(const fs::path& target) {
   if (target.empty()) throw OutputDirectoryError("--out must name a directory, got an empty string");
-  target_ = fs::absolute(target).lexically_normal();
-  if (target_.has_filename() == false) target_ = target_.parent_path();  // "out/" names "out"
-  if (target_ == target_.root_path()) throw OutputDirectoryError("--out must not be the root directory");
+  fs::path resolved = fs::absolute(target).lexically_normal();
+  if (resolved.has_filename() == false) resolved = resolved.parent_path();  // "out/" names "out"
+  if (resolved == resolved.root_path()) throw OutputDirectoryError("--out must not be the root directory");
   // Replacing the working directory or one above it would leave the caller in a removed directory.
   std::error_code ec;
-  const fs::path here = fs::current_path(ec), real_target = fs::weakly_canonical(target_, ec);
+  const fs::path here = fs::current_path(ec), real_target = fs::weakly_canonical(resolved, ec);
   for (fs::path p = here; !here.empty() && p != p.parent_path(); p = p.parent_path())
     if (p == real_target)
       throw OutputDirectoryError("--out " + target.string() + " is the working directory or holds it; a run replaces "
                                  "its output directory whole, so give a directory below it");
-  check_replaceable(target_);
-  const fs::path parent = target_.parent_path();
+  check_replaceable(resolved);
+  const fs::path parent = resolved.parent_path();
   // A mount point cannot be renamed: say so now rather than after the work.
   struct stat target_info {}, parent_info {};
-  if (::stat(target_.c_str(), &target_info) == 0 && ::stat(parent.c_str(), &parent_info) == 0 &&
+  if (::stat(resolved.c_str(), &target_info) == 0 && ::stat(parent.c_str(), &parent_info) == 0 &&
       target_info.st_dev != parent_info.st_dev)
-    throw OutputDirectoryError("--out " + target_.string() + " is a mount point, which a run cannot replace; give a "
+    throw OutputDirectoryError("--out " + resolved.string() + " is a mount point, which a run cannot replace; give a "
                                "directory below it");
+  return resolved;
+}
+
+OutputDirectory::OutputDirectory(const fs::path& target) : target_(check_target(target)) {
+  const fs::path parent = target_.parent_path();
+  std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) throw std::runtime_error("cannot create the output directory's parent " + parent.string() + ": " + ec.message());
   std::string prefix = ".";

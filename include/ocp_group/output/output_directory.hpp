@@ -22,6 +22,9 @@ class OutputDirectory {
   // std::runtime_error (with the system's reason) when the staging directory cannot be created.
   // Staging directories left by killed processes for the same target are removed.
   explicit OutputDirectory(const std::filesystem::path& target);
+  // The constructor's checks of the target alone, creating nothing (ocp_group --check): the target
+  // as absolute path, or OutputDirectoryError.
+  static std::filesystem::path check_target(const std::filesystem::path& target);
   ~OutputDirectory();  // removes the staging directory unless it was published
   OutputDirectory(const OutputDirectory&) = delete;
   OutputDirectory& operator=(const OutputDirectory&) = delete;
