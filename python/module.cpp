@@ -194,9 +194,36 @@ py::tuple solve_py(const Problem& base, const std::string& method_name, const py
   std::deque<GenerationRecord> records;
   std::atomic<bool> stop{false};
   Solution solution;
-  std::exception_ptr failure;
+  std::exception_ptr failure, poll_failure;
   py::object error = py::none();
   bool interrupted_by_signal = false;
+  // On the calling thread, the GIL held: Python's signal handlers, then the generations done so far.
+  auto poll = [&](const std::deque<GenerationRecord>& batch) {
+    if (PyErr_CheckSignals() != 0) {  // a handler raised (KeyboardInterrupt): stop; a second is dropped
+      py::object e = fetch_error();
+      if (error.is_none()) {
+        error = e;
+        interrupted_by_signal = PyErr_GivenExceptionMatches(e.ptr(), PyExc_KeyboardInterrupt);
+      }
+      stop = true;
+    }
+    for (const GenerationRecord& r : batch) {
+      if (!error.is_none()) break;
+      py::dict rec;
+      rec["generation"] = r.generation;
+      rec["evaluations"] = r.evaluations;
+      rec["best"] = r.best;
+      rec["median"] = r.median;
+      rec["wall_seconds"] = r.wall_seconds;
+      try {
+        const py::object answer = progress(rec);
+        if (!answer.is_none() && !py::bool_(answer)) stop = true;
+      } catch (py::error_already_set& e) {
+        error = e.value();
+        stop = true;
+      }
+    }
+  };
   {
     py::gil_scoped_release release;
     std::thread worker([&] {
@@ -227,34 +254,17 @@ py::tuple solve_py(const Problem& base, const std::string& method_name, const py
         batch.swap(records);
       }
       py::gil_scoped_acquire gil;
-      if (PyErr_CheckSignals() != 0) {  // a handler raised (KeyboardInterrupt): stop; a second is dropped
-        py::object e = fetch_error();
-        if (error.is_none()) {
-          error = e;
-          interrupted_by_signal = PyErr_GivenExceptionMatches(e.ptr(), PyExc_KeyboardInterrupt);
-        }
+      try {  // nothing may leave this loop while the worker runs
+        poll(batch);
+      } catch (...) {
+        if (!poll_failure) poll_failure = std::current_exception();
         stop = true;
-      }
-      for (const GenerationRecord& r : batch) {
-        if (!error.is_none()) break;
-        py::dict rec;
-        rec["generation"] = r.generation;
-        rec["evaluations"] = r.evaluations;
-        rec["best"] = r.best;
-        rec["median"] = r.median;
-        rec["wall_seconds"] = r.wall_seconds;
-        try {
-          const py::object answer = progress(rec);
-          if (!answer.is_none() && !py::bool_(answer)) stop = true;
-        } catch (py::error_already_set& e) {
-          error = e.value();
-          stop = true;
-        }
       }
     }
     worker.join();
   }
   if (failure) std::rethrow_exception(failure);
+  if (poll_failure) std::rethrow_exception(poll_failure);
   auto result = std::make_shared<Result>();
   result->info.seed = problem.optimizer.seed;
   result->info.threads = solution.search.threads;

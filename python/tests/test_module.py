@@ -220,12 +220,13 @@ def test_gil_released_while_solving():
     t.start()
     try:
         start = time.monotonic()
-        ocp_group.solve(PAPER, method="direct", seed=6, threads=1, generations=10, refine="none")
+        ocp_group.solve(PAPER, method="direct", seed=6, threads=1, generations=30, refine="none")
         elapsed = time.monotonic() - start
     finally:
         stop.set()
         t.join()
-    assert elapsed < 0.3 or len(ticks) >= 0.3 * elapsed / 0.01  # the other thread ran meanwhile
+    assert elapsed > 0.2  # long enough to tell
+    assert len(ticks) >= 0.3 * elapsed / 0.01  # the other Python thread ran meanwhile
 
 
 def test_write_run_directory(tmp_path, paper_direct):
