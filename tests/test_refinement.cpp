@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "ocp_group/evaluation/direct_evaluator.hpp"
@@ -399,4 +400,35 @@ TEST_CASE("data/three_robot_crossing.yaml: three robots cross without touching, 
   // Soft constraints trade clearance against time by the weights: here they cost almost nothing.
   CHECK(s.verification.p_phi + s.verification.p_chi < 1e-3);
   CHECK(s.verification.min_robot_distance >= p.group.min_distance() - 0.05);
+}
+
+// Pairs out of reach leave the Hessian's structure; what stays is the same number as with every
+// pair, and what left was zero (the five-robot swap's first and last intervals have no pair near).
+TEST_CASE("the Hessian keeps only the blocks of robot pairs within reach", "[refine]") {
+  Problem p = circle_swap_problem(5);
+  p.refine.transcription.intervals = 8;
+  ShootingTranscription sparse(p, p.refine.transcription);
+  const ShootingTranscription dense(p, p.refine.transcription);
+  const Eigen::VectorXd z = active_point(dense, 5);
+  sparse.couple_only_near(z, 0.5 * p.group.min_distance());
+  REQUIRE(sparse.hessian_structure().size() < dense.hessian_structure().size());
+  int free_intervals = 0;
+  for (int k = 0; k < sparse.intervals(); ++k) free_intervals += sparse.coupled_pairs(k) == 0;
+  CHECK(free_intervals > 0);
+  CHECK(dense.coupled_pairs(0) == 10);
+  Eigen::VectorXd lambda = Eigen::VectorXd::Random(dense.constraint_count());
+  std::vector<double> hs, hd;
+  sparse.hessian(z, 0.7, lambda.data(), hs);
+  dense.hessian(z, 0.7, lambda.data(), hd);
+  std::map<std::pair<int, int>, double> kept;
+  for (std::size_t e = 0; e < hs.size(); ++e) kept[{sparse.hessian_structure()[e].row, sparse.hessian_structure()[e].col}] = hs[e];
+  double dropped = 0.0, scale = 0.0;
+  for (std::size_t e = 0; e < hd.size(); ++e) {
+    const auto at = kept.find({dense.hessian_structure()[e].row, dense.hessian_structure()[e].col});
+    scale = std::max(scale, std::abs(hd[e]));
+    if (at == kept.end()) dropped = std::max(dropped, std::abs(hd[e]));
+    else CHECK(at->second == hd[e]);
+  }
+  INFO("largest dropped entry " << dropped << " of " << scale);
+  CHECK(dropped == 0.0);
 }

@@ -257,7 +257,7 @@ class TranscriptionNlp final : public Ipopt::TNLP {
     return !(stop_ && stop_());
   }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*, Index m,
-                         const Number* g, const Number* lambda, Number obj, const Ipopt::IpoptData*,
+                         const Number* g, const Number* lambda, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     status_ = status;
     z_ = Eigen::Map<const Eigen::VectorXd>(x, n);
@@ -266,7 +266,6 @@ class TranscriptionNlp final : public Ipopt::TNLP {
     tr_.bounds(zl, zu, gl, gu);
     violation_ = 0.0;
     for (Index i = 0; i < m; ++i) violation_ = std::max({violation_, gl[i] - g[i], g[i] - gu[i]});
-    objective_ = obj;
   }
 
   Ipopt::SolverReturn status() const { return status_; }
@@ -293,7 +292,7 @@ class TranscriptionNlp final : public Ipopt::TNLP {
   std::vector<double> jac_, hess_;
   Ipopt::SolverReturn status_ = Ipopt::UNASSIGNED;
   Eigen::VectorXd z_, lambda_;
-  double violation_ = 0.0, objective_ = 0.0;
+  double violation_ = 0.0;
   int iterations_ = 0;
 };
 

@@ -54,6 +54,16 @@ TranscriptionSettings around(const TranscriptionSettings& base, const Trajectory
   return ts;
 }
 
+// The Hessian keeps the blocks of robot pairs that start within 3·d of each other around an
+// interval (ShootingTranscription::couple_only_near): robots farther apart have no pair term there
+// unless the solve moves them 2·d closer, and their dense blocks are most of the linear solver's work
+// in a big group (measured at 16 robots: MUMPS 40 % of a screening solve's time with every pair).
+constexpr double kPairReach = 2.0;  // in units of d
+
+void couple_near(ShootingTranscription& tr, const Eigen::VectorXd& z) {
+  tr.couple_only_near(z, kPairReach * tr.problem().group.min_distance());
+}
+
 // A warm start's point on the transcription being solved (a solution of a nearby problem).
 using WarmStart = std::function<Eigen::VectorXd(const ShootingTranscription&)>;
 
@@ -82,6 +92,7 @@ NlpSolution solve_nlp(const Problem& p, const StartGuess& candidate, const Trans
   ShootingTranscription tr(p, ts);
   tr.use_pool(pool);
   const Eigen::VectorXd start = warm ? warm(tr) : guess_from_trajectory(tr, candidate.trajectory);
+  couple_near(tr, start);
   NlpSolution nlp = solve_transcription(tr, start, settings, stop, warm ? StartKind::kWarm : StartKind::kCold);
   nlp.route = candidate.route;
   nlp.search_value = candidate.search_value;
@@ -242,7 +253,9 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
         const int i = batch[t];
         ShootingTranscription tr(problem, coarse_for(i));
         tr.use_pool(forked ? nullptr : &pool);  // a child has none of the parent's threads
-        return to_bytes(solve_transcription(tr, guess_from_trajectory(tr, candidates[i].trajectory), screening, stop));
+        const Eigen::VectorXd guess = guess_from_trajectory(tr, candidates[i].trajectory);
+        couple_near(tr, guess);
+        return to_bytes(solve_transcription(tr, guess, screening, stop));
       };
       const auto done = [&](int t, const ProcessTaskResult& res) {
         const int i = batch[t];
@@ -348,6 +361,7 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
           hard_coarse.margin = settings.transcription.margin;
           ShootingTranscription tr(problem, hard_coarse);
           tr.use_pool(use);
+          couple_near(tr, zc);
           const NlpSolution h = solve_transcription(tr, zc, settings, stop, StartKind::kWarm);
           if (h.converged && h.z.size() == zc.size()) {
             zc = h.z;

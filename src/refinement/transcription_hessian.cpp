@@ -230,12 +230,59 @@ void ShootingTranscription::active_robots(const AdjointBuffers& b, std::vector<s
   }
 }
 
+// The robot a local variable of an interval belongs to (−1 for t_f, which moves every robot).
+std::vector<int> ShootingTranscription::local_owners() const {
+  const Group& g = problem_.group;
+  std::vector<int> owner(local_size(), -1);
+  for (int j = 0; j < g.robot_count(); ++j) {
+    for (int c = 0; c < g.robot(j).model->state_size(); ++c) owner[g.state_offset(j) + c] = j;
+    for (int c = 0; c < g.robot(j).model->control_size(); ++c) owner[n_ + g.control_offset(j) + c] = j;
+  }
+  return owner;
+}
+
+void ShootingTranscription::couple_only_near(const Eigen::VectorXd& z, double reach) {
+  const Group& g = problem_.group;
+  const int R = g.robot_count();
+  const double within = g.min_distance() + reach;
+  coupled_.assign(N_, std::vector<char>(static_cast<std::size_t>(R) * R, 0));
+  const auto pos = [&](int node, int j, int c) {
+    const RobotModel& m = *g.robot(j).model;
+    return z[state_index(node) + g.state_offset(j) + (c == 0 ? m.position_x_index() : m.position_y_index())];
+  };
+  for (int k = 0; k < N_; ++k)
+    for (const auto& [j, l] : g.pairs()) {
+      bool near = false;
+      for (int node = std::max(0, k - 1); node <= std::min(N_, k + 2) && !near; ++node)
+        near = std::hypot(pos(node, j, 0) - pos(node, l, 0), pos(node, j, 1) - pos(node, l, 1)) < within;
+      coupled_[k][j * R + l] = coupled_[k][l * R + j] = near;
+    }
+  build_hessian_structure();
+}
+
+int ShootingTranscription::coupled_pairs(int k) const {
+  if (coupled_.empty()) return static_cast<int>(problem_.group.pairs().size());
+  int count = 0;
+  const int R = problem_.group.robot_count();
+  for (int j = 0; j < R; ++j)
+    for (int l = j + 1; l < R; ++l) count += coupled_[k][j * R + l];
+  return count;
+}
+
 void ShootingTranscription::build_hessian_structure() {
-  const int P = local_size();
+  const int P = local_size(), R = problem_.group.robot_count();
+  const std::vector<int> owner = local_owners();
+  // An entry of two robots' variables is kept where the pair is coupled in that interval; their
+  // own blocks and t_f's row always are.
+  const auto kept = [&](int k, int a, int b) {
+    const int ja = owner[a], jb = owner[b];
+    return coupled_.empty() || ja < 0 || jb < 0 || ja == jb || coupled_[k][ja * R + jb];
+  };
   std::vector<std::pair<int, int>> all;
   for (int k = 0; k < N_; ++k)
     for (int a = 0; a < P; ++a)
       for (int b = 0; b <= a; ++b) {
+        if (!kept(k, a, b)) continue;
         const int r = local_to_global(k, a), c = local_to_global(k, b);
         all.emplace_back(std::max(r, c), std::min(r, c));
       }
@@ -248,9 +295,10 @@ void ShootingTranscription::build_hessian_structure() {
   std::size_t at = 0;
   for (int k = 0; k < N_; ++k)
     for (int a = 0; a < P; ++a)
-      for (int b = 0; b <= a; ++b, ++at)
-        hessian_slots_[k].push_back(
-            static_cast<int>(std::lower_bound(unique.begin(), unique.end(), all[at]) - unique.begin()));
+      for (int b = 0; b <= a; ++b)
+        hessian_slots_[k].push_back(kept(k, a, b) ? static_cast<int>(std::lower_bound(unique.begin(), unique.end(),
+                                                                                      all[at++]) - unique.begin())
+                                                  : -1);
 }
 
 void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, const double* lambda,
@@ -261,12 +309,7 @@ void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, cons
   const Group& g = problem_.group;
   const int R = g.robot_count();
   std::vector<AdjointBuffers> buffers(workers(), AdjointBuffers(n_, m_, settings_.substeps, R));
-  // The robot a local variable belongs to (−1 for t_f, which moves every robot).
-  std::vector<int> owner(P, -1);
-  for (int j = 0; j < R; ++j) {
-    for (int c = 0; c < g.robot(j).model->state_size(); ++c) owner[g.state_offset(j) + c] = j;
-    for (int c = 0; c < g.robot(j).model->control_size(); ++c) owner[n_ + g.control_offset(j) + c] = j;
-  }
+  const std::vector<int> owner = local_owners();
   const bool soft = settings_.mode == ConstraintMode::kSoft;
   std::vector<std::vector<std::vector<int>>> active(workers(), std::vector<std::vector<int>>(R));
   for_each_interval([&](int k, int worker) {
@@ -295,7 +338,8 @@ void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, cons
     const Eigen::MatrixXd& H = blocks[k];
     std::size_t at = 0;
     for (int a = 0; a < P; ++a)
-      for (int b = 0; b <= a; ++b, ++at) values[hessian_slots_[k][at]] += 0.5 * (H(a, b) + H(b, a));
+      for (int b = 0; b <= a; ++b, ++at)
+        if (const int slot = hessian_slots_[k][at]; slot >= 0) values[slot] += 0.5 * (H(a, b) + H(b, a));
   }
 }
 

@@ -65,6 +65,15 @@ class ShootingTranscription {
   const std::vector<JacobianEntry>& hessian_structure() const { return hessian_structure_; }
   void hessian(const Eigen::VectorXd& z, double sigma, const double* lambda, std::vector<double>& values) const;
 
+  // Keeps in the Hessian's structure only the robot pairs that come within d + reach of each other
+  // at the nodes around an interval of z (the starting point), per interval: a pair out of reach has
+  // no penalty or contact term, so its block is zero, and leaving it out spares the linear solver
+  // the dense coupling of every robot with every other (the structure is fixed for a solve; should
+  // a pair come closer during it, its block is simply missing from the Hessian, which then guides
+  // the steps less well but leaves the gradients and the solution exact). Default: every pair.
+  void couple_only_near(const Eigen::VectorXd& z, double reach);
+  int coupled_pairs(int interval) const;  // the pairs kept in interval k's Hessian block
+
   // Intervals are integrated in parallel on `pool` (not owned; null: on the calling thread). The
   // results do not depend on the pool: every interval is computed alone and sums run in order.
   void use_pool(WorkerPool* pool) { pool_ = pool; }
@@ -87,13 +96,15 @@ class ShootingTranscription {
   // the partners whose pair term can be non-zero), the robots a Hessian column of it moves.
   void active_robots(const AdjointBuffers& b, std::vector<std::vector<int>>& active) const;
   void build_hessian_structure();
+  std::vector<int> local_owners() const;  // the robot of each local variable (−1: t_f)
 
   const Problem& problem_;
   TranscriptionSettings settings_;
   int N_, n_, m_;
   std::vector<JacobianEntry> structure_;
   std::vector<JacobianEntry> hessian_structure_;
-  std::vector<std::vector<int>> hessian_slots_;  // per interval: lower-triangle local (a ≥ b) → entry
+  std::vector<std::vector<int>> hessian_slots_;  // per interval: lower-triangle local (a ≥ b) → entry (−1: left out)
+  std::vector<std::vector<char>> coupled_;        // per interval, R×R: the pair's block is kept (empty: all)
   WorkerPool* pool_ = nullptr;
 };
 
