@@ -30,8 +30,9 @@ void InterpolatedControl::at(double t, double* u) const {
   for (std::size_t i = 0; i < values_[k].size(); ++i) u[i] = values_[k - 1][i] + w * (values_[k][i] - values_[k - 1][i]);
 }
 
-ControlledStateSystem::ControlledStateSystem(const Problem& problem, const ControlSignal& control)
-    : problem_(problem), control_(control), n_(problem.group.state_size()), u_(problem.group.control_size()) {}
+ControlledStateSystem::ControlledStateSystem(const Problem& problem, const ControlSignal& control, bool early_stop)
+    : problem_(problem), control_(control), n_(problem.group.state_size()), u_(problem.group.control_size()),
+      early_stop_(early_stop) {}
 
 void ControlledStateSystem::rhs(double t, const double* z, double* dz) {
   const Group& g = problem_.group;
@@ -42,6 +43,7 @@ void ControlledStateSystem::rhs(double t, const double* z, double* dz) {
 }
 
 double ControlledStateSystem::stop_function(const double* z) const {
+  if (!early_stop_) return 1.0;
   return problem_.group.terminal_error_sum(z) - problem_.cost.epsilon;
 }
 

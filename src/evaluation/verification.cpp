@@ -47,7 +47,7 @@ Verification verify_controls(const Problem& p, const ControlSignal& control, con
   const Group& g = p.group;
   const int n = g.state_size(), m = g.control_size();
   Verification v;
-  ControlledStateSystem system(p, control);
+  ControlledStateSystem system(p, control, /*early_stop=*/false);
   IntegratorSettings tight = p.integrator;
   tight.kind = IntegratorKind::kCvode;
   tight.rtol = vs.rtol;
@@ -75,6 +75,18 @@ Verification verify_controls(const Problem& p, const ControlSignal& control, con
   v.F = p.cost.c * v.terminal_error + v.p_phi + v.p_chi;
   v.J = v.t_f + v.F;
   v.constraints = check_constraints(g, v.trajectory, p.constraint_tolerance);
+  {
+    // The reading an early-stopping replay would give (the first grid point with Σδ < ε), apart.
+    ControlledStateSystem stopping(p, control, /*early_stop=*/true);
+    CvodeWorkspace again(stopping.size(), 0, tight);
+    std::vector<double> ze(n + 2, 0.0);
+    for (int i = 0; i < n; ++i) ze[i] = x0[i];
+    const IntegrationOutcome early = again.integrate(stopping, ze, search.t_f, nullptr);
+    if (!is_failure(early.status) && early.t_final < v.t_f - 1e-12) {
+      v.early_stop_t = early.t_final;
+      v.early_stop_J = early.t_final + p.cost.c * g.terminal_error_sum(ze.data()) + p.cost.a * ze[n] + p.cost.b * ze[n + 1];
+    }
+  }
   for (const auto& row : v.trajectory.rows) {
     const double* x = row.data() + 1;
     for (int j = 0; j < g.robot_count(); ++j) {

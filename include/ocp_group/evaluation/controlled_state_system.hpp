@@ -46,7 +46,8 @@ class InterpolatedControl final : public ControlSignal {
 // z = [x (n), ∫Σμ²(φ), ∫Σμ²(χ)].
 class ControlledStateSystem final : public HybridSystem {
  public:
-  ControlledStateSystem(const Problem& problem, const ControlSignal& control);
+  // early_stop = false: the integration runs to its end time whatever Σδ does (stop_function > 0).
+  ControlledStateSystem(const Problem& problem, const ControlSignal& control, bool early_stop = true);
 
   int size() const override { return n_ + 2; }
   void rhs(double t, const double* z, double* dz) override;
@@ -63,6 +64,7 @@ class ControlledStateSystem final : public HybridSystem {
   const ControlSignal& control_;
   int n_;
   std::vector<double> u_;
+  bool early_stop_ = true;
 };
 
 }  // namespace ocp_group

@@ -36,6 +36,10 @@ struct Verification {
   double min_robot_distance = std::numeric_limits<double>::infinity();      // compare with d
   double hamiltonian_drift = std::numeric_limits<double>::quiet_NaN();      // PMP only: max H − min H
   ConstraintCheck constraints;  // on the dense samples, with the problem's constraint_tolerance
+  // The replay runs to the solution's own t_f; where Σδ first falls below ε on the early-stop grid
+  // before that, the reading there (t and J) is reported apart (NaN: no earlier stop).
+  double early_stop_t = std::numeric_limits<double>::quiet_NaN();
+  double early_stop_J = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::string> discrepancies;
   Trajectory trajectory;  // [t, x, u] at the dense samples
   bool consistent() const { return simulated && discrepancies.empty(); }
@@ -44,8 +48,8 @@ struct Verification {
 // The controls of a recorded trajectory (rows [t, x, u, …]), each held until the next row.
 std::unique_ptr<HeldControl> recorded_controls(const Trajectory& trajectory);
 
-// Replays `control` on the state equations from the initial state up to search.t_f (early stop at
-// Σδ < ε) and compares t_f, Σδ and J with `search`.
+// Replays `control` on the state equations from the initial state to exactly search.t_f and
+// compares t_f, Σδ and J with `search`; an earlier stop at Σδ < ε is reported apart (early_stop_*).
 Verification verify_controls(const Problem& problem, const ControlSignal& control, const Evaluation& search,
                              const VerificationSettings& settings = {});
 
