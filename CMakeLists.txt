@@ -84,8 +84,10 @@ add_library(ocp_group_lib STATIC
   src/refinement/nlp_solver.cpp
   src/search/route_class.cpp
   src/problem/time_scale.cpp
+  src/problem/layout_shift.cpp
   src/refinement/refinement_stage.cpp
   src/evaluation/constraint_check.cpp
+  src/evaluation/replay_verdict.cpp
   src/extremal/smoothed_hamiltonian.cpp
   src/extremal/shooting_system.cpp
   src/extremal/indirect_shooting.cpp

@@ -7,9 +7,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <fmt/core.h>
+
 #include "ocp_group/search/evaluator_objective.hpp"
 #include "ocp_group/evaluation/shooting_evaluator.hpp"
 #include "ocp_group/problem/time_scale.hpp"
+#include "ocp_group/problem/layout_shift.hpp"
 
 namespace ocp_group {
 
@@ -27,6 +30,30 @@ const char* to_string(SolutionStatus status) {
 
 namespace {
 
+// The constraint mode a result is judged in: the refinement's, or soft for the paper's pure search.
+ConstraintMode result_mode(const Problem& p) {
+  return p.refine.enabled ? p.refine.transcription.mode : ConstraintMode::kSoft;
+}
+
+// The status of the result now in `s`, from its verified replay alone (replay_verdict.hpp): the one
+// place a status is set after a replay. `converged`: the stage that made the result converged to
+// its optimality tolerance (a sound replay is then locally_optimal, else solved). `what` says which
+// stage made it; the message names every finding of the replay.
+ReplayVerdict settle_status(const Problem& p, bool converged, const std::string& what, const std::string& success,
+                            Solution& s) {
+  const ReplayVerdict v = judge_replay(p, result_mode(p), s.verification);
+  switch (v.outcome) {
+    case ReplayOutcome::kNotSimulated:
+    case ReplayOutcome::kUnverified: s.status = SolutionStatus::kUnverified; break;
+    case ReplayOutcome::kTargetMissed: s.status = SolutionStatus::kTargetMissed; break;
+    case ReplayOutcome::kConstraintsViolated: s.status = SolutionStatus::kConstraintsViolated; break;
+    case ReplayOutcome::kSound: s.status = converged ? SolutionStatus::kLocallyOptimal : SolutionStatus::kSolved; break;
+  }
+  s.message = what.empty() ? std::string() : what + "; ";
+  s.message += v.outcome == ReplayOutcome::kSound ? success : v.describe();
+  return v;
+}
+
 void finish_solution(const ShootingEvaluator& evaluator, Solution& s) {
   auto scratch = evaluator.make_scratch();
   s.evaluation = evaluator.evaluate({s.q.data(), static_cast<std::size_t>(s.q.size())}, *scratch, &s.trajectory);
@@ -38,23 +65,8 @@ void finish_solution(const ShootingEvaluator& evaluator, Solution& s) {
     return;
   }
   s.verification = verify(evaluator, {s.q.data(), static_cast<std::size_t>(s.q.size())}, s.evaluation, s.trajectory);
-  const double eps = evaluator.problem().cost.epsilon;
-  if (!s.verification.consistent()) {
-    s.status = SolutionStatus::kUnverified;
-    s.message = s.verification.message;
-    for (const auto& d : s.verification.discrepancies) s.message += "; " + d;
-  } else if (s.evaluation.sum_delta >= eps) {
-    s.status = SolutionStatus::kTargetMissed;
-    s.message = "the targets are not reached: sum of terminal errors " + std::to_string(s.evaluation.sum_delta);
-    if (s.verification.constraints.violated())
-      s.message += "; also " + s.verification.constraints.describe(evaluator.problem().group);
-  } else if (s.verification.constraints.violated()) {
-    s.status = SolutionStatus::kConstraintsViolated;
-    s.message = s.verification.constraints.describe(evaluator.problem().group);
-  } else {
-    s.status = SolutionStatus::kSolved;
-    s.message = "targets reached; independent simulation agrees; phase constraints kept within tolerance";
-  }
+  settle_status(evaluator.problem(), false, "",
+                "targets reached; independent simulation agrees; phase constraints kept within tolerance", s);
 }
 
 // The search's archive: after every generation, each individual whose value changed is replayed
@@ -84,42 +96,62 @@ class ArchiveObserver {
   RouteArchive archive_;
 };
 
-// The refinement's winner becomes the result; the search's best stays in s.q and s.search.
+// The verdict on the result now in `s` (the search's, before any stage replaced it).
+ReplayVerdict current_verdict(const Problem& p, const Solution& s) {
+  Verification v = s.verification;
+  if (s.status == SolutionStatus::kFailed) return {};
+  return judge_replay(p, result_mode(p), v);
+}
+
+// The refinement's winner becomes the result, if its replay is at least as good as the search's;
+// the search's best stays in s.q and s.search.
 void adopt_refined(const Problem& problem, Solution& s) {
   const StartResult& w = s.refinement.starts[s.refinement.winner];
+  Verification candidate = w.verification;
+  const ReplayVerdict mine = judge_replay(problem, result_mode(problem), candidate);
+  if (std::string why; !replay_at_least_as_good(mine, current_verdict(problem, s),
+                                                replay_tolerances(problem, result_mode(problem)), &why)) {
+    s.rejected.push_back("refinement (route " + w.nlp.route + ", " + w.nlp.message + "): " + why);
+    s.message += "; the refinement's winner is not adopted: " + why;
+    return;
+  }
   s.refined = true;
   s.evaluation = reached_evaluation(problem, w.nlp.t_f, w.nlp.p_phi, w.nlp.p_chi);
   s.verification = w.verification;
   s.trajectory = w.verification.trajectory;
   s.trajectory_columns = state_control_columns(problem.group);
   const bool hard = s.refinement.mode == ConstraintMode::kHard;
-  std::ostringstream msg;
-  msg << "refined by the NLP (" << to_string(s.refinement.mode) << " constraints, " << s.refinement.intervals
-      << " intervals, route " << w.nlp.route << "): " << w.nlp.message;
-  if (!w.verification.consistent()) {
-    s.status = SolutionStatus::kUnverified;
-    msg << "; the independent simulation differs";
-    for (const auto& d : w.verification.discrepancies) msg << "; " << d;
-  } else if (w.verification.constraints.violated()) {
-    s.status = SolutionStatus::kConstraintsViolated;
-    msg << "; " << w.verification.constraints.describe(problem.group);
-    if (!hard)
-      msg << "; the soft objective trades this clearance for time at the problem's weights a, b (no start kept "
-             "every constraint): raise them, or ask for --constraints hard";
-  } else if (w.nlp.converged) {
-    s.status = SolutionStatus::kLocallyOptimal;
-    msg << "; locally optimal, targets reached" << (hard ? ", clearances kept" : "") << ", independent simulation agrees";
-  } else {
-    s.status = SolutionStatus::kSolved;
-    msg << "; not converged to the tolerance, but targets reached and verified";
-  }
-  s.message = msg.str();
+  std::ostringstream what;
+  what << "refined by the NLP (" << to_string(s.refinement.mode) << " constraints, " << s.refinement.intervals
+       << " intervals, route " << w.nlp.route << "): " << w.nlp.message;
+  const ReplayVerdict v =
+      settle_status(problem, w.nlp.converged, what.str(),
+                    w.nlp.converged ? std::string("locally optimal, targets reached") + (hard ? ", clearances kept" : "") +
+                                          ", independent simulation agrees"
+                                    : "not converged to the tolerance, but targets reached and verified",
+                    s);
+  if (v.outcome == ReplayOutcome::kConstraintsViolated && !hard)
+    s.message += "; the soft objective trades this clearance for time at the problem's weights a, b (no start kept "
+                 "every constraint): raise them, or ask for --constraints hard";
 }
 
-// The converged extremal becomes the result of --method pmp: a PMP extremal of the smoothed penalty
-// Hamiltonian with its costates and switching functions.
+// The converged extremal becomes the result of --method pmp, if its replay is at least as good as
+// the NLP's (targets, constraints, J): a PMP extremal of the smoothed penalty Hamiltonian with its
+// costates and switching functions.
 void adopt_extremal(const Problem& problem, const ShootingEvaluator& evaluator, Solution& s) {
   const ExtremalReport& x = s.extremal;
+  if (!x.result.converged) {
+    s.rejected.push_back("extremal: Newton did not converge (" + x.result.message + ")");
+    return;
+  }
+  Verification candidate = x.verification;
+  const ReplayVerdict mine = judge_replay(problem, result_mode(problem), candidate);
+  if (std::string why; !replay_at_least_as_good(mine, current_verdict(problem, s),
+                                                replay_tolerances(problem, result_mode(problem)), &why)) {
+    s.rejected.push_back("extremal (eps " + fmt::format("{:g}", x.settings.epsilon) + "): " + why);
+    s.message += "; the PMP extremal is not adopted: " + why;
+    return;
+  }
   s.extremal_adopted = true;
   s.evaluation = reached_evaluation(problem, x.result.final_time, x.result.obstacle_penalty, x.result.collision_penalty);
   s.verification = x.verification;
@@ -127,9 +159,10 @@ void adopt_extremal(const Problem& problem, const ShootingEvaluator& evaluator, 
   s.trajectory = trajectory_of(x.result, problem.group.state_size(), problem.group.control_size());
   s.trajectory_columns = evaluator.trajectory_columns();
   s.trajectory_columns.push_back("H_eps");  // trajectory_of appends H_ε to every row
-  s.status = SolutionStatus::kLocallyOptimal;
-  s.message = "PMP extremal of the smoothed penalty Hamiltonian by indirect multiple shooting from the NLP's "
-              "multipliers: " + x.message + "; targets reached, independent simulation agrees";
+  settle_status(problem, true,
+                "PMP extremal of the smoothed penalty Hamiltonian by indirect multiple shooting from the NLP's "
+                "multipliers: " + x.message,
+                "targets reached, independent simulation agrees", s);
 }
 
 bool wants_extremal(const Problem& p, Method method) {
@@ -137,10 +170,57 @@ bool wants_extremal(const Problem& p, Method method) {
   return p.refine.extremal == ExtremalUse::kAlways || (p.refine.extremal == ExtremalUse::kAuto && method == Method::kPmp);
 }
 
+// Every trajectory and position of `s` (solved in the shifted coordinates) in the user's coordinates.
+void unshift_solution(const Group& shifted, const LayoutShift& shift, Solution& s) {
+  if (!shift.any()) return;
+  const auto verification = [&](Verification& v) {
+    unshift_rows(shifted, shift, v.trajectory);
+    for (ConstraintExcursion* e : {&v.constraints.obstacle, &v.constraints.robots})
+      if (e->found) {
+        e->x += shift.x;
+        e->y += shift.y;
+      }
+  };
+  unshift_rows(shifted, shift, s.trajectory);
+  verification(s.verification);
+  for (StartResult& r : s.refinement.starts) {
+    unshift_rows(shifted, shift, r.trajectory);
+    verification(r.verification);
+  }
+  verification(s.extremal.verification);
+  const Eigen::VectorXd offset = [&] {
+    Eigen::VectorXd o = Eigen::VectorXd::Zero(shifted.state_size());
+    for (int j = 0; j < shifted.robot_count(); ++j) {
+      o[shifted.state_offset(j) + shifted.robot(j).model->position_x_index()] = shift.x;
+      o[shifted.state_offset(j) + shifted.robot(j).model->position_y_index()] = shift.y;
+    }
+    return o;
+  }();
+  for (ExtremalSample& e : s.extremal.result.trajectory)
+    if (e.x.size() == offset.size()) e.x += offset;
+  for (Eigen::VectorXd& x : s.extremal.result.node_states)
+    if (x.size() == offset.size()) x += offset;
+}
+
+Solution solve_here(const Problem& problem, Method method, const SomaProgress& progress, const StopRequest& stop,
+                    IslandSearch* islands);
+
 }  // namespace
 
 Solution solve(const Problem& problem, Method method, const SomaProgress& progress, const StopRequest& stop,
                IslandSearch* islands) {
+  const LayoutShift shift = layout_shift(problem);
+  if (!shift.any()) return solve_here(problem, method, progress, stop, islands);
+  const Problem shifted = shifted_problem(problem, shift);
+  Solution s = solve_here(shifted, method, progress, stop, islands);
+  unshift_solution(shifted.group, shift, s);
+  return s;
+}
+
+namespace {
+
+Solution solve_here(const Problem& problem, Method method, const SomaProgress& progress, const StopRequest& stop,
+                    IslandSearch* islands) {
   const auto start = std::chrono::steady_clock::now();
   const auto evaluator = make_evaluator(problem, method);
   SomaOptions options = problem.optimizer;
@@ -169,11 +249,18 @@ Solution solve(const Problem& problem, Method method, const SomaProgress& progre
     best_routes = merged.best(problem.refine.starts);
     routes_seen = merged.size();
   }
-  s.interrupted = s.search.stop == SomaStop::kInterrupted;
+  const auto stopped = [&] { return stop && stop(); };
+  const auto cut = [&s](const char* stage) {
+    if (s.interrupted) return;
+    s.interrupted = true;
+    s.interrupted_stage = stage;
+  };
+  if (s.search.stop == SomaStop::kInterrupted) cut("search");
   s.failed_evaluations = objective.failures();
   s.q = s.search.best;
   finish_solution(*evaluator, s);
-  if (refine && !s.interrupted && !(stop && stop())) {
+  if (refine && !s.interrupted && stopped()) cut("refinement");  // asked to stop before it began
+  if (refine && !s.interrupted) {
     std::vector<StartGuess> candidates =
         candidates_from_archive(*evaluator, best_routes);
     if (problem.refine.geometric_starts) {
@@ -188,22 +275,30 @@ Solution solve(const Problem& problem, Method method, const SomaProgress& progre
     }
     s.refinement = refine_candidates(problem, candidates, problem.refine, stop);
     s.refinement.routes_seen = routes_seen;
+    if (stopped()) cut("refinement");
     if (s.refinement.winner >= 0) adopt_refined(problem, s);
-    if (s.refined && s.status == SolutionStatus::kLocallyOptimal && wants_extremal(problem, method) && !(stop && stop())) {
+    if (s.refined && s.status == SolutionStatus::kLocallyOptimal && wants_extremal(problem, method) && !s.interrupted) {
       IndirectShootingSettings is;
       is.epsilon = problem.refine.extremal_epsilon;
       is.intervals = problem.refine.extremal_intervals;
       is.substeps = problem.refine.extremal_substeps;
-      s.extremal = certify_extremal(problem, s.refinement.starts[s.refinement.winner], is);
-      if (method == Method::kPmp && s.extremal.converged() && !s.extremal.verification.constraints.violated())
-        adopt_extremal(problem, *evaluator, s);
+      s.extremal = certify_extremal(problem, s.refinement.starts[s.refinement.winner], is, stop);
+      if (stopped()) cut("extremal");
+      else if (method == Method::kPmp) adopt_extremal(problem, *evaluator, s);
     }
   }
+  if (s.interrupted)
+    s.message += "; stopped during the " + s.interrupted_stage + ": the best result so far, not a finished solve";
   s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
 }
 
-Solution evaluate_vector(const Problem& problem, Method method, const Eigen::VectorXd& q) {
+}  // namespace
+
+Solution evaluate_vector(const Problem& user, Method method, const Eigen::VectorXd& q) {
+  const LayoutShift shift = layout_shift(user);
+  const Problem shifted = shift.any() ? shifted_problem(user, shift) : Problem();
+  const Problem& problem = shift.any() ? shifted : user;
   const auto start = std::chrono::steady_clock::now();
   const auto evaluator = make_evaluator(problem, method);
   if (std::string why; !evaluator->IsAdmissible({q.data(), static_cast<std::size_t>(q.size())}, &why))
@@ -212,6 +307,7 @@ Solution evaluate_vector(const Problem& problem, Method method, const Eigen::Vec
   s.method = method;
   s.q = q;
   finish_solution(*evaluator, s);
+  unshift_solution(problem.group, shift, s);
   s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
 }

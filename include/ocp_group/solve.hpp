@@ -12,6 +12,7 @@
 #include "ocp_group/search/island_search.hpp"
 #include "ocp_group/refinement/refinement_stage.hpp"
 #include "ocp_group/evaluation/verification.hpp"
+#include "ocp_group/evaluation/replay_verdict.hpp"
 
 namespace ocp_group {
 
@@ -31,7 +32,8 @@ struct Solution {
   SolutionStatus status = SolutionStatus::kFailed;
   std::string message;
   bool searched = false;     // false for an evaluation of a given vector
-  bool interrupted = false;  // the search was stopped before its budget
+  bool interrupted = false;  // a stage was stopped (by the stop request) before it finished
+  std::string interrupted_stage;  // which: "search", "refinement" or "extremal" ("" when none)
   Eigen::VectorXd q;
   std::vector<std::string> parameter_names;
   std::vector<std::string> trajectory_columns;
@@ -44,6 +46,9 @@ struct Solution {
   ExtremalReport extremal;      // the PMP stage after the refinement (refine.extremal)
   bool extremal_adopted = false;  // the result is that extremal
   IslandReport islands;           // the search ran as MPI islands (mpi_islands.hpp)
+  // Stage results not adopted because their replay was worse than what they would replace, each
+  // "<stage>: <why>" (replay_verdict.hpp).
+  std::vector<std::string> rejected;
   long long failed_evaluations = 0;
   double wall_seconds = 0.0;
 

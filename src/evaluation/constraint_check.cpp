@@ -39,7 +39,7 @@ ConstraintCheck check_constraints(const Group& g, const Trajectory& trajectory, 
 
 std::string ConstraintCheck::describe(const Group& g) const {
   std::string out;
-  const int percent = static_cast<int>(std::lround(tolerance * 100.0));
+  const std::string percent = fmt::format("{:.4g}", tolerance * 100.0);
   if (robots_violated()) {
     out = fmt::format("robots {} and {} pass {:.2f} apart at t = {:.2f} s, d = {:g} (tolerance {}% of d)",
                       g.robot(robots.robot).name, g.robot(robots.other).name, robots.value, robots.t,
@@ -50,7 +50,8 @@ std::string ConstraintCheck::describe(const Group& g) const {
     out += fmt::format("{}robot {} is {:.2f} inside obstacle {} (centre ({:g}, {:g}), radius {:g}) at t = {:.2f} s, "
                        "position ({:.2f}, {:.2f}) (tolerance {}% of the radius)",
                        out.empty() ? "" : "; ", g.robot(obstacle.robot).name, -obstacle.value, obstacle.other,
-                       o.x, o.y, o.radius, obstacle.t, obstacle.x, obstacle.y, percent);
+                       o.x + g.origin_x(), o.y + g.origin_y(), o.radius, obstacle.t, obstacle.x + g.origin_x(),
+                       obstacle.y + g.origin_y(), percent);
   }
   return out;
 }

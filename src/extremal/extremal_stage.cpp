@@ -56,7 +56,8 @@ Eigen::VectorXd state_at(const IndirectShootingResult& r, double t) {
 
 }  // namespace
 
-ExtremalReport certify_extremal(const Problem& p, const StartResult& start, const IndirectShootingSettings& settings) {
+ExtremalReport certify_extremal(const Problem& p, const StartResult& start, const IndirectShootingSettings& settings,
+                                const StopRequest& stop) {
   const auto begin = std::chrono::steady_clock::now();
   ExtremalReport report;
   report.ran = true;
@@ -64,7 +65,7 @@ ExtremalReport certify_extremal(const Problem& p, const StartResult& start, cons
   report.nlp_J = start.nlp.J;
   const ShootingTranscription tr(p, start.transcription);
   const int n = p.group.state_size(), m = p.group.control_size();
-  report.result = solve_indirect_shooting(p.group, p.cost.a, p.cost.b, extremal_guess(tr, start.nlp), settings);
+  report.result = solve_indirect_shooting(p.group, p.cost.a, p.cost.b, extremal_guess(tr, start.nlp), settings, stop);
   const IndirectShootingResult& r = report.result;
   if (!r.trajectory.empty()) {
     // Replay of the extremal's controls, held between its (dense) samples.

@@ -46,12 +46,17 @@ std::string check_guess(const ExtremalGuess& g, int n) {
 
 // Newton with backtracking on ‖r‖₂; returns the iterations taken and leaves w at the last iterate.
 int newton(const MultipleShooting& system, const IndirectShootingSettings& s, Eigen::VectorXd& w,
-           IndirectShootingResult& out) {
+           IndirectShootingResult& out, const StopRequest& stop) {
+  const auto stopped = [&] { return stop && stop(); };
   Eigen::SparseMatrix<double> jac;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
   Eigen::VectorXd r, trial_r;
   int iterations = 0;
   for (;; ++iterations) {
+    if (stopped()) {
+      out.message = "stopped";
+      return iterations;
+    }
     system.residual_jacobian(w, r, jac);
     out.residual_norm = r.lpNorm<Eigen::Infinity>();
     if (iterations == 0) out.initial_residual_norm = out.residual_norm;
@@ -76,7 +81,7 @@ int newton(const MultipleShooting& system, const IndirectShootingSettings& s, Ei
     const Eigen::VectorXd step = lu.solve(-r);
     const double merit = r.norm();
     bool accepted = false;
-    for (double lambda = 1.0; lambda >= 1.0 / 4096.0; lambda *= 0.5) {
+    for (double lambda = 1.0; lambda >= 1.0 / 4096.0 && !stopped(); lambda *= 0.5) {
       Eigen::VectorXd trial = w + lambda * step;
       if (!(MultipleShooting::final_time(trial) > 0.0)) continue;
       system.residual(trial, trial_r);
@@ -86,6 +91,10 @@ int newton(const MultipleShooting& system, const IndirectShootingSettings& s, Ei
         accepted = true;
         break;
       }
+    }
+    if (!accepted && stopped()) {
+      out.message = "stopped";
+      return iterations;
     }
     if (!accepted) {
       out.message = "the line search found no decrease of the residual";
@@ -151,7 +160,7 @@ void record(const MultipleShooting& system, const IndirectShootingSettings& s, c
 }  // namespace
 
 IndirectShootingResult solve_indirect_shooting(const Group& group, double a, double b, const ExtremalGuess& guess,
-                                               const IndirectShootingSettings& settings) {
+                                               const IndirectShootingSettings& settings, const StopRequest& stop) {
   IndirectShootingResult out;
   if (!settings.IsValid(&out.message)) return out;
   out.message = check_guess(guess, group.state_size());
@@ -166,7 +175,7 @@ IndirectShootingResult solve_indirect_shooting(const Group& group, double a, dou
     nodes.push_back(std::move(z));
   }
   Eigen::VectorXd w = system.pack(nodes, guess.final_time);
-  out.iterations = newton(system, settings, w, out);
+  out.iterations = newton(system, settings, w, out, stop);
   record(system, settings, w, out);
   return out;
 }

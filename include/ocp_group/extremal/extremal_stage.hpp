@@ -31,8 +31,10 @@ struct ExtremalReport {
 ExtremalGuess extremal_guess(const ShootingTranscription& transcription, const NlpSolution& solution);
 
 // Runs the stage on a (soft-mode) refined start.
+// `stop` (may be empty) is polled at every Newton step and line-search trial: true ends the stage
+// with what it has (not converged).
 ExtremalReport certify_extremal(const Problem& problem, const StartResult& start,
-                                const IndirectShootingSettings& settings);
+                                const IndirectShootingSettings& settings, const StopRequest& stop = {});
 
 // The extremal's samples as trajectory rows [t, x, u, ψ, σ, H_ε] (the indirect method's columns and H_ε).
 Trajectory trajectory_of(const IndirectShootingResult& result, int state_size, int control_size);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ocp_group/problem/group.hpp"
+#include "ocp_group/problem/refine_settings.hpp"
 
 namespace ocp_group {
 
@@ -59,8 +60,11 @@ struct IndirectShootingResult {
   std::string message;
 };
 
+// `stop` (may be empty) is polled before every Newton step and line-search trial; true ends the
+// iteration there (converged stays false, message "stopped").
 IndirectShootingResult solve_indirect_shooting(const Group& group, double a, double b, const ExtremalGuess& guess,
-                                               const IndirectShootingSettings& settings);
+                                               const IndirectShootingSettings& settings,
+                                               const StopRequest& stop = {});
 
 // A converged (or any) result as the guess for another solve: continuation in ε, M or the problem.
 ExtremalGuess guess_from(const IndirectShootingResult& result);

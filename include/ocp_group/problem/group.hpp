@@ -41,6 +41,14 @@ class Group {
   const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }  // all j < k
   const std::vector<CircularObstacle>& obstacles() const { return obstacles_; }
   double min_distance() const { return min_distance_; }
+  // Where this group's (0, 0) lies in the coordinates the problem was given in (layout_shift.hpp):
+  // descriptions add it, so that they speak the user's coordinates. Zero unless shifted.
+  double origin_x() const { return origin_x_; }
+  double origin_y() const { return origin_y_; }
+  void set_origin(double x, double y) {
+    origin_x_ = x;
+    origin_y_ = y;
+  }
 
   Eigen::VectorXd initial_state() const;
   Eigen::VectorXd target_state() const;
@@ -68,6 +76,7 @@ class Group {
   std::vector<Robot> robots_;
   std::vector<CircularObstacle> obstacles_;
   double min_distance_ = 0.0;
+  double origin_x_ = 0.0, origin_y_ = 0.0;
   int state_size_ = 0;
   int control_size_ = 0;
   std::vector<int> state_offsets_;
