@@ -100,6 +100,82 @@ void check_ends(const Group& g, Complaints& c) {
   }
 }
 
+// Hard mode: the clearance asked for beyond the radii and d must hold at both ends, or no path keeps it
+// (the solve would end target_missed a minute later without a word about the margin).
+void check_margin(const Problem& p, Complaints& c) {
+  const Group& g = p.group;
+  const double margin = p.refine.transcription.margin;
+  if (!p.refine.enabled || p.refine.transcription.mode != ConstraintMode::kHard || !(margin > 0.0)) return;
+  const int M = g.robot_count();
+  bool obstacle_said = false, robots_said = false;  // the first of each kind is enough
+  for (const char* key : {"initial", "target"}) {
+    const bool start = std::string(key) == "initial";
+    const Eigen::VectorXd x = start ? g.initial_state() : g.target_state();
+    for (int j = 0; j < M; ++j) {
+      if (!g.obstacles().empty() && !obstacle_said)
+        if (const double clearance = g.obstacle_clearance(x.data(), j); clearance < margin && (obstacle_said = true))
+          c.add("refine.margin") << margin << " cannot be kept: robot '" << g.robot(j).name << "' "
+                                 << (start ? "starts" : "ends") << " " << clearance
+                                 << " from an obstacle's edge, within radius + margin";
+      if (M > 1 && !robots_said)
+        if (const double d = g.nearest_robot_distance(x.data(), j); d < g.min_distance() + margin && (robots_said = true))
+          c.add("refine.margin") << margin << " cannot be kept: robot '" << g.robot(j).name << "' "
+                                 << (start ? "starts" : "ends") << " " << d
+                                 << " from another robot, closer than min_distance + margin = "
+                                 << g.min_distance() + margin;
+    }
+  }
+}
+
+// The work of the refinement's NLP and of the extremal stage, from the settings' product.
+void check_refinement_work(const Problem& p, Complaints& c) {
+  if (!p.refine.enabled) return;
+  const Group& g = p.group;
+  const double N = p.refine.transcription.intervals, n = g.state_size(), m = g.control_size();
+  const double P = n + m + 1;  // an interval's local variables [X_k, U_k, t_f]
+  double variables = (N + 1) * n + N * m + 1, rows = N * n + n;
+  double jacobian = n, per_point_rows = 0.0, per_point_entries = 0.0;
+  for (const Robot& r : g.robots()) {
+    if (!r.model) return;
+    const double nj = r.model->state_size(), mj = r.model->control_size();
+    jacobian += N * nj * (nj + mj + 2);
+    per_point_rows += static_cast<double>(g.obstacles().size());
+    per_point_entries += static_cast<double>(g.obstacles().size()) * (nj + mj + 1);
+  }
+  for (const auto& [j, k] : g.pairs()) {
+    per_point_rows += 1;
+    per_point_entries += g.robot(j).model->state_size() + g.robot(j).model->control_size() +
+                         g.robot(k).model->state_size() + g.robot(k).model->control_size() + 1;
+  }
+  if (p.refine.transcription.mode == ConstraintMode::kHard) {
+    rows += (2 * N - 1) * per_point_rows;  // every node and interval midpoint
+    jacobian += (2 * N - 1) * per_point_entries;
+  }
+  const double hessian = N * P * (P + 1) / 2;
+  if (!(variables + rows <= limits::kMaxNlpDimension))
+    c.add("refine.intervals") << N << " give the refinement's NLP " << variables << " variables and " << rows
+                              << " constraint rows (" << to_string(p.refine.transcription.mode)
+                              << " constraints with " << g.robot_count() << " robots and " << g.obstacles().size()
+                              << " obstacles; limit " << limits::kMaxNlpDimension
+                              << " together): use fewer intervals, --constraints soft, or --refine none";
+  else if (!(jacobian + hessian <= limits::kMaxNlpNonzeros))
+    c.add("refine.intervals") << N << " give the refinement's NLP " << jacobian + hessian
+                              << " Jacobian and Hessian nonzeros (limit " << limits::kMaxNlpNonzeros
+                              << "): use fewer intervals or robots, or --refine none";
+  if (p.refine.extremal != ExtremalUse::kNever && p.refine.transcription.mode == ConstraintMode::kSoft) {
+    const double samples = static_cast<double>(p.refine.extremal_intervals) * p.refine.extremal_substeps;
+    const double numbers = samples * (2 * n + 2 * m + 2);
+    if (!(samples <= limits::kMaxExtremalSamples))
+      c.add("refine.extremal_substeps") << "times refine.extremal_intervals is " << samples
+                                        << " extremal samples, each a trajectory row (limit "
+                                        << limits::kMaxExtremalSamples << ")";
+    else if (!(numbers <= limits::kMaxExtremalNumbers))
+      c.add("refine.extremal_substeps") << "times refine.extremal_intervals gives " << numbers
+                                        << " numbers of extremal samples for " << g.robot_count() << " robots (limit "
+                                        << limits::kMaxExtremalNumbers << "): fewer, or refine.extremal: never";
+  }
+}
+
 void check_horizon(double t_plus, double shift_lower, double shift_upper, Complaints& c) {
   if (!(t_plus > 0.0 && std::isfinite(t_plus))) c.add("t_plus") << "must be > 0 and finite, got " << t_plus;
   if (!(shift_lower <= shift_upper && std::isfinite(shift_lower) && std::isfinite(shift_upper)))
@@ -213,6 +289,8 @@ bool Problem::IsValid(std::string* why) const {
   if (islands.migrants >= optimizer.population)
     work.add("islands.migrants") << "must be below optimizer.population (" << optimizer.population
                                  << ") so that every island keeps its best, got " << islands.migrants;
+  check_margin(*this, work);
+  check_refinement_work(*this, work);
   if (!(constraint_tolerance >= 0.0 && constraint_tolerance < 1.0))
     work.add("constraint_tolerance") << "must be in [0, 1), got " << constraint_tolerance;
   return section(work.finish(&part), "");

@@ -9,6 +9,8 @@
 #include <mutex>
 #include <sstream>
 
+#include "ocp_group/support/work_limits.hpp"
+
 namespace ocp_group {
 
 const char* to_string(ExtremalUse use) {
@@ -47,6 +49,20 @@ bool RefineSettings::IsValid(std::string* why) const {
   const std::string s = err.str();
   if (why) *why = s.empty() ? "" : s.substr(0, s.size() - 2);
   return s.empty();
+}
+
+bool nlp_within_limits(const ShootingTranscription& tr, std::string* why) {
+  const double dimension = static_cast<double>(tr.variable_count()) + tr.constraint_count();
+  const double nonzeros = static_cast<double>(tr.jacobian_structure().size()) + tr.hessian_structure().size();
+  if (dimension <= limits::kMaxNlpDimension && nonzeros <= limits::kMaxNlpNonzeros) return true;
+  if (why) {
+    std::ostringstream s;
+    s << "the NLP is too large: " << tr.variable_count() << " variables and " << tr.constraint_count()
+      << " constraint rows (limit " << limits::kMaxNlpDimension << " together), " << nonzeros
+      << " Jacobian and Hessian nonzeros (limit " << limits::kMaxNlpNonzeros << ")";
+    *why = s.str();
+  }
+  return false;
 }
 
 Eigen::VectorXd guess_from_trajectory(const ShootingTranscription& tr, const Trajectory& traj) {
@@ -291,6 +307,11 @@ NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::Ve
   const auto start = std::chrono::steady_clock::now();
   NlpSolution out;
   out.margin = tr.settings().margin;
+  if (std::string why; !nlp_within_limits(tr, &why)) {  // never ask MUMPS for more than the documented bound
+    out.status = "too_large";
+    out.message = why;
+    return out;
+  }
   Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(tr, z0, stop);
   {
     std::lock_guard<std::mutex> lock(ipopt_mutex());

@@ -45,6 +45,10 @@ struct NlpSolution {
 // iterations coming back (measured on the hard problem: 230 iterations cold, 33–60 warm).
 enum class StartKind { kCold, kWarm };
 
+// Whether the transcription's NLP keeps the documented bounds (support/work_limits.hpp: dimension
+// and nonzeros); solve_transcription refuses one that does not (status "too_large").
+bool nlp_within_limits(const ShootingTranscription& transcription, std::string* why);
+
 // Solves the NLP from z0. `stop` (may be null) is polled every iteration: true ends the solve.
 // IPOPT's linear solver (MUMPS) is not thread-safe, so concurrent calls are serialised inside.
 NlpSolution solve_transcription(const ShootingTranscription& transcription, const Eigen::VectorXd& z0,

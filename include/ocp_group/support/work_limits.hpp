@@ -26,4 +26,14 @@ inline constexpr long kMaxProblemFileBytes = 1 << 20;
 inline constexpr int kMaxNestingDepth = 32;
 inline constexpr long kMaxYamlNodes = 1000000;
 
+// The extremal stage: shooting arcs × RK4 substeps, the samples it records and writes as rows (12.5
+// times the default 40 × 200), and those samples' numbers (states, costates, controls, σ).
+inline constexpr double kMaxExtremalSamples = 1e5;
+inline constexpr double kMaxExtremalNumbers = 2e7;
+// The refinement's NLP on the full grid: variables + constraint rows (the KKT system's dimension),
+// and the nonzeros of its constraint Jacobian and Hessian, which bound what MUMPS is asked to hold
+// (its factor is a small multiple of them for the block-banded KKT system of multiple shooting).
+inline constexpr double kMaxNlpDimension = 2e5;
+inline constexpr double kMaxNlpNonzeros = 5e6;
+
 }  // namespace ocp_group::limits
