@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <charconv>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -58,6 +59,15 @@ long long parse_integer(const char* option, const std::string& text, long long l
   return v;
 }
 
+// A finite number in [lo, hi], written whole (no trailing text, no nan or inf), or an error naming the option.
+double parse_real(const char* option, const std::string& text, double lo, double hi) {
+  double v = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(v) || v < lo || v > hi)
+    throw std::invalid_argument(fmt::format("{}: must be a finite number in [{}, {}], got '{}'", option, lo, hi, text));
+  return v;
+}
+
 // The status line of a result that is not solved, on stderr as well, so it is not missed in a log.
 void warn_unless_solved(const ocp_group::Solution& s, const std::string& dir) {
   if (s.status == ocp_group::SolutionStatus::kConstraintsViolated)
@@ -104,6 +114,7 @@ struct RenderedRun {
   ocp_group::SeriesRow row;
   std::string report, warning;
   bool interrupted = false;
+  std::string stage;  // the stage that was cut, when interrupted
 };
 
 #if OCP_GROUP_WITH_MPI
@@ -114,7 +125,7 @@ std::string pack(const std::vector<RenderedRun>& runs) {
     w.put<int>(r.index).put<bool>(r.files.searched).put_string(r.files.trajectory).put_string(r.files.log);
     w.put_string(r.files.summary).put_string(r.row.directory).put<std::uint64_t>(r.row.seed).put_string(r.row.status);
     w.put<double>(r.row.J).put<double>(r.row.t_f).put<double>(r.row.verified_J).put<double>(r.row.wall_seconds);
-    w.put_string(r.report).put_string(r.warning).put<bool>(r.interrupted);
+    w.put_string(r.report).put_string(r.warning).put<bool>(r.interrupted).put_string(r.stage);
   }
   return w.bytes();
 }
@@ -138,6 +149,7 @@ std::vector<RenderedRun> unpack(const std::string& bytes) {
     r.report = in.get_string();
     r.warning = in.get_string();
     r.interrupted = in.get<bool>();
+    r.stage = in.get_string();
   }
   return runs;
 }
@@ -181,7 +193,7 @@ int main(int argc, char** argv) {
   std::string integrator_name, objective_name, evaluate_text, refine_name, constraints_name, extremal_name;
   std::string seed_text, max_evaluations_text;
   int intervals = -1, starts = -1, screen_intervals = -1;
-  double margin = -1.0;
+  std::string margin_text;
   int runs = 1, threads = -1, generations = -1, restart_generations = -1;
   bool quiet = false;
   std::string mpi_split = "islands";
@@ -209,7 +221,7 @@ int main(int argc, char** argv) {
   app.add_option("--extremal", extremal_name,
                  "PMP extremal by indirect shooting after the refinement: auto (for --method pmp), always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
-  app.add_option("--margin", margin, "hard constraints: extra clearance beyond the radii and d")->check(CLI::Range(0.0, 1e3));
+  app.add_option("--margin", margin_text, "hard constraints: extra clearance beyond the radii and d, in [0, 1000]");
   app.add_option("--intervals", intervals, "refinement: multiple-shooting intervals N")->check(CLI::Range(2, 5000));
   app.add_option("--screen-intervals", screen_intervals,
                  "refinement: intervals of the coarse grid every start is screened on (0: automatic, N: no screening)")
@@ -256,7 +268,7 @@ int main(int argc, char** argv) {
     if (!refine_name.empty()) problem.refine.enabled = refine_name == "nlp";
     if (!constraints_name.empty())
       problem.refine.transcription.mode = constraints_name == "hard" ? ConstraintMode::kHard : ConstraintMode::kSoft;
-    if (margin >= 0.0) problem.refine.transcription.margin = margin;
+    if (app.count("--margin")) problem.refine.transcription.margin = parse_real("--margin", margin_text, 0.0, 1e3);
     if (!extremal_name.empty())
       problem.refine.extremal = extremal_name == "auto"     ? ExtremalUse::kAuto
                                 : extremal_name == "always" ? ExtremalUse::kAlways
@@ -304,12 +316,13 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
   for (int signo : {SIGINT, SIGTERM, SIGHUP}) std::signal(signo, on_signal);
   // A signal that did not stop a search (it came during verification or writing) is still told.
-  auto signal_info = [&](bool stopped_search) {
+  // `stage`: the stage the signal cut ("" when every stage had finished).
+  auto signal_info = [&](const std::string& stage) {
     const int signo = g_signal.load();
     if (signo == 0) return std::string();
-    const char* what = stopped_search ? "stopped the search"
-                       : evaluating   ? "arrived during the evaluation; the result is complete"
-                                      : "arrived after the search; the result is complete";
+    const std::string what = !stage.empty() ? "stopped the " + stage
+                             : evaluating   ? std::string("arrived during the evaluation; the result is complete")
+                                            : std::string("arrived after the search and every later stage had finished; the result is complete");
     return fmt::format("{} {}", signal_name(signo), what);
   };
   // Every way out after the work began. Under mpirun the ranks first agree whether any of them had a
@@ -337,7 +350,7 @@ int main(int argc, char** argv) {
     if (evaluating) {
       const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(given.data(), static_cast<Eigen::Index>(given.size()));
       const Solution s = evaluate_vector(problem, method, q);
-      write_run(staging, problem, s, {problem.optimizer.seed, 1, command_line, signal_info(false)});
+      write_run(staging, problem, s, {problem.optimizer.seed, 1, command_line, signal_info("")});
       output->publish();
       fmt::print("{}", s.FullReport());
       warn_unless_solved(s, out_dir);
@@ -346,7 +359,10 @@ int main(int argc, char** argv) {
     // Which runs this rank does: all of them, or under `--mpi runs` every ranks-th from its own rank.
     const bool spread = ranks > 1 && mpi_split == "runs";
     std::vector<RenderedRun> done;
-    const int generations_planned = method == Method::kPmp ? problem.pmp.generations : problem.direct.generations;
+    // The generations that will run: with refinement the search stops at refine.search_generations.
+    int generations_planned = method == Method::kPmp ? problem.pmp.generations : problem.direct.generations;
+    if (problem.refine.enabled && problem.refine.search_generations > 0)
+      generations_planned = std::min(generations_planned, problem.refine.search_generations);
     const std::uint64_t first_seed = problem.optimizer.seed;
     // Islands start every run together: whether a signal ends the series is agreed by all, or one
     // rank would wait in the next run's first generation for one that has stopped.
@@ -381,12 +397,13 @@ int main(int argc, char** argv) {
       RenderedRun out;
       out.index = r;
       out.files = render_run(run_problem, s, {run_problem.optimizer.seed, s.search.threads, command_line,
-                                              signal_info(s.interrupted)});
+                                              signal_info(s.interrupted ? s.interrupted_stage : std::string())});
       out.row = series_row({dir, run_problem.optimizer.seed, s});
       out.report = fmt::format("{}{}", runs > 1 ? fmt::format("[{}] ", dir) : "", quiet || !root ? s.BriefReport() + "\n" : s.FullReport());
       if (s.status == SolutionStatus::kConstraintsViolated)
         out.warning = fmt::format("ocp_group: {}: {}: {}\n", dir, to_string(s.status), s.message);
       out.interrupted = s.interrupted;
+      out.stage = s.interrupted_stage;
       if (root) {  // written now; another rank's runs wait in `done` to be sent
         write_run_files(staging / name, out.files);
         out.files = {};
@@ -421,10 +438,15 @@ int main(int argc, char** argv) {
     output->publish();
     if (const int signo = g_signal.load()) {
       const bool stopped = !done.empty() && done.back().interrupted;
-      fmt::print(stderr, "ocp_group: {}; {} written to {}\n", signal_info(stopped),
+      fmt::print(stderr, "ocp_group: {}; {} written to {}\n", signal_info(stopped ? done.back().stage : std::string()),
                  stopped ? "the best result so far is" : "the results are", out_dir);
       return finish(kExitSignalBase + signo);
     }
+  } catch (const std::bad_alloc&) {
+    // Out of memory is a run-time failure with a message, never a crash.
+    fmt::print(stderr, "ocp_group: error: out of memory; the problem's settings ask for more than this machine "
+                       "gives (docs/problem-format.md, \"Limits\")\n");
+    return kExitRuntimeError;
   } catch (const std::exception& e) {
 #if OCP_GROUP_WITH_MPI
     // One rank's failure ends every rank at once, so that none waits for this one.

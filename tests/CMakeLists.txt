@@ -21,6 +21,7 @@ add_executable(ocp_group_tests
   test_validation.cpp
   test_hostile_input.cpp
   test_faults.cpp
+  test_stage_truth.cpp
 )
 target_compile_options(ocp_group_tests PRIVATE ${OCP_WARNINGS})
 target_compile_definitions(ocp_group_tests PRIVATE

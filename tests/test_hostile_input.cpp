@@ -71,6 +71,13 @@ TEST_CASE("bad command lines exit 1 naming the fault, before any work and writin
       {"a huge problem file", (dir / "big.yaml").string() + o, "the limit for a problem file is 1048576 bytes"},
       {"empty --out", problem + " --out ''", "--out must name a directory"},
       {"--out holding foreign files", problem + " --out " + (dir / "foreign").string(), "not an ocp_group run"},
+      {"NaN margin", "--constraints hard --margin nan" + o, "--margin: must be a finite number in [0, 1000], got 'nan'"},
+      {"infinite margin", "--constraints hard --margin inf" + o, "--margin: must be a finite number"},
+      {"margin with trailing text", "--constraints hard --margin 0.1x" + o, "--margin: must be a finite number"},
+      {"a margin no path can keep", "--constraints hard --margin 1000" + o,
+       "refine.margin 1000 cannot be kept: robot 'r1' starts 3.38516 from an obstacle's edge"},
+      {"a margin the robots' starts break", "--constraints hard --margin 12.5" + o,
+       "cannot be kept: robot 'r1' starts 14.1421 from another robot, closer than min_distance + margin = 14.5"},
   };
   for (const Case& c : cases) {
     DYNAMIC_SECTION(c.name) {
@@ -215,8 +222,9 @@ TEST_CASE("a signal after the search is reported and the complete result kept", 
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
   posix_spawn_file_actions_addclose(&actions, err_pipe[0]);
+  // No refinement: a signal before it would cut it (interrupted: true, "stopped the refinement").
   std::vector<std::string> args = {kExe, source_path("tests/problems/long_verification.yaml"), "--threads", "1",
-                                   "--out", out.string()};
+                                   "--refine", "none", "--out", out.string()};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -52,6 +52,41 @@ bool write_all(int fd, std::string_view content) {
 
 namespace {
 
+// yaml-cpp writes 1e-06 and 2e+20, which YAML 1.2 reads as numbers but YAML 1.1 (PyYAML's
+// safe_load) reads as strings: its floats need a dot. Every plain scalar of that shape gets ".0"
+// before its exponent (1.0e-06), which both read as the same number. Only tokens standing alone
+// (after a space, '[', ',' or a line start, before a space, ',', ']', '}' or the line end) are touched.
+std::string yaml_numbers_for_every_reader(const std::string& text) {
+  std::string out;
+  out.reserve(text.size() + 64);
+  const auto is_digit = [](char c) { return c >= '0' && c <= '9'; };
+  const auto opens = [](char c) { return c == ' ' || c == '[' || c == ',' || c == '\n' || c == '{'; };
+  const auto closes = [](char c) { return c == ' ' || c == ',' || c == ']' || c == '}' || c == '\n'; };
+  std::size_t i = 0;
+  while (i < text.size()) {
+    if (i == 0 || opens(text[i - 1])) {
+      std::size_t k = i;
+      if (k < text.size() && (text[k] == '-' || text[k] == '+')) ++k;
+      const std::size_t digits = k;
+      while (k < text.size() && is_digit(text[k])) ++k;
+      if (k > digits && k + 2 < text.size() && (text[k] == 'e' || text[k] == 'E') &&
+          (text[k + 1] == '-' || text[k + 1] == '+') && is_digit(text[k + 2])) {
+        std::size_t end = k + 2;
+        while (end < text.size() && is_digit(text[end])) ++end;
+        if (end == text.size() || closes(text[end])) {
+          out.append(text, i, k - i);
+          out += ".0";
+          out.append(text, k, end - k);
+          i = end;
+          continue;
+        }
+      }
+    }
+    out += text[i++];
+  }
+  return out;
+}
+
 YAML::Emitter& seq(YAML::Emitter& e, const Eigen::VectorXd& v) {
   e << YAML::Flow << YAML::BeginSeq;
   for (int i = 0; i < v.size(); ++i) e << v[i];
@@ -306,7 +341,7 @@ std::string problem_yaml(const Problem& problem) {
   YAML::Emitter e;
   e.SetDoublePrecision(15);
   emit_problem(e, problem);
-  return std::string(e.c_str()) + "\n";
+  return yaml_numbers_for_every_reader(std::string(e.c_str()) + "\n");
 }
 
 std::string trajectory_csv(const Problem& problem, const Solution& s) {
@@ -350,6 +385,12 @@ std::string summary_yaml(const Problem& problem, const Solution& s, const RunInf
   e << YAML::Key << "status" << YAML::Value << to_string(s.status);
   e << YAML::Key << "message" << YAML::Value << s.message;
   e << YAML::Key << "interrupted" << YAML::Value << s.interrupted;
+  if (s.interrupted) e << YAML::Key << "interrupted_stage" << YAML::Value << s.interrupted_stage;
+  if (!s.rejected.empty()) {
+    e << YAML::Key << "rejected" << YAML::Value << YAML::BeginSeq;
+    for (const std::string& r : s.rejected) e << r;
+    e << YAML::EndSeq;
+  }
   e << YAML::Key << "signal" << YAML::Value << (info.signal.empty() ? std::string("none") : info.signal);
   e << YAML::Key << "integration_status" << YAML::Value << to_string(s.evaluation.status);
   e << YAML::Key << "integration" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "integrator"
@@ -380,6 +421,11 @@ std::string summary_yaml(const Problem& problem, const Solution& s, const RunInf
   e << YAML::Key << "method" << YAML::Value
     << "state equations under the method's controls, CVODE rtol 1e-10, dense samples every 1e-3 s";
   emit_evaluation_fields(e, v.t_f, v.J, v.F, v.terminal_error, v.p_phi, v.p_chi);
+  if (std::isfinite(v.early_stop_t)) {
+    // Where an early-stopping replay would have ended (Σδ < ε on the stop grid before t_f).
+    e << YAML::Key << "early_stop" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "t"
+      << YAML::Value << v.early_stop_t << YAML::Key << "J" << YAML::Value << v.early_stop_J << YAML::EndMap;
+  }
   e << YAML::Key << "min_obstacle_clearance" << YAML::Value;
   number(e, v.min_obstacle_clearance);
   e << YAML::Key << "min_robot_distance" << YAML::Value;
@@ -399,7 +445,7 @@ std::string summary_yaml(const Problem& problem, const Solution& s, const RunInf
   e << YAML::Key << "settings" << YAML::Value;
   emit_problem(e, problem);
   e << YAML::EndMap;
-  return std::string(e.c_str()) + "\n";
+  return yaml_numbers_for_every_reader(std::string(e.c_str()) + "\n");
 }
 
 RunFiles render_run(const Problem& problem, const Solution& solution, const RunInfo& info) {
@@ -473,7 +519,7 @@ std::string series_yaml(Method method, const std::vector<SeriesRow>& runs) {
   }
   e << YAML::EndSeq;
   e << YAML::EndMap;
-  return std::string(e.c_str()) + "\n";
+  return yaml_numbers_for_every_reader(std::string(e.c_str()) + "\n");
 }
 
 }  // namespace ocp_group
