@@ -256,3 +256,36 @@ TEST_CASE("a signal after the search is reported and the complete result kept", 
   REQUIRE_THAT(s["signal"].as<std::string>(), Catch::StartsWith("SIGTERM arrived after the search"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("a signal during the refinement is marked interrupted with its stage", "[cli][hostile][signal]") {
+  const fs::path dir = fresh_dir("refinement_signal"), out = dir / "out";
+  fs::create_directories(dir);
+  // No search to speak of, and a refinement of many seconds (1000 intervals): the signal cuts it.
+  const pid_t pid = spawn({"--method", "direct", "--generations", "0", "--intervals", "1000", "--quiet", "--out",
+                           out.string()});
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  REQUIRE(::kill(pid, SIGTERM) == 0);
+  const auto signalled = std::chrono::steady_clock::now();
+  int status = 0;
+  REQUIRE(::waitpid(pid, &status, 0) == pid);
+  CHECK(std::chrono::steady_clock::now() - signalled < std::chrono::seconds(5));
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 128 + SIGTERM);
+  const YAML::Node s = YAML::LoadFile((out / "summary.yaml").string());
+  REQUIRE(s["interrupted"].as<bool>());
+  CHECK(s["interrupted_stage"].as<std::string>() == "refinement");
+  CHECK(s["signal"].as<std::string>() == "SIGTERM stopped the refinement");
+  CHECK_THAT(s["message"].as<std::string>(), Catch::Contains("not a finished solve"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("progress counts the generations that will run", "[cli][hostile]") {
+  const fs::path dir = fresh_dir("progress_count"), out = dir / "out";
+  // The paper's direct.generations is 1024; with refinement the search stops at 48.
+  const Run r = run("--method direct --out " + out.string(), dir);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.err, Catch::Contains("generation 48/48"));
+  CHECK_THAT(r.err, !Catch::Contains("/1024"));
+  fs::remove_all(dir);
+}
