@@ -220,7 +220,7 @@ class TranscriptionNlp final : public Ipopt::TNLP {
       }
       return true;
     }
-    tr_.hessian(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor, lambda, hess_);
+    tr_.hessian(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor, lambda, hess_, &stop_);
     std::copy(hess_.begin(), hess_.end(), values);
     return true;
   }

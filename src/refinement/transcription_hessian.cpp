@@ -200,8 +200,47 @@ void ShootingTranscription::build_hessian_structure() {
             static_cast<int>(std::lower_bound(unique.begin(), unique.end(), all[at]) - unique.begin()));
 }
 
+namespace {
+
+// The scale of each local variable [X_k (n), U_k (m), t_f] its difference step is relative to: a
+// position the layout's size, another state its travel (at least 1: a heading's radian), a control
+// half its box, t_f itself; with the variable's distance from its start (or its box's centre) where
+// that is larger. Translating or scaling the layout moves every step with it.
+Eigen::VectorXd difference_scales(const Group& g, int n, int m) {
+  Eigen::VectorXd scale = Eigen::VectorXd::Ones(n + m + 1);
+  double lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY;
+  const Eigen::VectorXd x0 = g.initial_state(), xf = g.target_state();
+  for (int j = 0; j < g.robot_count(); ++j) {
+    const RobotModel& model = *g.robot(j).model;
+    const int ix = g.state_offset(j) + model.position_x_index(), iy = g.state_offset(j) + model.position_y_index();
+    lo_x = std::min({lo_x, x0[ix], xf[ix]});
+    hi_x = std::max({hi_x, x0[ix], xf[ix]});
+    lo_y = std::min({lo_y, x0[iy], xf[iy]});
+    hi_y = std::max({hi_y, x0[iy], xf[iy]});
+  }
+  for (const CircularObstacle& o : g.obstacles()) {
+    lo_x = std::min(lo_x, o.x - o.radius);
+    hi_x = std::max(hi_x, o.x + o.radius);
+    lo_y = std::min(lo_y, o.y - o.radius);
+    hi_y = std::max(hi_y, o.y + o.radius);
+  }
+  const double size = std::max({hi_x - lo_x, hi_y - lo_y, g.min_distance()});
+  for (int i = 0; i < n; ++i) scale[i] = std::max(1.0, std::abs(xf[i] - x0[i]));
+  for (int j = 0; j < g.robot_count(); ++j) {
+    const RobotModel& model = *g.robot(j).model;
+    for (const int c : {model.position_x_index(), model.position_y_index()})
+      if (size > 0.0 && std::isfinite(size)) scale[g.state_offset(j) + c] = size;
+  }
+  const Eigen::VectorXd half = 0.5 * (g.control_upper() - g.control_lower());
+  for (int c = 0; c < m; ++c) scale[n + c] = half[c] > 0.0 ? half[c] : 1.0;
+  scale[n + m] = 0.0;  // t_f: relative to itself (t_f > 0 by its bounds)
+  return scale;
+}
+
+}  // namespace
+
 void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, const double* lambda,
-                                    std::vector<double>& values) const {
+                                    std::vector<double>& values, const StopRequest* stop) const {
   const int P = local_size();
   std::vector<Eigen::MatrixXd> blocks(N_, Eigen::MatrixXd(P, P));
   std::vector<Eigen::VectorXd> points(workers(), z);
@@ -214,13 +253,24 @@ void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, cons
     for (int c = 0; c < g.robot(j).model->state_size(); ++c) owner[g.state_offset(j) + c] = j;
     for (int c = 0; c < g.robot(j).model->control_size(); ++c) owner[n_ + g.control_offset(j) + c] = j;
   }
+  const Eigen::VectorXd scale = difference_scales(g, n_, m_);
+  const Eigen::VectorXd x0 = g.initial_state();
+  const Eigen::VectorXd centre = 0.5 * (g.control_upper() + g.control_lower());
+  // Where a local variable's distance is measured from: its start, its box's centre, 0 for t_f.
+  std::vector<double> from(P, 0.0);
+  for (int i = 0; i < n_; ++i) from[i] = x0[i];
+  for (int c = 0; c < m_; ++c) from[n_ + c] = centre[c];
+  const auto stopped = [stop] { return stop && *stop && (*stop)(); };
   for_each_interval([&](int k, int worker) {
     Eigen::VectorXd& zp = points[worker];
     Eigen::VectorXd gp, gm;
+    blocks[k].setZero();
+    if (stopped()) return;
     local_lagrangian_gradient(z, k, sigma, lambda, buffers[worker], gp, {TapeUse::kRecord, -1});
     for (int c = 0; c < P; ++c) {
+      if (stopped()) return;
       const int i = local_to_global(k, c);
-      const double step = 1e-6 * std::max(1.0, std::abs(z[i]));
+      const double step = 1e-6 * std::max(scale[c], std::abs(z[i] - from[c]));
       const TapeUse use{owner[c] >= 0 ? TapeUse::kReplay : TapeUse::kAll, owner[c]};
       zp[i] = z[i] + step;
       local_lagrangian_gradient(zp, k, sigma, lambda, buffers[worker], gp, use);

@@ -63,7 +63,11 @@ class ShootingTranscription {
   // own variables (X_k, U_k, t_f), the gradient by one adjoint sweep (its cost does not grow with
   // the number of variables, as forward sensitivities' does). Every other term is linear.
   const std::vector<JacobianEntry>& hessian_structure() const { return hessian_structure_; }
-  void hessian(const Eigen::VectorXd& z, double sigma, const double* lambda, std::vector<double>& values) const;
+  // `stop` (may be null) is polled at every difference column: when true the rest of the Hessian is
+  // left zero, for the caller to end the solve. The difference step of a variable is relative to
+  // its own scale (hessian_steps), not to its absolute value, so it does not depend on the origin.
+  void hessian(const Eigen::VectorXd& z, double sigma, const double* lambda, std::vector<double>& values,
+               const StopRequest* stop = nullptr) const;
 
   // Intervals are integrated in parallel on `pool` (not owned; null: on the calling thread). The
   // results do not depend on the pool: every interval is computed alone and sums run in order.
