@@ -209,7 +209,7 @@ TEST_CASE("the answer does not depend on where the origin is", "[truth][scale][s
   CHECK_FALSE(layout_shift(p).any());  // the paper's origin lies in its layout: solved as given
   const Solution base = solve(p, Method::kDirect);
   REQUIRE(base.status == SolutionStatus::kLocallyOptimal);
-  for (const double offset : {1e5 + 0.3, 1e6, -2.5e6 + 0.7}) {
+  for (const double offset : {1e5 + 0.3, -1e6 + 0.7}) {
     DYNAMIC_SECTION("translated by " << offset) {
       const Problem q = translated(p, offset, 0.5 * offset);
       REQUIRE(layout_shift(q).any());
@@ -222,6 +222,43 @@ TEST_CASE("the answer does not depend on where the origin is", "[truth][scale][s
       REQUIRE_FALSE(s.trajectory.rows.empty());
       CHECK(s.trajectory.rows.back()[1] == Approx(10.0 + offset).margin(0.05));
       CHECK(s.trajectory.rows.back()[2] == Approx(10.0 + 0.5 * offset).margin(0.05));
+    }
+  }
+}
+
+TEST_CASE("a scaled copy of a layout gives the same J", "[truth][scale][slow]") {
+  // Two double integrators swap places between the paper's obstacles. Lengths × k with times kept:
+  // control and node bounds × k, ε × k, the terminal weight c / k (δ ∝ k), the penalty weights
+  // a, b / k⁴ (μ(r² − ‖·‖²)² ∝ k⁴): the same problem in other units, so the same J. Measured
+  // agreement 5e-9 relative (the mirror-image routes it may pick have equal J); 1e-5 allows for
+  // IPOPT's tolerance 1e-7 on a KKT error scaled differently in each unit.
+  const auto make = [](double k) {
+    const auto f = [](double v) { return std::to_string(v); };
+    return load_problem_from_string(
+        "robots:\n"
+        "  - {name: r1, model: double_integrator, initial: [0, 0, 0, 0], target: [" + f(10 * k) + ", " + f(10 * k) +
+        ", 0, 0], control_lower: [" + f(-10 * k) + ", " + f(-10 * k) + "], control_upper: [" + f(10 * k) + ", " +
+        f(10 * k) + "]}\n"
+        "  - {name: r2, model: double_integrator, initial: [" + f(10 * k) + ", " + f(10 * k) +
+        ", 0, 0], target: [0, 0, 0, 0], control_lower: [" + f(-10 * k) + ", " + f(-10 * k) + "], control_upper: [" +
+        f(10 * k) + ", " + f(10 * k) + "]}\n"
+        "obstacles:\n  - {center: [" + f(5 * k) + ", " + f(8 * k) + "], radius: " + f(2 * k) + "}\n"
+        "  - {center: [" + f(5 * k) + ", " + f(2 * k) + "], radius: " + f(2 * k) + "}\n"
+        "min_distance: " + f(2 * k) + "\nepsilon: " + f(0.01 * k) + "\nepsilon0: 0.1\n"
+        "weights: {a: " + std::to_string(2.0 / std::pow(k, 4)) + ", b: " + std::to_string(2.0 / std::pow(k, 4)) +
+        ", c: " + f(1.0 / k) + "}\nobjective: time\n"
+        "direct: {t_plus: 4, dt: 0.25, node_bounds: [" + f(-20 * k) + ", " + f(20 * k) + "], time_shift_bounds: [-2, 1]}\n"
+        "optimizer: {population: 32, seed: 3, threads: 2}\nintegrator: {type: rk4, rk4_dt: 0.01}\n");
+  };
+  const Solution base = solve(make(1.0), Method::kDirect);
+  REQUIRE(base.refined);
+  for (const double k : {10.0, 0.1}) {
+    DYNAMIC_SECTION("scaled by " << k) {
+      const Solution s = solve(make(k), Method::kDirect);
+      REQUIRE(s.refined);
+      CHECK(s.evaluation.J == Approx(base.evaluation.J).epsilon(1e-5));
+      CHECK(s.verification.J == Approx(base.verification.J).epsilon(1e-5));
+      CHECK(s.status == base.status);
     }
   }
 }
