@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <csignal>
+#include <sys/resource.h>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
@@ -18,6 +19,7 @@
 #include "ocp_group/output/output_directory.hpp"
 #include "ocp_group/problem/problem_loader.hpp"
 #include "ocp_group/solve.hpp"
+#include "ocp_group/support/work_limits.hpp"
 #include "ocp_group/version.hpp"
 #include "progress.hpp"
 #if OCP_GROUP_WITH_MPI
@@ -286,6 +288,16 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     if (root) fmt::print(stderr, "ocp_group: error: {}\n", e.what());  // every rank read the same input
     return kExitBadInput;
+  }
+
+  // An address-space limit too small for the linear solver's buffers would hang or crash it later.
+  if (struct rlimit as{}; ::getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY &&
+                          static_cast<long long>(as.rlim_cur) < limits::kMinAddressSpaceBytes) {
+    if (root)
+      fmt::print(stderr, "ocp_group: error: out of memory: the address-space limit (ulimit -v) of {} MiB is below the "
+                 "{} MiB this program needs\n", static_cast<long long>(as.rlim_cur) >> 20,
+                 limits::kMinAddressSpaceBytes >> 20);
+    return kExitRuntimeError;
   }
 
   // The output directory is checked, and its staging directory made, before any work (by rank 0,

@@ -289,3 +289,20 @@ TEST_CASE("progress counts the generations that will run", "[cli][hostile]") {
   CHECK_THAT(r.err, !Catch::Contains("/1024"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("an address-space limit too small for the linear solver is exit 2 with a message", "[cli][hostile]") {
+  if (ocp_group::test::sanitized()) return;  // the sanitizers' shadow memory needs far more address space
+  const fs::path dir = fresh_dir("address_space"), out = dir / "out";
+  fs::create_directories(dir);
+  // Before: OpenBLAS retried its 128 MiB buffer for ever inside MUMPS (or MUMPS crashed).
+  const std::string command = "ulimit -v 300000; " + kExe + " --method direct --quiet --out " + out.string() + " 2> " +
+                              (dir / "err.txt").string() + " > /dev/null";
+  const auto start = std::chrono::steady_clock::now();
+  const int status = std::system(("/bin/sh -c '" + command + "'").c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 2);
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(5));
+  CHECK_THAT(slurp(dir / "err.txt"), Catch::Contains("out of memory") && Catch::Contains("ulimit -v"));
+  CHECK_FALSE(fs::exists(out));
+  fs::remove_all(dir);
+}

@@ -2,6 +2,7 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <chrono>
@@ -300,6 +301,18 @@ std::mutex& ipopt_mutex() {
   return m;
 }
 
+// MUMPS factors through BLAS; OpenBLAS gives each of its threads (one per core by default) a
+// 128 MiB buffer, and under a memory limit it retries a failed buffer for ever. The solves are one
+// at a time and the transcription has its own workers, so BLAS runs on the calling thread alone.
+void single_threaded_blas() {
+  static const bool done = [] {
+    using SetThreads = void (*)(int);
+    if (auto set = reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+    return true;
+  }();
+  (void)done;
+}
+
 }  // namespace
 
 NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::VectorXd& z0,
@@ -315,6 +328,7 @@ NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::Ve
   Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(tr, z0, stop);
   {
     std::lock_guard<std::mutex> lock(ipopt_mutex());
+    single_threaded_blas();
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     auto opt = app->Options();
     opt->SetStringValue("sb", "yes");

@@ -36,4 +36,9 @@ inline constexpr double kMaxExtremalNumbers = 2e7;
 inline constexpr double kMaxNlpDimension = 2e5;
 inline constexpr double kMaxNlpNonzeros = 5e6;
 
+// The address space the command needs at least (its threads' malloc arenas, BLAS's 128 MiB buffer
+// per thread, which under a tighter limit OpenBLAS retries for ever): a smaller `ulimit -v` is
+// refused at the start, exit 2, instead of hanging or crashing in the linear solver.
+inline constexpr long long kMinAddressSpaceBytes = 1LL << 30;
+
 }  // namespace ocp_group::limits
