@@ -272,7 +272,7 @@ py::tuple solve_py(const Problem& base, const std::string& method_name, const py
   // The library stops the refinement and the extremal stage at the same flag: a solve stopped after
   // its search is interrupted too (its result the search's best, or the best refined so far).
   if (interrupted_by_signal)
-    result->info.signal = solution.interrupted ? "SIGINT stopped the search"
+    result->info.signal = solution.interrupted ? "SIGINT stopped the " + solution.interrupted_stage
                                                : "SIGINT stopped the solve after the search (refinement cut short)";
   if (stop.load()) solution.interrupted = solution.interrupted || solution.searched;
   result->problem = std::move(problem);

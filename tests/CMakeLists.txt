@@ -22,6 +22,7 @@ add_executable(ocp_group_tests
   test_hostile_input.cpp
   test_faults.cpp
   test_process_pool.cpp
+  test_stage_truth.cpp
 )
 target_compile_options(ocp_group_tests PRIVATE ${OCP_WARNINGS})
 target_compile_definitions(ocp_group_tests PRIVATE

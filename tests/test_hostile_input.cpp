@@ -71,6 +71,13 @@ TEST_CASE("bad command lines exit 1 naming the fault, before any work and writin
       {"a huge problem file", (dir / "big.yaml").string() + o, "the limit for a problem file is 1048576 bytes"},
       {"empty --out", problem + " --out ''", "--out must name a directory"},
       {"--out holding foreign files", problem + " --out " + (dir / "foreign").string(), "not an ocp_group run"},
+      {"NaN margin", "--constraints hard --margin nan" + o, "--margin: must be a finite number in [0, 1000], got 'nan'"},
+      {"infinite margin", "--constraints hard --margin inf" + o, "--margin: must be a finite number"},
+      {"margin with trailing text", "--constraints hard --margin 0.1x" + o, "--margin: must be a finite number"},
+      {"a margin no path can keep", "--constraints hard --margin 1000" + o,
+       "refine.margin 1000 cannot be kept: robot 'r1' starts 3.38516 from an obstacle's edge"},
+      {"a margin the robots' starts break", "--constraints hard --margin 12.5" + o,
+       "cannot be kept: robot 'r1' starts 14.1421 from another robot, closer than min_distance + margin = 14.5"},
   };
   for (const Case& c : cases) {
     DYNAMIC_SECTION(c.name) {
@@ -215,8 +222,9 @@ TEST_CASE("a signal after the search is reported and the complete result kept", 
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
   posix_spawn_file_actions_addclose(&actions, err_pipe[0]);
+  // No refinement: a signal before it would cut it (interrupted: true, "stopped the refinement").
   std::vector<std::string> args = {kExe, source_path("tests/problems/long_verification.yaml"), "--threads", "1",
-                                   "--out", out.string()};
+                                   "--refine", "none", "--out", out.string()};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -246,5 +254,55 @@ TEST_CASE("a signal after the search is reported and the complete result kept", 
   REQUIRE_FALSE(s["interrupted"].as<bool>());
   REQUIRE(s["stop_reason"].as<std::string>() == "generations");
   REQUIRE_THAT(s["signal"].as<std::string>(), Catch::StartsWith("SIGTERM arrived after the search"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a signal during the refinement is marked interrupted with its stage", "[cli][hostile][signal]") {
+  const fs::path dir = fresh_dir("refinement_signal"), out = dir / "out";
+  fs::create_directories(dir);
+  // No search to speak of, and a refinement of many seconds (1000 intervals): the signal cuts it.
+  const pid_t pid = spawn({"--method", "direct", "--generations", "0", "--intervals", "1000", "--quiet", "--out",
+                           out.string()});
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  REQUIRE(::kill(pid, SIGTERM) == 0);
+  const auto signalled = std::chrono::steady_clock::now();
+  int status = 0;
+  REQUIRE(::waitpid(pid, &status, 0) == pid);
+  CHECK(std::chrono::steady_clock::now() - signalled < std::chrono::seconds(5));
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 128 + SIGTERM);
+  const YAML::Node s = YAML::LoadFile((out / "summary.yaml").string());
+  REQUIRE(s["interrupted"].as<bool>());
+  CHECK(s["interrupted_stage"].as<std::string>() == "refinement");
+  CHECK(s["signal"].as<std::string>() == "SIGTERM stopped the refinement");
+  CHECK_THAT(s["message"].as<std::string>(), Catch::Contains("not a finished solve"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("progress counts the generations that will run", "[cli][hostile]") {
+  const fs::path dir = fresh_dir("progress_count"), out = dir / "out";
+  // The paper's direct.generations is 1024; with refinement the search stops at 48.
+  const Run r = run("--method direct --out " + out.string(), dir);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.err, Catch::Contains("generation 48/48"));
+  CHECK_THAT(r.err, !Catch::Contains("/1024"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("an address-space limit too small for the linear solver is exit 2 with a message", "[cli][hostile]") {
+  if (ocp_group::test::sanitized()) return;  // the sanitizers' shadow memory needs far more address space
+  const fs::path dir = fresh_dir("address_space"), out = dir / "out";
+  fs::create_directories(dir);
+  // Before: OpenBLAS retried its 128 MiB buffer for ever inside MUMPS (or MUMPS crashed).
+  const std::string command = "ulimit -v 300000; " + kExe + " --method direct --quiet --out " + out.string() + " 2> " +
+                              (dir / "err.txt").string() + " > /dev/null";
+  const auto start = std::chrono::steady_clock::now();
+  const int status = std::system(("/bin/sh -c '" + command + "'").c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 2);
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(5));
+  CHECK_THAT(slurp(dir / "err.txt"), Catch::Contains("out of memory") && Catch::Contains("ulimit -v"));
+  CHECK_FALSE(fs::exists(out));
   fs::remove_all(dir);
 }

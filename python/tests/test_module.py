@@ -131,6 +131,8 @@ def test_missing_file_refused():
     (dict(intervals=1), "intervals: must be in [2, 5000]"),
     (dict(generations=2.5), "generations: must be an integer"),
     (dict(progress=3), "progress: must be callable"),
+    (dict(margin=float("nan")), "margin: must be in [0"),
+    (dict(processes=0), "processes: must be in [1, 256]"),
 ])
 def test_bad_options_refused(kwargs, words):
     with pytest.raises(ValueError) as info:
@@ -169,7 +171,8 @@ def test_interrupt_during_the_refinement():
     finally:
         timer.cancel()
     r = info.value.result
-    assert r.interrupted and r.summary["signal"].startswith("SIGINT stopped the solve after the search")
+    assert r.interrupted and r.summary["signal"] == "SIGINT stopped the refinement"
+    assert r.summary["interrupted_stage"] == "refinement"
     assert np.isfinite(r.J) and r.trajectory.shape[0] > 10
     assert time.monotonic() - start < 60.0
 

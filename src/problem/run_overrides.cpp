@@ -22,7 +22,7 @@ int choose(const char* option, const std::string& value, std::initializer_list<c
 
 template <class T>
 void check_range(const char* option, const std::optional<T>& v, T lo, T hi) {
-  if (v && (*v < lo || *v > hi))
+  if (v && !(*v >= lo && *v <= hi))  // NaN is outside every range
     throw std::invalid_argument(std::string(option) + ": must be in [" + std::to_string(lo) + ", " +
                                 std::to_string(hi) + "], got " + std::to_string(*v));
 }

@@ -2,6 +2,7 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <chrono>
@@ -10,6 +11,7 @@
 #include <sstream>
 
 #include "ocp_group/support/process_pool.hpp"
+#include "ocp_group/support/work_limits.hpp"
 
 namespace ocp_group {
 
@@ -89,6 +91,20 @@ NlpSolution nlp_solution_from_bytes(const std::string& bytes) {
   s.message = r.text();
   if (!r.done()) throw std::runtime_error("an NLP solution record has trailing bytes");
   return s;
+}
+
+bool nlp_within_limits(const ShootingTranscription& tr, std::string* why) {
+  const double dimension = static_cast<double>(tr.variable_count()) + tr.constraint_count();
+  const double nonzeros = static_cast<double>(tr.jacobian_structure().size()) + tr.hessian_structure().size();
+  if (dimension <= limits::kMaxNlpDimension && nonzeros <= limits::kMaxNlpNonzeros) return true;
+  if (why) {
+    std::ostringstream s;
+    s << "the NLP is too large: " << tr.variable_count() << " variables and " << tr.constraint_count()
+      << " constraint rows (limit " << limits::kMaxNlpDimension << " together), " << nonzeros
+      << " Jacobian and Hessian nonzeros (limit " << limits::kMaxNlpNonzeros << ")";
+    *why = s.str();
+  }
+  return false;
 }
 
 Eigen::VectorXd guess_from_trajectory(const ShootingTranscription& tr, const Trajectory& traj) {
@@ -246,7 +262,7 @@ class TranscriptionNlp final : public Ipopt::TNLP {
       }
       return true;
     }
-    tr_.hessian(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor, lambda, hess_);
+    tr_.hessian(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor, lambda, hess_, &stop_);
     std::copy(hess_.begin(), hess_.end(), values);
     return true;
   }
@@ -325,6 +341,18 @@ std::mutex& ipopt_mutex() {
   return m;
 }
 
+// MUMPS factors through BLAS; OpenBLAS gives each of its threads (one per core by default) a
+// 128 MiB buffer, and under a memory limit it retries a failed buffer for ever. The solves are one
+// at a time and the transcription has its own workers, so BLAS runs on the calling thread alone.
+void single_threaded_blas() {
+  static const bool done = [] {
+    using SetThreads = void (*)(int);
+    if (auto set = reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+    return true;
+  }();
+  (void)done;
+}
+
 }  // namespace
 
 NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::VectorXd& z0,
@@ -332,9 +360,15 @@ NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::Ve
   const auto start = std::chrono::steady_clock::now();
   NlpSolution out;
   out.margin = tr.settings().margin;
+  if (std::string why; !nlp_within_limits(tr, &why)) {  // never ask MUMPS for more than the documented bound
+    out.status = "too_large";
+    out.message = why;
+    return out;
+  }
   Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(tr, z0, stop);
   {
     std::lock_guard<std::mutex> lock(ipopt_mutex());
+    single_threaded_blas();
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     auto opt = app->Options();
     opt->SetStringValue("sb", "yes");

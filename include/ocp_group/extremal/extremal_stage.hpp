@@ -30,9 +30,16 @@ struct ExtremalReport {
 // defect X_{k+1} − Φ(X_k, U_k) = 0, and ψ(0) = ψ(t_1).
 ExtremalGuess extremal_guess(const ShootingTranscription& transcription, const NlpSolution& solution);
 
-// Runs the stage on a (soft-mode) refined start.
+// The stage's shooting settings as the problem gives them (refine.extremal_epsilon, _intervals,
+// _substeps): the one place their defaults come from, for the command and a library caller alike.
+IndirectShootingSettings extremal_settings(const RefineSettings& refine);
+
+// Runs the stage on a (soft-mode) refined start; by default with extremal_settings(problem.refine).
+// `stop` (may be empty) is polled at every Newton step and line-search trial: true ends the stage
+// with what it has (not converged).
 ExtremalReport certify_extremal(const Problem& problem, const StartResult& start,
-                                const IndirectShootingSettings& settings);
+                                const IndirectShootingSettings& settings, const StopRequest& stop = {});
+ExtremalReport certify_extremal(const Problem& problem, const StartResult& start);
 
 // The extremal's samples as trajectory rows [t, x, u, ψ, σ, H_ε] (the indirect method's columns and H_ε).
 Trajectory trajectory_of(const IndirectShootingResult& result, int state_size, int control_size);

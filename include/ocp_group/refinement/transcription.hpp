@@ -63,7 +63,11 @@ class ShootingTranscription {
   // own variables (X_k, U_k, t_f), the gradient by one adjoint sweep (its cost does not grow with
   // the number of variables, as forward sensitivities' does). Every other term is linear.
   const std::vector<JacobianEntry>& hessian_structure() const { return hessian_structure_; }
-  void hessian(const Eigen::VectorXd& z, double sigma, const double* lambda, std::vector<double>& values) const;
+  // `stop` (may be null) is polled at every difference column: when true the rest of the Hessian is
+  // left zero, for the caller to end the solve. The difference step of a variable is relative to
+  // its own scale (hessian_steps), not to its absolute value, so it does not depend on the origin.
+  void hessian(const Eigen::VectorXd& z, double sigma, const double* lambda, std::vector<double>& values,
+               const StopRequest* stop = nullptr) const;
 
   // Keeps in the Hessian's structure only the robot pairs that come within d + reach of each other
   // at the nodes around an interval of z (the starting point), per interval: a pair out of reach has
