@@ -77,8 +77,12 @@ StartResult verified(const Problem& p, const TranscriptionSettings& ts, NlpSolut
   const Evaluation nlp_value = reached_evaluation(p, out.nlp.t_f, out.nlp.p_phi, out.nlp.p_chi);
   out.verification = verify_controls(p, *recorded_controls(out.trajectory), nlp_value);
   const Verification& v = out.verification;
+  // The replay of the controls is the proof: an iterate IPOPT left at its time or iteration limit
+  // whose replay reaches the targets is a verified trajectory too (its status says `solved`, not
+  // `locally_optimal`), and counts as such, so that a large group does not go on to try every
+  // screened start while its best finalists sit at the limit (16 robots: 8 finalists × 60 s).
   const bool reached = v.simulated && v.terminal_error < p.cost.epsilon;
-  out.reached = reached && out.nlp.converged;
+  out.reached = reached;
   // Soft: the penalties may trade a little clearance for time, within the problem's tolerance.
   out.feasible = reached && (ts.mode == ConstraintMode::kSoft ? !v.constraints.violated() : worst_violation(p, v) <= 0.0);
   return out;

@@ -20,7 +20,7 @@ struct StartResult {
   NlpSolution nlp;
   TranscriptionSettings transcription;  // of the final solve
   Verification verification;   // CVODE replay of the NLP's controls
-  bool reached = false;        // IPOPT converged and the replay reaches the targets
+  bool reached = false;        // the replay reaches the targets (IPOPT converged or stopped at a limit)
   bool feasible = false;       // reached, and the constraints kept (soft: within the tolerance)
   double estimate = 0.0;       // the guess's own soft J (start_estimate): how starts are ranked
   int rank = 0;                // its place in that ranking (0: screened first)
