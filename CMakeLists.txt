@@ -85,6 +85,7 @@ add_library(ocp_group_lib STATIC
   src/search/route_class.cpp
   src/problem/time_scale.cpp
   src/refinement/refinement_stage.cpp
+  src/refinement/hard_refinement.cpp
   src/evaluation/constraint_check.cpp
   src/extremal/smoothed_hamiltonian.cpp
   src/extremal/shooting_system.cpp

@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
   std::string integrator_name, objective_name, evaluate_text, refine_name, constraints_name, extremal_name;
   std::string seed_text, max_evaluations_text;
   int intervals = -1, starts = -1, screen_intervals = -1;
-  double margin = -1.0;
+  double margin = -1.0, clearance_tolerance = -1.0;
   int runs = 1, threads = -1, generations = -1, restart_generations = -1;
   bool quiet = false;
   std::string mpi_split = "islands";
@@ -210,6 +210,9 @@ int main(int argc, char** argv) {
                  "PMP extremal by indirect shooting after the refinement: auto (for --method pmp), always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
   app.add_option("--margin", margin, "hard constraints: extra clearance beyond the radii and d")->check(CLI::Range(0.0, 1e3));
+  app.add_option("--clearance-tolerance", clearance_tolerance,
+                 "verification: relative cut of a radius or of d still accepted (default: the file's constraint_tolerance, 0.05)")
+      ->check(CLI::Range(0.0, 0.999999));
   app.add_option("--intervals", intervals, "refinement: multiple-shooting intervals N")->check(CLI::Range(2, 5000));
   app.add_option("--screen-intervals", screen_intervals,
                  "refinement: intervals of the coarse grid every start is screened on (0: automatic, N: no screening)")
@@ -254,8 +257,11 @@ int main(int argc, char** argv) {
     if (!objective_name.empty())
       problem.cost.objective = objective_name == "time" ? ObjectiveKind::kTime : ObjectiveKind::kTerminal;
     if (!refine_name.empty()) problem.refine.enabled = refine_name == "nlp";
-    if (!constraints_name.empty())
+    if (!constraints_name.empty()) {
       problem.refine.transcription.mode = constraints_name == "hard" ? ConstraintMode::kHard : ConstraintMode::kSoft;
+      problem.refine.hard_fallback = constraints_name == "hard";  // soft asked for: the soft J alone
+    }
+    if (clearance_tolerance >= 0.0) problem.constraint_tolerance = clearance_tolerance;
     if (margin >= 0.0) problem.refine.transcription.margin = margin;
     if (!extremal_name.empty())
       problem.refine.extremal = extremal_name == "auto"     ? ExtremalUse::kAuto

@@ -1,5 +1,7 @@
 #include "ocp_group/solve.hpp"
 
+#include "ocp_group/refinement/hard_refinement.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -92,10 +94,15 @@ void adopt_refined(const Problem& problem, Solution& s) {
   s.verification = w.verification;
   s.trajectory = w.verification.trajectory;
   s.trajectory_columns = state_control_columns(problem.group);
-  const bool hard = s.refinement.mode == ConstraintMode::kHard;
+  const bool hard = w.transcription.mode == ConstraintMode::kHard;
   std::ostringstream msg;
-  msg << "refined by the NLP (" << to_string(s.refinement.mode) << " constraints, " << s.refinement.intervals
+  msg << "refined by the NLP (" << to_string(w.transcription.mode) << " constraints, " << s.refinement.intervals
       << " intervals, route " << w.nlp.route << "): " << w.nlp.message;
+  if (s.refinement.hard_fallback) {
+    const StartResult& soft = s.refinement.starts[s.refinement.soft_winner];
+    msg << "; the soft optimum (J = " << soft.verification.J << ") broke the tolerance ("
+        << soft.verification.constraints.describe(problem.group) << "), so the hard problem was solved from it";
+  }
   if (!w.verification.consistent()) {
     s.status = SolutionStatus::kUnverified;
     msg << "; the independent simulation differs";
@@ -188,8 +195,11 @@ Solution solve(const Problem& problem, Method method, const SomaProgress& progre
     }
     s.refinement = refine_candidates(problem, candidates, problem.refine, stop);
     s.refinement.routes_seen = routes_seen;
+    // The default run keeps the constraints: a soft winner beyond the tolerance goes on to the hard problem.
+    hard_from_soft(problem, s.refinement, stop);
     if (s.refinement.winner >= 0) adopt_refined(problem, s);
-    if (s.refined && s.status == SolutionStatus::kLocallyOptimal && wants_extremal(problem, method) && !(stop && stop())) {
+    if (s.refined && s.status == SolutionStatus::kLocallyOptimal && !s.refinement.hard_fallback &&
+        wants_extremal(problem, method) && !(stop && stop())) {
       IndirectShootingSettings is;
       is.epsilon = problem.refine.extremal_epsilon;
       is.intervals = problem.refine.extremal_intervals;

@@ -17,6 +17,7 @@ add_executable(ocp_group_tests
   test_batch_kernel.cpp
   test_cli.cpp
   test_refinement.cpp
+  test_hard_refinement.cpp
   test_extremal_stage.cpp
   test_validation.cpp
   test_hostile_input.cpp

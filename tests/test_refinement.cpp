@@ -13,6 +13,7 @@
 #include "ocp_group/refinement/nlp_solver.hpp"
 #include "ocp_group/search/route_class.hpp"
 #include "ocp_group/refinement/refinement_stage.hpp"
+#include "ocp_group/refinement/hard_refinement.hpp"
 #include "ocp_group/evaluation/verification.hpp"
 #include "test_helpers.hpp"
 
@@ -35,13 +36,29 @@ Eigen::VectorXd active_point(const ShootingTranscription& tr, unsigned seed) {
   return z;
 }
 
-Problem paper_with(ConstraintMode mode, int intervals) {
+Problem paper_with(ConstraintMode mode, int intervals, bool check_points = false) {
   Problem p = paper_problem();
   p.refine.transcription.mode = mode;
   p.refine.transcription.intervals = intervals;
   p.refine.transcription.margin = mode == ConstraintMode::kHard ? 0.05 : 0.0;
+  if (check_points) {
+    // Extra rows: two constraints sharing one fraction (one integration), an obstacle and the pair
+    // (the last constraint) elsewhere, and two points of one interval.
+    const int pair = 2 * static_cast<int>(p.group.obstacles().size());
+    p.refine.transcription.check_points = {{0, 0.25, 0}, {0, 0.25, pair}, {2, 0.1, 1}, {2, 0.8, pair}, {3, 0.6, 0}};
+  }
   return p;
 }
+
+// The variants every derivative test runs: soft, hard, hard with extra check points.
+struct Variant {
+  const char* name;
+  ConstraintMode mode;
+  bool check_points;
+};
+constexpr Variant kVariants[] = {{"soft", ConstraintMode::kSoft, false},
+                                 {"hard", ConstraintMode::kHard, false},
+                                 {"hard with check points", ConstraintMode::kHard, true}};
 
 // Single differential-drive robot, no obstacles: the minimum time is (D + |Δ1| + |Δ2|)/u_max with
 // the turns to and from the line of travel (forward or backward, whichever turns less): with
@@ -60,9 +77,9 @@ double rotate_drive_rotate(double x, double y, double theta0, double theta1, dou
 }  // namespace
 
 TEST_CASE("transcription gradient and Jacobian match central differences", "[refine]") {
-  for (ConstraintMode mode : {ConstraintMode::kSoft, ConstraintMode::kHard}) {
-    DYNAMIC_SECTION(to_string(mode)) {
-      const Problem p = paper_with(mode, 12);
+  for (const Variant& variant : kVariants) {
+    DYNAMIC_SECTION(variant.name) {
+      const Problem p = paper_with(variant.mode, 12, variant.check_points);
       const ShootingTranscription tr(p, p.refine.transcription);
       const Eigen::VectorXd z = active_point(tr, 3);
       double f = 0.0;
@@ -97,9 +114,9 @@ TEST_CASE("transcription gradient and Jacobian match central differences", "[ref
 // The Hessian's per-interval gradients come from the adjoint sweep, the gradient and Jacobian here
 // from forward sensitivities: two independent derivations of the same derivatives.
 TEST_CASE("transcription Hessian matches differences of the Lagrangian gradient", "[refine]") {
-  for (ConstraintMode mode : {ConstraintMode::kSoft, ConstraintMode::kHard}) {
-  DYNAMIC_SECTION(to_string(mode)) {
-  const Problem p = paper_with(mode, 6);
+  for (const Variant& variant : kVariants) {
+  DYNAMIC_SECTION(variant.name) {
+  const Problem p = paper_with(variant.mode, 6, variant.check_points);
   const ShootingTranscription tr(p, p.refine.transcription);
   const Eigen::VectorXd z = active_point(tr, 5);
   Eigen::VectorXd lambda = Eigen::VectorXd::Random(tr.constraint_count());
@@ -192,8 +209,9 @@ TEST_CASE("the paper's direct solution refines into its basin's local optimum, s
         CHECK(s.verification.J == Approx(1.9119).margin(2e-3));
       } else {
         CHECK(s.verification.t_f == Approx(1.9142).margin(3e-3));
-        CHECK(s.verification.min_obstacle_clearance >= 0.0);
-        CHECK(s.verification.min_robot_distance >= p.group.min_distance());
+        // Kept in continuous time to the hard tolerance (hard_refinement.hpp), without a margin.
+        CHECK(s.verification.min_obstacle_clearance >= -kHardClearanceTolerance);
+        CHECK(s.verification.min_robot_distance >= p.group.min_distance() - kHardClearanceTolerance);
       }
     }
   }
@@ -347,6 +365,7 @@ objective: time
   Problem p = load_problem_from_string(yaml, "small-obstacle");
   p.optimizer.threads = 2;
   p.refine.search_generations = 8;
+  p.refine.hard_fallback = false;  // --constraints soft: the soft J alone
   const Solution soft = solve(p, Method::kDirect);
   INFO(soft.FullReport());
   REQUIRE(soft.refined);
@@ -358,8 +377,19 @@ objective: time
   const Solution hard = solve(p, Method::kDirect);
   INFO(hard.FullReport());
   CHECK(hard.status == SolutionStatus::kLocallyOptimal);
-  CHECK(hard.verification.min_obstacle_clearance >= 0.0);
+  CHECK(hard.verification.min_obstacle_clearance >= -kHardClearanceTolerance);
   CHECK(hard.verification.t_f > soft.verification.t_f);
+  // The default run (fallback on) goes on from the soft optimum to the hard problem and keeps it.
+  p.refine.transcription.mode = ConstraintMode::kSoft;
+  p.refine.hard_fallback = true;
+  const Solution fallback = solve(p, Method::kDirect);
+  INFO(fallback.FullReport());
+  CHECK(fallback.refinement.hard_fallback);
+  CHECK(fallback.status == SolutionStatus::kLocallyOptimal);
+  CHECK(fallback.verification.min_obstacle_clearance >= -kHardClearanceTolerance);
+  CHECK(fallback.verification.t_f == Approx(hard.verification.t_f).margin(1e-3));
+  CHECK(fallback.refinement.soft_winner >= 0);
+  CHECK(fallback.refinement.starts[fallback.refinement.soft_winner].verification.constraints.violated());
 }
 
 TEST_CASE("data/three_robot_crossing.yaml: three robots cross without touching, near their bound", "[refine][data]") {

@@ -160,6 +160,7 @@ void emit_problem(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "tolerance" << YAML::Value << r.tolerance;
   e << YAML::Key << "max_seconds" << YAML::Value << r.max_seconds;
   e << YAML::Key << "margin_rounds" << YAML::Value << r.margin_rounds;
+  e << YAML::Key << "hard_fallback" << YAML::Value << r.hard_fallback;
   e << YAML::Key << "extremal" << YAML::Value << to_string(r.extremal);
   e << YAML::Key << "extremal_epsilon" << YAML::Value << r.extremal_epsilon;
   e << YAML::Key << "extremal_intervals" << YAML::Value << r.extremal_intervals;
@@ -197,6 +198,22 @@ void emit_refinement(YAML::Emitter& e, const Solution& s) {
   e << YAML::Key << "search_J" << YAML::Value << s.search.best_value;
   e << YAML::Key << "refined_J" << YAML::Value << (r.winner >= 0 ? r.starts[r.winner].verification.J : s.search.best_value);
   e << YAML::Key << "seconds" << YAML::Value << r.seconds;
+  if (r.mode == ConstraintMode::kHard || r.hard_fallback) {
+    if (r.hard_fallback) {
+      // The default run went on from the soft winner, which broke the tolerance, to the hard problem.
+      e << YAML::Key << "hard_fallback" << YAML::Value << true;
+      e << YAML::Key << "soft_winner" << YAML::Value << r.soft_winner;
+    }
+    // The hard stage's cost: the hard solves of every finalist (coarse, full grid, check-point rounds).
+    double hard_seconds = 0.0;
+    int failures = 0;
+    for (const StartResult& st : r.starts) {
+      hard_seconds += st.hard_seconds;
+      failures += st.restoration_failures;
+    }
+    e << YAML::Key << "hard_seconds" << YAML::Value << hard_seconds;
+    e << YAML::Key << "restoration_failures" << YAML::Value << failures;
+  }
   e << YAML::Key << "starts" << YAML::Value << YAML::BeginSeq;
   for (const StartResult& st : r.starts) {
     e << YAML::Flow << YAML::BeginMap;
@@ -223,7 +240,13 @@ void emit_refinement(YAML::Emitter& e, const Solution& s) {
       number(e, st.verification.min_obstacle_clearance);
       e << YAML::Key << "min_robot_distance" << YAML::Value;
       number(e, st.verification.min_robot_distance);
-      if (r.mode == ConstraintMode::kHard) e << YAML::Key << "margin" << YAML::Value << st.nlp.margin;
+      if (st.transcription.mode == ConstraintMode::kHard) {
+        e << YAML::Key << "margin" << YAML::Value << st.nlp.margin;
+        e << YAML::Key << "check_points" << YAML::Value << st.check_points;
+        e << YAML::Key << "hard_rounds" << YAML::Value << st.hard_rounds;
+        e << YAML::Key << "hard_seconds" << YAML::Value << st.hard_seconds;
+        e << YAML::Key << "restoration_failures" << YAML::Value << st.restoration_failures;
+      }
       e << YAML::Key << "feasible" << YAML::Value << st.feasible;
     }
     e << YAML::EndMap;

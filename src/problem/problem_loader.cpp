@@ -220,7 +220,7 @@ void fail_if_invalid(const Entry& section, const Settings& settings) {
 
 void read_refine(const Entry& e, RefineSettings& r) {
   e.expect_map({"enabled", "constraints", "intervals", "substeps", "margin", "starts", "geometric_starts",
-                "search_generations", "screen_intervals", "finalists", "finalist_gap", "max_iterations", "tolerance", "max_seconds", "margin_rounds", "extremal",
+                "search_generations", "screen_intervals", "finalists", "finalist_gap", "max_iterations", "tolerance", "max_seconds", "margin_rounds", "hard_fallback", "extremal",
                 "extremal_epsilon", "extremal_intervals", "extremal_substeps"});
   auto flag = [&](const char* key, bool& out) {
     if (!e[key].defined()) return;
@@ -233,7 +233,10 @@ void read_refine(const Entry& e, RefineSettings& r) {
   flag("geometric_starts", r.geometric_starts);
   if (e["constraints"].defined()) {
     const Entry c = e.required("constraints");
-    if (c.text() == "soft") r.transcription.mode = ConstraintMode::kSoft;
+    if (c.text() == "soft") {
+      r.transcription.mode = ConstraintMode::kSoft;
+      r.hard_fallback = false;  // soft asked for: the soft J, whatever its clearances
+    }
     else if (c.text() == "hard") r.transcription.mode = ConstraintMode::kHard;
     else c.fail("unknown constraints '" + c.text() + "'; allowed: soft, hard");
   }
@@ -259,6 +262,7 @@ void read_refine(const Entry& e, RefineSettings& r) {
   e.optional("tolerance", r.tolerance);
   e.optional("max_seconds", r.max_seconds);
   e.optional("margin_rounds", r.margin_rounds);
+  flag("hard_fallback", r.hard_fallback);
   fail_if_invalid(e, r);
 }
 

@@ -301,9 +301,9 @@ NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::Ve
     opt->SetIntegerValue("max_iter", settings.max_iterations);
     opt->SetNumericValue("tol", settings.tolerance);
     opt->SetNumericValue("max_cpu_time", settings.max_seconds);
-    if (kind == StartKind::kWarm) {
+    if (kind == StartKind::kWarm || kind == StartKind::kHot) {
       opt->SetStringValue("mu_strategy", "monotone");
-      opt->SetNumericValue("mu_init", 1e-3);
+      opt->SetNumericValue("mu_init", kind == StartKind::kHot ? 1e-6 : 1e-3);
     } else {
       opt->SetStringValue("mu_strategy", "adaptive");
     }

@@ -1,5 +1,7 @@
 #include "ocp_group/refinement/refinement_stage.hpp"
 
+#include "ocp_group/refinement/hard_refinement.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -75,21 +77,6 @@ StartResult solve_verified(const Problem& p, const StartGuess& candidate, const 
   out.reached = reached && out.nlp.converged;
   // Soft: the penalties may trade a little clearance for time, within the problem's tolerance.
   out.feasible = reached && (ts.mode == ConstraintMode::kSoft ? !v.constraints.violated() : worst_violation(p, v) <= 0.0);
-  return out;
-}
-
-// Hard mode: while the continuous trajectory dips between the checked points, ask for more room
-// and solve again from where the last solve ended.
-StartResult push_out(const Problem& p, const StartGuess& candidate, StartResult out,
-                      const RefineSettings& settings, WorkerPool* pool, const StopRequest& stop) {
-  for (int round = 0; round < settings.margin_rounds && !out.feasible && !(stop && stop()); ++round) {
-    const Verification& v = out.verification;
-    if (!(v.simulated && v.terminal_error < p.cost.epsilon && out.nlp.converged)) break;
-    TranscriptionSettings ts = out.transcription;
-    ts.margin += 1.1 * worst_violation(p, v);
-    const Eigen::VectorXd last = out.nlp.z;
-    out = solve_verified(p, candidate, ts, [&](const ShootingTranscription&) { return last; }, settings, pool, stop);
-  }
   return out;
 }
 
@@ -311,33 +298,20 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
     NlpSolution screened = std::move(report.starts[i].screen);
     TranscriptionSettings ts = around(settings.transcription, from[i].trajectory);
     WarmStart warm;  // empty: cold, from the candidate's trajectory
+    double hard_seconds = 0.0;
+    int restoration_failures = 0;
     if (screened.converged) {
       const ShootingTranscription& coarse = *screened_on[i];
       Eigen::VectorXd zc = screened.z;
-      if (hard) {
-        // The hard problem on the coarse grid first, from the soft solution (a short warm solve),
-        // so the full grid starts inside the hard problem's basin.
-        TranscriptionSettings hard_coarse = coarse.settings();
-        hard_coarse.mode = ConstraintMode::kHard;
-        hard_coarse.margin = settings.transcription.margin;
-        ShootingTranscription tr(problem, hard_coarse);
-        tr.use_pool(&pool);
-        const NlpSolution h = solve_transcription(tr, zc, settings, stop, StartKind::kWarm);
-        if (h.converged && h.z.size() == zc.size()) {
-          zc = h.z;
-          // Between two checked points a trajectory that follows a boundary cuts its chord's sagitta,
-          // ∝ (speed·spacing)²: the coarse solution's dip, scaled by the grids' squared ratio, is the
-          // margin the full grid needs, which saves the rounds of push_out.
-          const Evaluation e = reached_evaluation(problem, h.t_f, 0.0, 0.0);
-          const Verification v = verify_controls(problem, *recorded_controls(trajectory_of(tr, zc)), e);
-          const double ratio = static_cast<double>(screen_intervals) / settings.transcription.intervals;
-          if (v.simulated) ts.margin += 1.1 * worst_violation(problem, v) * ratio * ratio;
-        }
-      }
+      if (hard) zc = hard_coarse_start(problem, coarse, zc, settings, &pool, stop, &hard_seconds, &restoration_failures);
       warm = [on = screened_on[i].get(), zc](const ShootingTranscription& fine) { return prolong(*on, zc, fine); };
     }
     StartResult r = solve_verified(problem, from[i], ts, warm, settings, &pool, stop);
-    if (hard && !r.feasible) r = push_out(problem, from[i], std::move(r), settings, &pool, stop);
+    if (hard) {
+      r.hard_seconds = hard_seconds;
+      r.restoration_failures = restoration_failures;
+      r = tighten_hard(problem, from[i], std::move(r), settings, &pool, stop);
+    }
     r.screen = std::move(screened);
     r.finalist = true;
     any_feasible = any_feasible || r.feasible;

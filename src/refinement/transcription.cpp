@@ -1,5 +1,7 @@
 #include "ocp_group/refinement/transcription.hpp"
 
+#include "transcription_buffers.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -18,29 +20,22 @@ bool TranscriptionSettings::IsValid(std::string* why) const {
   if (!(margin >= 0.0 && std::isfinite(margin))) err << "margin must be finite and >= 0, got " << margin << "; ";
   if (!(t_f_lower > 0.0 && t_f_lower < t_f_upper && std::isfinite(t_f_upper)))
     err << "final-time bounds must satisfy 0 < lower < upper < inf, got [" << t_f_lower << ", " << t_f_upper << "]; ";
+  for (std::size_t i = 0; i < check_points.size(); ++i) {
+    const CheckPoint& c = check_points[i];
+    if (c.interval < 0 || c.interval >= intervals || !(c.fraction > 0.0 && c.fraction < 1.0) || c.constraint < 0) {
+      err << "check point " << i << " must have an interval in [0, " << intervals << "), a fraction in (0, 1) and a "
+          << "constraint >= 0; ";
+      break;
+    }
+    if (i > 0 && c < check_points[i - 1]) {
+      err << "check points must be sorted; ";
+      break;
+    }
+  }
   const std::string s = err.str();
   if (why) *why = s.empty() ? "" : s.substr(0, s.size() - 2);
   return s.empty();
 }
-
-// Sensitivities of one robot's state with respect to its interval parameters
-// p = [X_k^j (n_j), U_k^j (m_j), t_f]: an n_j × (n_j + m_j + 1) matrix.
-struct RobotSensitivity {
-  Eigen::VectorXd x;
-  Eigen::MatrixXd D;
-};
-
-// One thread's stage buffers for propagate().
-struct StageBuffers {
-  std::vector<RobotSensitivity> cur, stage;
-  std::vector<Eigen::VectorXd> k_prev, k_sum;
-  std::vector<Eigen::MatrixXd> dk_prev, dk_sum;
-  Eigen::MatrixXd A, B;
-  Eigen::VectorXd group_state, penalty_grad;
-  StageBuffers(int robots, int n)
-      : cur(robots), stage(robots), k_prev(robots), k_sum(robots), dk_prev(robots), dk_sum(robots),
-        group_state(Eigen::VectorXd::Zero(n)) {}
-};
 
 struct ShootingTranscription::Work {
   // Per interval k: the end state, the midpoint state (hard mode) and their sensitivities per robot;
@@ -48,6 +43,7 @@ struct ShootingTranscription::Work {
   // [X_k (n), U_k (m), t_f]; whether its numbers stayed finite. Each interval's slots are written by
   // one thread only.
   std::vector<std::vector<RobotSensitivity>> end, mid;
+  std::vector<std::vector<RobotSensitivity>> extra;  // per check point (hard mode)
   std::vector<double> obstacle_integral, collision_integral;
   std::vector<Eigen::VectorXd> penalty_gradient;
   std::vector<char> finite;
@@ -66,15 +62,28 @@ ShootingTranscription::ShootingTranscription(const Problem& problem, const Trans
   N_ = settings_.intervals;
   n_ = problem_.group.state_size();
   m_ = problem_.group.control_size();
+  const Group& g = problem_.group;
+  rows_.defects = 0;
+  rows_.terminal = N_ * n_;
+  rows_.nodes = rows_.terminal + n_;
+  if (settings_.mode == ConstraintMode::kHard) {
+    rows_.per_point = g.robot_count() * static_cast<int>(g.obstacles().size()) + static_cast<int>(g.pairs().size());
+    rows_.midpoints = rows_.nodes + (N_ - 1) * rows_.per_point;
+    rows_.extras = rows_.midpoints + N_ * rows_.per_point;
+    rows_.count = rows_.extras + static_cast<int>(settings_.check_points.size());
+  } else {
+    rows_.midpoints = rows_.extras = rows_.count = rows_.nodes;
+  }
+  checks_of_.assign(N_, {});
+  if (settings_.mode == ConstraintMode::kHard)
+    for (std::size_t i = 0; i < settings_.check_points.size(); ++i) {
+      const CheckPoint& c = settings_.check_points[i];
+      if (c.constraint >= rows_.per_point)
+        throw std::invalid_argument("invalid transcription settings: check point constraint out of range");
+      checks_of_[c.interval].push_back(static_cast<int>(i));
+    }
   evaluate(Eigen::VectorXd::Zero(variable_count()), nullptr, nullptr, nullptr, nullptr);  // builds structure_
   build_hessian_structure();
-}
-
-int ShootingTranscription::inequality_count() const {
-  if (settings_.mode == ConstraintMode::kSoft) return 0;
-  const Group& g = problem_.group;
-  const int per_point = g.robot_count() * static_cast<int>(g.obstacles().size()) + static_cast<int>(g.pairs().size());
-  return (2 * N_ - 1) * per_point;
 }
 
 void ShootingTranscription::bounds(Eigen::VectorXd& zl, Eigen::VectorXd& zu, Eigen::VectorXd& gl,
@@ -188,6 +197,67 @@ void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, 
   w.collision_integral[k] = collision_sum;
 }
 
+void ShootingTranscription::probe(const Eigen::VectorXd& z, int k, double theta, StageBuffers& buf, bool sens,
+                                  std::vector<RobotSensitivity>& out) const {
+  const Group& g = problem_.group;
+  const int R = g.robot_count(), S = settings_.substeps;
+  const double dh = theta / (N_ * S);  // ∂h/∂t_f
+  const double h = z[time_index()] * dh;
+  const double stage_c[4] = {0.0, 0.5, 0.5, 1.0};
+  const double stage_w[4] = {1.0, 2.0, 2.0, 1.0};
+  out.resize(R);
+  for (int j = 0; j < R; ++j) {
+    const int nj = g.robot(j).model->state_size(), mj = g.robot(j).model->control_size();
+    out[j].x = z.segment(state_index(k) + g.state_offset(j), nj);
+    out[j].D.setZero(nj, nj + mj + 1);
+    out[j].D.leftCols(nj).setIdentity();
+  }
+  for (int sub = 0; sub < S; ++sub)
+    for (int j = 0; j < R; ++j) {
+      // The robots do not couple without penalties: each robot's RK4 step alone.
+      const RobotModel& model = *g.robot(j).model;
+      const int nj = model.state_size(), mj = model.control_size();
+      const double* u = z.data() + control_index(k) + g.control_offset(j);
+      buf.k_sum[j].setZero(nj);
+      if (sens) buf.dk_sum[j].setZero(nj, nj + mj + 1);
+      for (int s = 0; s < 4; ++s) {
+        RobotSensitivity& st = buf.stage[j];
+        st.x = out[j].x;
+        if (sens) st.D = out[j].D;
+        if (s > 0) {
+          st.x += stage_c[s] * h * buf.k_prev[j];
+          if (sens) {
+            st.D += stage_c[s] * h * buf.dk_prev[j];
+            st.D.col(st.D.cols() - 1) += stage_c[s] * dh * buf.k_prev[j];
+          }
+        }
+        buf.k_prev[j].resize(nj);
+        model.dynamics(st.x.data(), u, buf.k_prev[j].data());
+        if (sens) {
+          model.jacobians(st.x.data(), u, buf.A, buf.B);
+          buf.dk_prev[j].noalias() = buf.A * st.D;
+          buf.dk_prev[j].middleCols(nj, mj) += buf.B;
+        }
+        buf.k_sum[j] += stage_w[s] * buf.k_prev[j];
+        if (sens) buf.dk_sum[j] += stage_w[s] * buf.dk_prev[j];
+      }
+      out[j].x += (h / 6.0) * buf.k_sum[j];
+      if (sens) {
+        out[j].D += (h / 6.0) * buf.dk_sum[j];
+        out[j].D.col(out[j].D.cols() - 1) += (dh / 6.0) * buf.k_sum[j];
+      }
+    }
+}
+
+void ShootingTranscription::state_at(const Eigen::VectorXd& z, int k, double theta, Eigen::VectorXd& x) const {
+  const Group& g = problem_.group;
+  StageBuffers buf(g.robot_count(), n_);
+  std::vector<RobotSensitivity> states;
+  probe(z, k, theta, buf, false, states);
+  x.resize(n_);
+  for (int j = 0; j < g.robot_count(); ++j) x.segment(g.state_offset(j), states[j].x.size()) = states[j].x;
+}
+
 bool ShootingTranscription::evaluate(const Eigen::VectorXd& z, double* objective, Eigen::VectorXd* gradient,
                                      Eigen::VectorXd* gvec, std::vector<double>* jac) const {
   const Group& g = problem_.group;
@@ -195,11 +265,24 @@ bool ShootingTranscription::evaluate(const Eigen::VectorXd& z, double* objective
   const bool build_structure = structure_.empty();
   const bool sens = gradient || jac || build_structure;
   Work w(N_, R, n_, workers());
-  for_each_interval([&](int k, int worker) { propagate(z, k, w, w.buffers[worker], sens); });
+  const bool soft = settings_.mode == ConstraintMode::kSoft;
+  if (!soft) w.extra.resize(settings_.check_points.size());
+  for_each_interval([&](int k, int worker) {
+    propagate(z, k, w, w.buffers[worker], sens);
+    if (!soft)
+      for (int i : checks_of_[k]) {
+        // Points of one interval at one fraction share one integration.
+        const int first = i > 0 && settings_.check_points[i - 1].interval == k &&
+                                  settings_.check_points[i - 1].fraction == settings_.check_points[i].fraction
+                              ? i - 1
+                              : -1;
+        if (first >= 0) w.extra[i] = w.extra[first];
+        else probe(z, k, settings_.check_points[i].fraction, w.buffers[worker], sens, w.extra[i]);
+      }
+  });
   bool finite = w.all_finite();
 
   const double a = problem_.cost.a, b = problem_.cost.b;
-  const bool soft = settings_.mode == ConstraintMode::kSoft;
   if (objective) {
     double J = z[time_index()];
     if (soft)
@@ -261,48 +344,56 @@ bool ShootingTranscription::evaluate(const Eigen::VectorXd& z, double* objective
       if (dy) *dy = s.D.row(model.position_y_index());
       return Eigen::Vector2d(s.x[model.position_x_index()], s.x[model.position_y_index()]);
     };
-    // A point is node k (states only) or the midpoint of interval k (through its sensitivities).
-    auto point_rows = [&](int k, bool midpoint) {
-      std::vector<RobotSensitivity> node;
-      const std::vector<RobotSensitivity>* states = midpoint ? &w.mid[k] : nullptr;
-      if (!midpoint) {
-        node.resize(R);
-        for (int j = 0; j < R; ++j) {
-          const RobotModel& model = *g.robot(j).model;
-          const int nj = model.state_size(), mj = model.control_size();
-          node[j].x = z.segment(state_index(k) + g.state_offset(j), nj);
-          node[j].D.setZero(nj, nj + mj + 1);
-          node[j].D.leftCols(nj).setIdentity();
-        }
-        states = &node;
-      }
+    // Node k's states (no sensitivities but the identity).
+    auto node_states = [&](int k) {
+      std::vector<RobotSensitivity> node(R);
       for (int j = 0; j < R; ++j) {
-        Eigen::RowVectorXd dx, dy;
-        const Eigen::Vector2d p = pos((*states)[j], j, &dx, &dy);
-        for (const CircularObstacle& o : g.obstacles()) {
-          const double ex = p.x() - o.x, ey = p.y() - o.y, r = o.radius + margin;
-          if (gvec) (*gvec)[row] = ex * ex + ey * ey - r * r;
-          const Eigen::RowVectorXd d = 2.0 * ex * dx + 2.0 * ey * dy;
-          robot_params(row, k, j, d);
-          if (midpoint) entry(row, time_index(), d[d.size() - 1]);
-          ++row;
-        }
+        const RobotModel& model = *g.robot(j).model;
+        const int nj = model.state_size(), mj = model.control_size();
+        node[j].x = z.segment(state_index(k) + g.state_offset(j), nj);
+        node[j].D.setZero(nj, nj + mj + 1);
+        node[j].D.leftCols(nj).setIdentity();
       }
-      for (const auto& [j, l] : g.pairs()) {
+      return node;
+    };
+    const int O = static_cast<int>(g.obstacles().size());
+    // Constraint c (robot j's obstacle o at j·O + o, then the pairs) of interval k's parameters at
+    // `states`; `inside`: a point inside the interval (it depends on t_f too).
+    auto constraint_row = [&](int k, const std::vector<RobotSensitivity>& states, int c, bool inside) {
+      if (c < R * O) {
+        const int j = c / O;
+        const CircularObstacle& o = g.obstacles()[c % O];
+        Eigen::RowVectorXd dx, dy;
+        const Eigen::Vector2d p = pos(states[j], j, &dx, &dy);
+        const double ex = p.x() - o.x, ey = p.y() - o.y, r = o.radius + margin;
+        if (gvec) (*gvec)[row] = ex * ex + ey * ey - r * r;
+        const Eigen::RowVectorXd d = 2.0 * ex * dx + 2.0 * ey * dy;
+        robot_params(row, k, j, d);
+        if (inside) entry(row, time_index(), d[d.size() - 1]);
+      } else {
+        const auto [j, l] = g.pairs()[c - R * O];
         Eigen::RowVectorXd djx, djy, dlx, dly;
-        const Eigen::Vector2d pj = pos((*states)[j], j, &djx, &djy), pl = pos((*states)[l], l, &dlx, &dly);
+        const Eigen::Vector2d pj = pos(states[j], j, &djx, &djy), pl = pos(states[l], l, &dlx, &dly);
         const double ex = pj.x() - pl.x(), ey = pj.y() - pl.y(), r = g.min_distance() + margin;
         if (gvec) (*gvec)[row] = ex * ex + ey * ey - r * r;
         const Eigen::RowVectorXd dj = 2.0 * ex * djx + 2.0 * ey * djy;
         const Eigen::RowVectorXd dl = -2.0 * ex * dlx - 2.0 * ey * dly;
         robot_params(row, k, j, dj);
         robot_params(row, k, l, dl);
-        if (midpoint) entry(row, time_index(), dj[dj.size() - 1] + dl[dl.size() - 1]);
-        ++row;
+        if (inside) entry(row, time_index(), dj[dj.size() - 1] + dl[dl.size() - 1]);
       }
+      ++row;
     };
-    for (int k = 1; k < N_; ++k) point_rows(k, false);
-    for (int k = 0; k < N_; ++k) point_rows(k, true);
+    for (int k = 1; k < N_; ++k) {
+      const std::vector<RobotSensitivity> node = node_states(k);
+      for (int c = 0; c < rows_.per_point; ++c) constraint_row(k, node, c, false);
+    }
+    for (int k = 0; k < N_; ++k)
+      for (int c = 0; c < rows_.per_point; ++c) constraint_row(k, w.mid[k], c, true);
+    for (std::size_t i = 0; i < settings_.check_points.size(); ++i) {
+      const CheckPoint& cp = settings_.check_points[i];
+      constraint_row(cp.interval, w.extra[i], cp.constraint, true);
+    }
   }
   if (gvec && !gvec->allFinite()) finite = false;
   return finite;

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "ocp_group/refinement/transcription.hpp"
+#include "transcription_buffers.hpp"
 
 namespace ocp_group {
 
@@ -25,11 +26,13 @@ struct AdjointBuffers {
   std::vector<Eigen::VectorXd> k_tape;
   std::vector<Eigen::MatrixXd> A_tape, B_tape;
   Eigen::MatrixXd A, B;
+  StageBuffers probe;                       // the extra check points' integrations
+  std::vector<RobotSensitivity> probe_states;
   AdjointBuffers(int n, int m, int substeps, int robots)
       : x(substeps + 1, Eigen::VectorXd(n)), xi(4 * substeps, Eigen::VectorXd(n)), k(4 * substeps, Eigen::VectorXd(n)),
         grad(4 * substeps, Eigen::VectorXd(n)), P(4 * substeps, 0.0), x_bar(n), sub_bar(n), xi_bar(n), u_bar(m),
         k_bar(4, Eigen::VectorXd(n)), k_tape(4 * substeps * robots), A_tape(4 * substeps * robots),
-        B_tape(4 * substeps * robots) {}
+        B_tape(4 * substeps * robots), probe(robots, n) {}
 };
 
 // Which model calls a local gradient makes: all (kAll), all and taped (kRecord), or only
@@ -117,13 +120,10 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
   for (int i = 0; i < n_; ++i) b.x_bar[i] = -lambda[k * n_ + i];
   b.u_bar.setZero();
   double h_bar = 0.0;
-  const int O = static_cast<int>(g.obstacles().size());
-  const int per_point = R * O + static_cast<int>(g.pairs().size());
   for (int i = S - 1; i >= 0; --i) {
     if (!soft && i + 1 == S / 2) {
       // The midpoint rows λ·(‖p − o‖² − r²) and λ·(‖p_j − p_l‖² − d²) at x^{S/2}.
-      const int base = N_ * n_ + n_ + (N_ - 1) * per_point + k * per_point;
-      add_point_rows_gradient(g, b.x[S / 2].data(), lambda + base, b.x_bar.data());
+      add_point_rows_gradient(g, b.x[S / 2].data(), lambda + rows_.midpoint_row(k), b.x_bar.data());
     }
     // xⁱ⁺¹ = xⁱ + h/6·Σ w_s k_s
     b.sub_bar = b.x_bar;
@@ -171,9 +171,47 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
   out[n_ + m_] = h_bar * dh;
   if (soft) return;
   // Node rows of node k (interior nodes only): functions of X_k.
-  if (k >= 1 && k <= N_ - 1) {
-    const int base = N_ * n_ + n_ + (k - 1) * per_point;
-    add_point_rows_gradient(g, z.data() + state_index(k), lambda + base, out.data());
+  if (k >= 1 && k <= N_ - 1) add_point_rows_gradient(g, z.data() + state_index(k), lambda + rows_.node_row(k), out.data());
+  add_check_point_gradient(z, k, lambda, b.probe, b.probe_states, out);
+}
+
+void ShootingTranscription::add_check_point_gradient(const Eigen::VectorXd& z, int k, const double* lambda,
+                                                     StageBuffers& buf, std::vector<RobotSensitivity>& states,
+                                                     Eigen::VectorXd& out) const {
+  const Group& g = problem_.group;
+  const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
+  const std::vector<CheckPoint>& points = settings_.check_points;
+  for (int i : checks_of_[k]) {
+    const CheckPoint& cp = points[i];
+    // Points of one interval at one fraction share one integration (they are consecutive).
+    if (!(i > 0 && points[i - 1].interval == k && points[i - 1].fraction == cp.fraction))
+      probe(z, k, cp.fraction, buf, true, states);
+    const double lam = lambda[rows_.extra_row(i)];
+    // λ·∂g/∂(p_x, p_y) of robot j through its sensitivities to the interval's parameters.
+    auto add = [&](int j, double gx, double gy) {
+      const RobotModel& model = *g.robot(j).model;
+      const int nj = model.state_size(), mj = model.control_size();
+      const Eigen::RowVectorXd d =
+          lam * (gx * states[j].D.row(model.position_x_index()) + gy * states[j].D.row(model.position_y_index()));
+      out.segment(g.state_offset(j), nj) += d.head(nj).transpose();
+      out.segment(n_ + g.control_offset(j), mj) += d.segment(nj, mj).transpose();
+      out[n_ + m_] += d[nj + mj];
+    };
+    auto position = [&](int j) {
+      const RobotModel& model = *g.robot(j).model;
+      return Eigen::Vector2d(states[j].x[model.position_x_index()], states[j].x[model.position_y_index()]);
+    };
+    if (cp.constraint < R * O) {
+      const int j = cp.constraint / O;
+      const CircularObstacle& o = g.obstacles()[cp.constraint % O];
+      const Eigen::Vector2d p = position(j);
+      add(j, 2.0 * (p.x() - o.x), 2.0 * (p.y() - o.y));
+    } else {
+      const auto [j, l] = g.pairs()[cp.constraint - R * O];
+      const Eigen::Vector2d e = position(j) - position(l);
+      add(j, 2.0 * e.x(), 2.0 * e.y());
+      add(l, -2.0 * e.x(), -2.0 * e.y());
+    }
   }
 }
 

@@ -1,8 +1,10 @@
 #pragma once
 // Settings of the refinement stage (refinement.hpp) and of its transcription
 // (shooting_transcription.hpp), kept apart so that Problem can hold them.
+#include <compare>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace ocp_group {
 
@@ -12,6 +14,16 @@ using StopRequest = std::function<bool()>;
 enum class ConstraintMode { kSoft, kHard };
 const char* to_string(ConstraintMode mode);
 
+// Hard mode: one constraint checked at one more point of one interval, beyond the nodes and
+// midpoints (which check every constraint): the interval, the fraction θ ∈ (0, 1) of it, and the
+// constraint, numbered as a point's rows are (robot j's obstacle o at j·O + o, then the pairs).
+struct CheckPoint {
+  int interval = 0;
+  double fraction = 0.5;
+  int constraint = 0;
+  auto operator<=>(const CheckPoint&) const = default;
+};
+
 struct TranscriptionSettings {
   int intervals = 80;        // N
   int substeps = 2;          // RK4 steps per interval (even: the midpoint is a substep boundary)
@@ -19,6 +31,9 @@ struct TranscriptionSettings {
   double margin = 0.0;       // hard mode: required clearance beyond r_i and d
   double t_f_lower = 1e-3;   // bounds of the final time
   double t_f_upper = 1e3;
+  // Hard mode: extra check points, sorted, where the continuous trajectory dips between the nodes
+  // and midpoints (hard_refinement.hpp adds them); empty by default.
+  std::vector<CheckPoint> check_points;
 
   bool IsValid(std::string* why) const;
 };
@@ -48,6 +63,10 @@ struct RefineSettings {
   // Hard mode: when the verified clearance is negative, the margin grows by the violation (plus the
   // current margin) and the start is solved again, at most this many times.
   int margin_rounds = 3;
+  // Soft mode: when the soft winner breaks the constraint tolerance, go on to the hard problem from
+  // it and adopt that if it keeps the constraints (hard_refinement.hpp). An explicit
+  // `--constraints soft` (or `constraints: soft` in the file) turns it off: the paper's soft J alone.
+  bool hard_fallback = true;
   // The indirect stage (soft constraints only): smoothing ε of the control law, shooting arcs M.
   ExtremalUse extremal = ExtremalUse::kAuto;
   double extremal_epsilon = 1e-3;

@@ -43,7 +43,9 @@ struct NlpSolution {
 // barrier small and decreases it monotonically, so the first iterations do not push the point
 // back into the interior, away from the constraints it already touches, and then spend a hundred
 // iterations coming back (measured on the hard problem: 230 iterations cold, 33–60 warm).
-enum class StartKind { kCold, kWarm };
+// A hot start (z0 the solution of the same grid with a few more rows or a slightly larger margin:
+// hard_refinement.hpp's rounds) starts the barrier smaller still, at 1e-6.
+enum class StartKind { kCold, kWarm, kHot };
 
 // Solves the NLP from z0. `stop` (may be null) is polled every iteration: true ends the solve.
 // IPOPT's linear solver (MUMPS) is not thread-safe, so concurrent calls are serialised inside.

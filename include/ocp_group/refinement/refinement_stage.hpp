@@ -22,6 +22,11 @@ struct StartResult {
   bool reached = false;        // IPOPT converged and the replay reaches the targets
   bool feasible = false;       // reached, and the constraints kept (soft: within the tolerance)
   Trajectory trajectory;       // the NLP's nodes [t, X_k, U_k]
+  // Hard mode (hard_refinement.hpp): the solves that made the replay keep the constraints.
+  int hard_rounds = 0;          // full-grid solves after the first (check points added, or a margin)
+  int check_points = 0;         // extra check points of the final solve
+  int restoration_failures = 0; // hard solves that ended in IPOPT's restoration failure
+  double hard_seconds = 0.0;    // the hard solves' time (coarse and full grid)
 };
 
 struct RefinementReport {
@@ -32,6 +37,10 @@ struct RefinementReport {
   int routes_seen = 0;  // route classes the search's archive held
   std::vector<StartResult> starts;
   int winner = -1;      // index into starts: the best feasible, else the best reached; −1: none reached
+  // Soft mode's fallback (hard_refinement.hpp): the soft winner broke the tolerance and the hard
+  // problem was solved from it (the last start); soft_winner is the soft one's index.
+  bool hard_fallback = false;
+  int soft_winner = -1;
   double seconds = 0.0;
 };
 

@@ -25,11 +25,29 @@ namespace ocp_group {
 struct StageBuffers;
 struct AdjointBuffers;
 struct TapeUse;
+struct RobotSensitivity;
 
 // One sparse constraint-Jacobian entry (row, column), in the order values are written.
 struct JacobianEntry {
   int row = 0;
   int col = 0;
+};
+
+// The order of the constraint rows g, the one owner of it for values, Jacobian and Hessian:
+// defects (N·n), the terminal state (n), then in hard mode a point's rows (every constraint:
+// robot j's obstacle o at j·O + o, then the pairs) at nodes 1…N−1 and at the N midpoints, then
+// one row per extra check point (settings().check_points, in their order).
+struct ConstraintRows {
+  int defects = 0;      // first defect row (0)
+  int terminal = 0;     // first row of X_N = x_f
+  int per_point = 0;    // constraints at a node or midpoint: robots·obstacles + pairs
+  int nodes = 0;        // first row of node 1
+  int midpoints = 0;    // first row of interval 0's midpoint
+  int extras = 0;       // row of check point 0
+  int count = 0;        // all rows
+  int node_row(int k) const { return nodes + (k - 1) * per_point; }
+  int midpoint_row(int k) const { return midpoints + k * per_point; }
+  int extra_row(int i) const { return extras + i; }
 };
 
 class ShootingTranscription {
@@ -41,8 +59,10 @@ class ShootingTranscription {
   const TranscriptionSettings& settings() const { return settings_; }
   int intervals() const { return N_; }
   int variable_count() const { return (N_ + 1) * n_ + N_ * m_ + 1; }
-  int constraint_count() const { return N_ * n_ + n_ + inequality_count(); }
-  int inequality_count() const;  // hard mode: (2N − 1)·(robots·obstacles + pairs); soft: 0
+  int constraint_count() const { return rows_.count; }
+  // hard mode: (2N − 1)·(robots·obstacles + pairs) + the extra check points; soft: 0
+  int inequality_count() const { return rows_.count - rows_.nodes; }
+  const ConstraintRows& rows() const { return rows_; }
 
   int state_index(int k) const { return k * n_; }                    // X_k
   int control_index(int k) const { return (N_ + 1) * n_ + k * m_; }  // U_k
@@ -69,6 +89,10 @@ class ShootingTranscription {
   // results do not depend on the pool: every interval is computed alone and sums run in order.
   void use_pool(WorkerPool* pool) { pool_ = pool; }
 
+  // The group state at fraction θ of interval k: `substeps` RK4 steps of θ·t_f/(N·substeps) from
+  // X_k under U_k (the state at the check point θ), into x (n).
+  void state_at(const Eigen::VectorXd& z, int k, double theta, Eigen::VectorXd& x) const;
+
   // The penalty integrals a∫Σμ²(φ) and b∫Σμ²(χ) of z's discretisation.
   void penalty_integrals(const Eigen::VectorXd& z, double* p_phi, double* p_chi) const;
 
@@ -84,10 +108,19 @@ class ShootingTranscription {
   void local_lagrangian_gradient(const Eigen::VectorXd& z, int k, double sigma, const double* lambda,
                                  AdjointBuffers& b, Eigen::VectorXd& out, const TapeUse& tape) const;
   void build_hessian_structure();
+  // The robots' states at fraction θ of interval k with their sensitivities to the interval's
+  // parameters (as propagate's; no penalties), by `substeps` RK4 steps of θ·t_f/(N·substeps).
+  void probe(const Eigen::VectorXd& z, int k, double theta, StageBuffers& b, bool sensitivities,
+             std::vector<RobotSensitivity>& out) const;
+  // out += ∇ over interval k's local variables of Σ λ_i·g_i over its extra check points.
+  void add_check_point_gradient(const Eigen::VectorXd& z, int k, const double* lambda, StageBuffers& b,
+                                std::vector<RobotSensitivity>& states, Eigen::VectorXd& out) const;
 
   const Problem& problem_;
   TranscriptionSettings settings_;
   int N_, n_, m_;
+  ConstraintRows rows_;
+  std::vector<std::vector<int>> checks_of_;  // per interval: its check points' indices
   std::vector<JacobianEntry> structure_;
   std::vector<JacobianEntry> hessian_structure_;
   std::vector<std::vector<int>> hessian_slots_;  // per interval: lower-triangle local (a ≥ b) → entry

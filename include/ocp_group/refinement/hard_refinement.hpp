@@ -1,0 +1,66 @@
+#pragma once
+// Hard constraints kept in continuous time (issue 22). The transcription checks φ ≤ 0 and χ ≤ 0 at
+// the nodes and interval midpoints only; between them a trajectory that follows a boundary dips by
+// its chord's sagitta. Instead of a blanket margin, the replay's minimum of every constraint over
+// every interval is found, and where it dips the transcription gets extra check points (one row
+// per point and constraint, only there), and the start is solved again warm.
+#include <Eigen/Dense>
+#include <vector>
+
+#include "ocp_group/refinement/refinement_stage.hpp"
+
+namespace ocp_group {
+
+// The verified clearance a hard solution must keep: −1e-5 of the radii and of d at most.
+inline constexpr double kHardClearanceTolerance = 1e-5;
+
+// One constraint's deepest point in one interval of a replay, where it is below its bound.
+struct IntervalDip {
+  int interval = 0;
+  int constraint = 0;       // numbered as CheckPoint::constraint
+  double t = 0.0;           // the time of the minimum
+  double fraction = 0.0;    // of the interval
+  double violation = 0.0;   // required distance − distance (> 0)
+};
+
+// Every (interval, constraint) whose minimum over the replay's samples (rows [t, x, …]) on the grid
+// of `intervals` intervals over [0, t_f] lies more than `threshold` below its bound (radius or d,
+// plus `margin`), its minimum refined by a parabola through the neighbouring samples.
+std::vector<IntervalDip> interval_dips(const Problem& problem, const Trajectory& replay, int intervals, double t_f,
+                                       double margin, double threshold);
+
+// The largest violation of the problem's constraints (margin 0) in a verification: 0 when kept.
+double hard_violation(const Problem& problem, const Verification& v);
+
+// `current` with the constraint of each of `near` checked in its interval and the two beside it at
+// the fractions i/(2·density) (the midpoint is checked already); sorted, each point once.
+std::vector<CheckPoint> densified(const std::vector<CheckPoint>& current, const std::vector<IntervalDip>& near,
+                                  int density, int intervals);
+
+// The soft solution zc of `coarse` converged with the hard constraints on the same grid (a short
+// warm solve), so the full grid starts inside the hard problem's basin; zc itself if that fails.
+// `seconds` and `restoration_failures` (may be null) accumulate its cost.
+Eigen::VectorXd hard_coarse_start(const Problem& problem, const ShootingTranscription& coarse, const Eigen::VectorXd& zc,
+                                  const RefineSettings& settings, WorkerPool* pool, const StopRequest& stop,
+                                  double* seconds = nullptr, int* restoration_failures = nullptr);
+
+// A verified full-grid hard solve `out` made to keep the constraints in continuous time: while its
+// replay dips, check points are added where it dips and the start is solved again from where it
+// ended: first every constraint near its bound at 4 times the density, then the ones still
+// dipping at 16 times; a dip left after them becomes a margin of 1.1× the dip (at most
+// `margin_rounds` more solves). `feasible` then means every verified clearance ≥ −1e-5.
+StartResult tighten_hard(const Problem& problem, const StartGuess& candidate, StartResult out,
+                         const RefineSettings& settings, WorkerPool* pool, const StopRequest& stop);
+
+}  // namespace ocp_group
+
+namespace ocp_group {
+
+// The default run's way to a trajectory that keeps the constraints: when the soft winner of
+// `report` breaks the problem's constraint tolerance (and RefineSettings::hard_fallback is on), the
+// hard problem is solved on its grid from its solution, made to keep the constraints in continuous
+// time (tighten_hard), and appended to report.starts; when it keeps them it becomes the winner
+// (report.hard_fallback, report.soft_winner). Returns whether the hard problem was tried.
+bool hard_from_soft(const Problem& problem, RefinementReport& report, const StopRequest& stop = {});
+
+}  // namespace ocp_group

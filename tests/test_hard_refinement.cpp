@@ -1,0 +1,127 @@
+// Hard constraints in continuous time (hard_refinement.hpp): where a replay dips between the check
+// points, which check points that calls for, and the hard optimum of the paper's problem.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "ocp_group/problem/example_problems.hpp"
+#include "ocp_group/problem/problem_loader.hpp"
+#include "ocp_group/refinement/hard_refinement.hpp"
+#include "ocp_group/solve.hpp"
+#include "test_helpers.hpp"
+
+using namespace ocp_group;
+
+namespace {
+
+const char* kOneObstacle = R"(robots:
+  - name: r1
+    model: differential_drive
+    initial: [0, 0, 0]
+    target: [6, 0, 0]
+    control_lower: [-10, -10]
+    control_upper: [10, 10]
+obstacles:
+  - {center: [3.3, 0.29], radius: 0.3}
+min_distance: 0
+epsilon: 0.01
+epsilon0: 0.1
+weights: {a: 2, b: 2, c: 1}
+objective: time
+)";
+
+}  // namespace
+
+TEST_CASE("interval_dips finds a constraint's minimum inside its interval", "[hard]") {
+  const Problem p = load_problem_from_string(kOneObstacle, "one-obstacle");
+  // A straight pass at 6 m/s, 0.29 from the centre of a radius 0.3 at t = 0.55: 0.01 inside.
+  Trajectory replay;
+  replay.state_size = 3;
+  replay.control_size = 2;
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = i * 1e-3;
+    replay.rows.push_back({t, 6.0 * t, 0.0, 0.0, 6.0, 6.0});
+  }
+  const std::vector<IntervalDip> dips = interval_dips(p, replay, 10, 1.0, 0.0, 1e-6);
+  REQUIRE(dips.size() == 1);
+  CHECK(dips[0].interval == 5);
+  CHECK(dips[0].constraint == 0);
+  CHECK(dips[0].t == Approx(0.55).margin(1e-6));
+  CHECK(dips[0].fraction == Approx(0.5).margin(1e-5));
+  CHECK(dips[0].violation == Approx(0.01).margin(1e-7));
+  // A margin raises the bound, a threshold above the dip hides it.
+  CHECK(interval_dips(p, replay, 10, 1.0, 0.005, 1e-6)[0].violation == Approx(0.015).margin(1e-7));
+  CHECK(interval_dips(p, replay, 10, 1.0, 0.0, 0.02).empty());
+}
+
+TEST_CASE("densified checks a dipping constraint at finer uniform fractions near its interval", "[hard]") {
+  const std::vector<CheckPoint> first = densified({}, {{3, 1, 0.0, 0.4, 1e-3}}, 8, 6);
+  // Intervals 2, 3, 4, fractions i/16 but the midpoint (checked already): 3 × 14.
+  REQUIRE(first.size() == 42);
+  CHECK(std::is_sorted(first.begin(), first.end()));
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    CHECK(first[i].interval == 2 + static_cast<int>(i) / 14);
+    CHECK(first[i].constraint == 1);
+    const int j = static_cast<int>(i) % 14;
+    const int at = j + 1 + (j >= 7);
+    CHECK(first[i].fraction == Approx(at / 16.0).margin(1e-15));
+  }
+  // Twice as fine (i/32): the earlier points among them, nothing twice.
+  const std::vector<CheckPoint> second = densified(first, {{3, 1, 0.0, 0.4, 4e-6}}, 16, 6);
+  CHECK(second.size() == 3 * 30);
+  CHECK(std::is_sorted(second.begin(), second.end()));
+  // The first interval has no left neighbour; another constraint keeps its own points.
+  const std::vector<CheckPoint> both = densified(second, {{0, 0, 0.0, 0.4, 3e-5}}, 2, 6);
+  CHECK(both.size() == 3 * 30 + 2 * 2);
+  CHECK(both.front().interval == 0);
+  TranscriptionSettings ts;
+  ts.mode = ConstraintMode::kHard;
+  ts.intervals = 6;
+  ts.check_points = both;
+  std::string why;
+  CHECK(ts.IsValid(&why));
+  const Problem paper = paper_problem();
+  const ShootingTranscription tr(paper, ts);
+  CHECK(tr.constraint_count() == tr.rows().extras + 94);
+  CHECK(tr.rows().per_point == 2 * static_cast<int>(paper.group.obstacles().size()) + 1);
+  ts.check_points.push_back({5, 1.0, 0});  // fraction 1 is the next node
+  CHECK_FALSE(ts.IsValid(&why));
+}
+
+TEST_CASE("a check point's state is the interval's integration stopped at its fraction", "[hard]") {
+  Problem p = paper_problem();
+  p.refine.transcription.mode = ConstraintMode::kHard;
+  p.refine.transcription.intervals = 8;
+  const ShootingTranscription tr(p, p.refine.transcription);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(tr.variable_count());
+  const int n = p.group.state_size(), m = p.group.control_size();
+  for (int k = 0; k <= 8; ++k) z.segment(tr.state_index(k), n) = p.group.initial_state();
+  for (int k = 0; k < 8; ++k) z.segment(tr.control_index(k), m).setConstant(3.0 + k);
+  z[tr.time_index()] = 2.0;
+  Eigen::VectorXd g, x;
+  REQUIRE(tr.evaluate(z, nullptr, nullptr, &g, nullptr));
+  // At θ → 1 the check point is the end of the interval: the defect row gives it (X_{k+1} − Φ).
+  tr.state_at(z, 2, 1.0 - 1e-12, x);
+  const Eigen::VectorXd end = z.segment(tr.state_index(3), n) - g.segment(2 * n, n);
+  CHECK((x - end).cwiseAbs().maxCoeff() < 1e-9);
+}
+
+TEST_CASE("the paper's problem: hard constraints kept in continuous time at the reference optimum", "[hard][paper]") {
+  Problem p = paper_problem();
+  p.optimizer.threads = 2;
+  p.refine.transcription.mode = ConstraintMode::kHard;
+  if (test::sanitized()) p.refine.search_generations = 16;
+  const Solution s = solve(p, Method::kDirect);
+  INFO(s.FullReport());
+  REQUIRE(s.status == SolutionStatus::kLocallyOptimal);
+  // The reference: IPOPT with the constraints at the nodes and 3 points an interval on N = 400,
+  // 1.7790. This grid (N = 80, piecewise-constant controls) with check points where the replay
+  // dips: 1.78179 (seed 1); with a margin instead of check points it was 1.78937.
+  CHECK(s.verification.t_f <= 1.7825);
+  CHECK(s.verification.t_f >= 1.7770);
+  CHECK(s.verification.min_obstacle_clearance >= -kHardClearanceTolerance);
+  CHECK(s.verification.min_robot_distance >= p.group.min_distance() - kHardClearanceTolerance);
+  const StartResult& w = s.refinement.starts[s.refinement.winner];
+  CHECK(w.transcription.margin == 0.0);  // no blanket margin
+  CHECK(w.check_points > 0);
+}
