@@ -197,16 +197,25 @@ void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, 
   w.collision_integral[k] = collision_sum;
 }
 
+std::pair<int, int> ShootingTranscription::constraint_robots(int c) const {
+  const Group& g = problem_.group;
+  const int O = static_cast<int>(g.obstacles().size()), RO = g.robot_count() * O;
+  if (c < RO) return {c / O, -1};
+  return g.pairs()[c - RO];
+}
+
 void ShootingTranscription::probe(const Eigen::VectorXd& z, int k, double theta, StageBuffers& buf, bool sens,
-                                  std::vector<RobotSensitivity>& out) const {
+                                  std::vector<RobotSensitivity>& out, int ja, int jb) const {
   const Group& g = problem_.group;
   const int R = g.robot_count(), S = settings_.substeps;
   const double dh = theta / (N_ * S);  // ∂h/∂t_f
   const double h = z[time_index()] * dh;
   const double stage_c[4] = {0.0, 0.5, 0.5, 1.0};
   const double stage_w[4] = {1.0, 2.0, 2.0, 1.0};
-  out.resize(R);
+  if (static_cast<int>(out.size()) != R) out.resize(R);
+  const auto wanted = [&](int j) { return (ja < 0 && jb < 0) || j == ja || j == jb; };
   for (int j = 0; j < R; ++j) {
+    if (!wanted(j)) continue;
     const int nj = g.robot(j).model->state_size(), mj = g.robot(j).model->control_size();
     out[j].x = z.segment(state_index(k) + g.state_offset(j), nj);
     out[j].D.setZero(nj, nj + mj + 1);
@@ -215,6 +224,7 @@ void ShootingTranscription::probe(const Eigen::VectorXd& z, int k, double theta,
   for (int sub = 0; sub < S; ++sub)
     for (int j = 0; j < R; ++j) {
       // The robots do not couple without penalties: each robot's RK4 step alone.
+      if (!wanted(j)) continue;
       const RobotModel& model = *g.robot(j).model;
       const int nj = model.state_size(), mj = model.control_size();
       const double* u = z.data() + control_index(k) + g.control_offset(j);
@@ -271,13 +281,9 @@ bool ShootingTranscription::evaluate(const Eigen::VectorXd& z, double* objective
     propagate(z, k, w, w.buffers[worker], sens);
     if (!soft)
       for (int i : checks_of_[k]) {
-        // Points of one interval at one fraction share one integration.
-        const int first = i > 0 && settings_.check_points[i - 1].interval == k &&
-                                  settings_.check_points[i - 1].fraction == settings_.check_points[i].fraction
-                              ? i - 1
-                              : -1;
-        if (first >= 0) w.extra[i] = w.extra[first];
-        else probe(z, k, settings_.check_points[i].fraction, w.buffers[worker], sens, w.extra[i]);
+        // Only the robots of the point's constraint.
+        const auto [ja, jb] = constraint_robots(settings_.check_points[i].constraint);
+        probe(z, k, settings_.check_points[i].fraction, w.buffers[worker], sens, w.extra[i], ja, jb);
       }
   });
   bool finite = w.all_finite();

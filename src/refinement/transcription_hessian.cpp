@@ -172,20 +172,20 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
   if (soft) return;
   // Node rows of node k (interior nodes only): functions of X_k.
   if (k >= 1 && k <= N_ - 1) add_point_rows_gradient(g, z.data() + state_index(k), lambda + rows_.node_row(k), out.data());
-  add_check_point_gradient(z, k, lambda, b.probe, b.probe_states, out);
+  add_check_point_gradient(z, k, lambda, b.probe, b.probe_states, out, tape.mode == TapeUse::kReplay ? tape.robot : -1);
 }
 
 void ShootingTranscription::add_check_point_gradient(const Eigen::VectorXd& z, int k, const double* lambda,
                                                      StageBuffers& buf, std::vector<RobotSensitivity>& states,
-                                                     Eigen::VectorXd& out) const {
+                                                     Eigen::VectorXd& out, int only) const {
   const Group& g = problem_.group;
   const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
   const std::vector<CheckPoint>& points = settings_.check_points;
   for (int i : checks_of_[k]) {
     const CheckPoint& cp = points[i];
-    // Points of one interval at one fraction share one integration (they are consecutive).
-    if (!(i > 0 && points[i - 1].interval == k && points[i - 1].fraction == cp.fraction))
-      probe(z, k, cp.fraction, buf, true, states);
+    const auto [ja, jb] = constraint_robots(cp.constraint);
+    if (only >= 0 && only != ja && only != jb) continue;  // unmoved: the same in both differences
+    probe(z, k, cp.fraction, buf, true, states, ja, jb);
     const double lam = lambda[rows_.extra_row(i)];
     // λ·∂g/∂(p_x, p_y) of robot j through its sensitivities to the interval's parameters.
     auto add = [&](int j, double gx, double gy) {

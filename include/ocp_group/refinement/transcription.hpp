@@ -110,11 +110,17 @@ class ShootingTranscription {
   void build_hessian_structure();
   // The robots' states at fraction θ of interval k with their sensitivities to the interval's
   // parameters (as propagate's; no penalties), by `substeps` RK4 steps of θ·t_f/(N·substeps).
+  // Without penalties the robots do not couple: only robot ja and robot jb (if ≥ 0) are integrated
+  // (both −1: every robot); the other entries of `out` are left as they were.
   void probe(const Eigen::VectorXd& z, int k, double theta, StageBuffers& b, bool sensitivities,
-             std::vector<RobotSensitivity>& out) const;
-  // out += ∇ over interval k's local variables of Σ λ_i·g_i over its extra check points.
+             std::vector<RobotSensitivity>& out, int ja = -1, int jb = -1) const;
+  // The robots check point `constraint` depends on: (j, −1) for robot j's obstacle, (j, l) for a pair.
+  std::pair<int, int> constraint_robots(int constraint) const;
+  // out += ∇ over interval k's local variables of Σ λ_i·g_i over its extra check points; `only`
+  // ≥ 0: the points of robot `only`'s constraints alone (the others do not move in a Hessian column
+  // of that robot's variables, so both differences leave them out).
   void add_check_point_gradient(const Eigen::VectorXd& z, int k, const double* lambda, StageBuffers& b,
-                                std::vector<RobotSensitivity>& states, Eigen::VectorXd& out) const;
+                                std::vector<RobotSensitivity>& states, Eigen::VectorXd& out, int only) const;
 
   const Problem& problem_;
   TranscriptionSettings settings_;
