@@ -113,6 +113,19 @@ void adopt_refined(const Problem& problem, Solution& s) {
     if (!hard)
       msg << "; the soft objective trades this clearance for time at the problem's weights a, b (no start kept "
              "every constraint): raise them, or ask for --constraints hard";
+  } else if (hard && w.reached && !w.feasible) {
+    // Within the problem's tolerance, but not within the hard mode's 1e-5: name the worst.
+    s.status = SolutionStatus::kConstraintsViolated;
+    const ConstraintCheck& c = w.verification.constraints;
+    const double cut = c.obstacle.found ? -c.obstacle.value : 0.0;
+    const double close = c.robots.found ? problem.group.min_distance() - c.robots.value : 0.0;
+    msg << "; hard constraints not kept to " << kHardClearanceTolerance << ": ";
+    if (cut >= close && c.obstacle.found)
+      msg << "robot " << problem.group.robot(c.obstacle.robot).name << " is " << cut << " inside obstacle "
+          << c.obstacle.other << " at t = " << c.obstacle.t << " s";
+    else if (c.robots.found)
+      msg << "robots " << problem.group.robot(c.robots.robot).name << " and " << problem.group.robot(c.robots.other).name
+          << " pass " << close << " closer than d at t = " << c.robots.t << " s";
   } else if (w.nlp.converged) {
     s.status = SolutionStatus::kLocallyOptimal;
     msg << "; locally optimal, targets reached" << (hard ? ", clearances kept" : "") << ", independent simulation agrees";

@@ -131,6 +131,21 @@ TEST_CASE("evaluating a given vector replays the paper's direct vector through t
   }
 }
 
+TEST_CASE("--clearance-tolerance sets the verification's tolerance and the status names the cut", "[cli][direct]") {
+  // The paper's direct vector cuts about 0.06 into an obstacle: within 5 % of its radius, not 1 %.
+  const fs::path dir = fresh_dir("clearance_tolerance"), out = dir / "out";
+  const Run r = run("--method direct --clearance-tolerance 0.01 --evaluate " + kPaperDirect + " --out " + out.string() +
+                        " " + source_path("data/paper_two_robots.yaml"),
+                    dir);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const YAML::Node s = YAML::LoadFile((out / "summary.yaml").string());
+  CHECK(s["status"].as<std::string>() == "constraints_violated");
+  CHECK_THAT(r.err, Catch::Contains("inside obstacle") && Catch::Contains("at t = "));
+  CHECK(run("--clearance-tolerance 1.5 --evaluate " + kPaperDirect, dir).code == 1);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("bad input exits 1 with the error on stderr and writes nothing", "[cli]") {
   const fs::path dir = fresh_dir("bad"), out = dir / "out";
   SECTION("bad problem file") {
