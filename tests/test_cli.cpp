@@ -131,7 +131,7 @@ TEST_CASE("evaluating a given vector replays the paper's direct vector through t
   }
 }
 
-TEST_CASE("--clearance-tolerance sets the verification's tolerance and the status names the cut", "[cli][direct]") {
+TEST_CASE("the clearance-tolerance option sets the verification's tolerance and the status names the cut", "[cli][direct]") {
   // The paper's direct vector cuts about 0.06 into an obstacle: within 5 % of its radius, not 1 %.
   const fs::path dir = fresh_dir("clearance_tolerance"), out = dir / "out";
   const Run r = run("--method direct --clearance-tolerance 0.01 --evaluate " + kPaperDirect + " --out " + out.string() +
