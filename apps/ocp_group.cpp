@@ -198,6 +198,7 @@ int main(int argc, char** argv) {
   std::string seed_text, max_evaluations_text;
   int intervals = -1, starts = -1, screen_intervals = -1;
   std::string margin_text;
+  double clearance_tolerance = -1.0;
   int runs = 1, threads = -1, generations = -1, restart_generations = -1, processes = -1;
   bool quiet = false, check = false;
   std::string mpi_split = "islands";
@@ -226,6 +227,9 @@ int main(int argc, char** argv) {
                  "PMP extremal by indirect shooting after the refinement: auto (for --method pmp), always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
   app.add_option("--margin", margin_text, "hard constraints: extra clearance beyond the radii and d, in [0, 1000]");
+  app.add_option("--clearance-tolerance", clearance_tolerance,
+                 "verification: relative cut of a radius or of d still accepted (default: the file's constraint_tolerance, 0.05)")
+      ->check(CLI::Range(0.0, 0.999999));
   app.add_option("--intervals", intervals, "refinement: multiple-shooting intervals N")->check(CLI::Range(2, 5000));
   app.add_option("--screen-intervals", screen_intervals,
                  "refinement: intervals of the coarse grid every start is screened on (0: automatic, N: no screening)")
@@ -279,6 +283,7 @@ int main(int argc, char** argv) {
     if (starts > 0) o.starts = starts;
     if (screen_intervals >= 0) o.screen_intervals = screen_intervals;
     if (processes > 0) o.processes = processes;
+    if (clearance_tolerance >= 0.0) o.clearance_tolerance = clearance_tolerance;
     apply_overrides(problem, method, o);  // checked by the same rules as the file
     // IPOPT's solves use the cores as processes (one per thread unless --processes says); not under
     // MPI, whose ranks must not fork.

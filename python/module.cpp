@@ -152,6 +152,11 @@ RunOverrides overrides_from(const py::dict& options) {
     else if (key == "starts") o.starts = small(key, v);
     else if (key == "screen_intervals") o.screen_intervals = small(key, v);
     else if (key == "processes") o.processes = small(key, v);  // forks only when asked
+    else if (key == "clearance_tolerance") {
+      if (!py::isinstance<py::float_>(v) && !(py::isinstance<py::int_>(v) && !py::isinstance<py::bool_>(v)))
+        throw std::invalid_argument("clearance_tolerance: must be a number, got " + py::repr(v).cast<std::string>());
+      o.clearance_tolerance = v.cast<double>();
+    }
     else if (key == "margin") {
       if (!py::isinstance<py::float_>(v) && !(py::isinstance<py::int_>(v) && !py::isinstance<py::bool_>(v)))
         throw std::invalid_argument("margin: must be a number, got " + py::repr(v).cast<std::string>());

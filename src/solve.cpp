@@ -1,5 +1,7 @@
 #include "ocp_group/solve.hpp"
 
+#include "ocp_group/refinement/hard_refinement.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -120,10 +122,15 @@ void adopt_refined(const Problem& problem, Solution& s) {
   s.verification = w.verification;
   s.trajectory = w.verification.trajectory;
   s.trajectory_columns = state_control_columns(problem.group);
-  const bool hard = s.refinement.mode == ConstraintMode::kHard;
+  const bool hard = w.transcription.mode == ConstraintMode::kHard;  // the hard fallback's winner too
   std::ostringstream what;
-  what << "refined by the NLP (" << to_string(s.refinement.mode) << " constraints, " << s.refinement.intervals
+  what << "refined by the NLP (" << to_string(w.transcription.mode) << " constraints, " << s.refinement.intervals
        << " intervals, route " << w.nlp.route << "): " << w.nlp.message;
+  if (s.refinement.hard_fallback) {
+    const StartResult& soft = s.refinement.starts[s.refinement.soft_winner];
+    what << "; the soft optimum (J = " << soft.verification.J << ") broke the tolerance ("
+         << soft.verification.constraints.describe(problem.group) << "), so the hard problem was solved from it";
+  }
   const ReplayVerdict v =
       settle_status(problem, w.nlp.converged, what.str(),
                     w.nlp.converged ? std::string("locally optimal, targets reached") + (hard ? ", clearances kept" : "") +
@@ -276,8 +283,12 @@ Solution solve_here(const Problem& problem, Method method, const SomaProgress& p
     s.refinement = refine_candidates(problem, candidates, problem.refine, stop, refine_progress);
     s.refinement.routes_seen = routes_seen;
     if (stopped()) cut("refinement");
+    // The default run keeps the constraints: a soft winner beyond the tolerance goes on to the hard problem.
+    if (!s.interrupted) hard_from_soft(problem, s.refinement, stop);
+    if (stopped()) cut("refinement");
     if (s.refinement.winner >= 0) adopt_refined(problem, s);
-    if (s.refined && s.status == SolutionStatus::kLocallyOptimal && wants_extremal(problem, method) && !s.interrupted) {
+    if (s.refined && s.status == SolutionStatus::kLocallyOptimal && !s.refinement.hard_fallback &&
+        wants_extremal(problem, method) && !s.interrupted) {
       s.extremal = certify_extremal(problem, s.refinement.starts[s.refinement.winner], extremal_settings(problem.refine), stop);
       if (stopped()) cut("extremal");
       else if (method == Method::kPmp) adopt_extremal(problem, *evaluator, s);

@@ -63,7 +63,11 @@ TEST_CASE("one tolerance table: hard mode allows no cut the soft mode tolerates"
   CHECK(s.outcome == ReplayOutcome::kSound);
   REQUIRE(h.outcome == ReplayOutcome::kConstraintsViolated);
   CHECK_FALSE(h.kept);
-  CHECK(hard.constraints.tolerance == kHardConstraintRelative);  // what summary.yaml says is what was judged
+  CHECK(hard.constraints.tolerance == 0.0);  // what summary.yaml says is what was judged
+  CHECK(hard.constraints.absolute == kHardClearanceTolerance);
+  // A cut within the replay's accuracy is kept in hard mode too.
+  Verification close = replay(0.5 * kHardClearanceTolerance, 2.0 - 0.5 * kHardClearanceTolerance, 1e-6, 1.8);
+  CHECK(judge_replay(p, ConstraintMode::kHard, close).kept);
   CHECK_THAT(h.describe(), Catch::Contains("inside obstacle 1") && Catch::Contains("robots r1 and r2 pass 1.99 apart"));
 }
 

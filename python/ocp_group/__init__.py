@@ -157,7 +157,7 @@ class Result:
 def solve(problem, method="direct", *, constraints=None, seed=None, threads=None, refine=None,
           generations=None, intervals=None, starts=None, screen_intervals=None, max_evaluations=None,
           restart_generations=None, integrator=None, objective=None, extremal=None, margin=None,
-          processes=None, progress=None):
+          processes=None, clearance_tolerance=None, progress=None):
     """Solves `problem` (a Problem, dict or path) by `method` ("direct" or "pmp") and returns a Result.
 
     The keyword arguments are the command's options of the same names (README, "The command"); None
@@ -176,7 +176,8 @@ def solve(problem, method="direct", *, constraints=None, seed=None, threads=None
         constraints=constraints, seed=seed, threads=threads, refine=refine, generations=generations,
         intervals=intervals, starts=starts, screen_intervals=screen_intervals, max_evaluations=max_evaluations,
         restart_generations=restart_generations, integrator=integrator, objective=objective,
-        extremal=extremal, margin=margin, processes=processes).items() if v is not None}
+        extremal=extremal, margin=margin, processes=processes,
+        clearance_tolerance=clearance_tolerance).items() if v is not None}
     core, error = _solve(problem, method, options, progress)
     result = Result(core)
     if error is not None:

@@ -10,6 +10,7 @@ ConstraintCheck check_constraints(const Group& g, const Trajectory& trajectory, 
   ConstraintCheck c;
   c.tolerance = tolerance;
   const double d = g.min_distance();
+  c.d = d;
   auto position = [&](const double* x, int j) {
     const Robot& r = g.robot(j);
     return std::pair{x[g.state_offset(j) + r.model->position_x_index()], x[g.state_offset(j) + r.model->position_y_index()]};

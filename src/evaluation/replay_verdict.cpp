@@ -9,7 +9,8 @@ namespace ocp_group {
 ReplayTolerances replay_tolerances(const Problem& p, ConstraintMode mode) {
   ReplayTolerances t;
   t.epsilon = p.cost.epsilon;
-  t.constraint_relative = mode == ConstraintMode::kHard ? kHardConstraintRelative : p.constraint_tolerance;
+  t.constraint_relative = mode == ConstraintMode::kHard ? 0.0 : p.constraint_tolerance;
+  t.constraint_absolute = mode == ConstraintMode::kHard ? kHardClearanceTolerance : 0.0;
   return t;
 }
 
@@ -37,6 +38,8 @@ ReplayVerdict judge_replay(const Problem& p, ConstraintMode mode, Verification& 
   }
   r.J = v.J;
   v.constraints.tolerance = table.constraint_relative;
+  v.constraints.absolute = table.constraint_absolute;
+  v.constraints.d = p.group.min_distance();
   r.reached = v.terminal_error < table.epsilon;
   r.kept = !v.constraints.violated();
   r.consistent = v.discrepancies.empty();

@@ -44,6 +44,7 @@ void apply_overrides(Problem& problem, Method method, const RunOverrides& o, con
   check_range("processes", o.processes, 1, 256);
   check_range("starts", o.starts, 1, 64);
   check_range("margin", o.margin, 0.0, 1e3);
+  check_range("clearance_tolerance", o.clearance_tolerance, 0.0, 0.999999);
   if (o.seed && *o.seed > static_cast<std::uint64_t>(kMaxLong))
     throw std::invalid_argument("seed: must be in [0, 2^63 - 1], got " + std::to_string(*o.seed));
 
@@ -65,7 +66,9 @@ void apply_overrides(Problem& problem, Method method, const RunOverrides& o, con
   if (o.constraints)
     problem.refine.transcription.mode =
         choose("constraints", *o.constraints, {"soft", "hard"}) == 0 ? ConstraintMode::kSoft : ConstraintMode::kHard;
+  if (o.constraints) problem.refine.hard_fallback = *o.constraints == "hard";  // soft asked for: the soft J alone
   if (o.margin) problem.refine.transcription.margin = *o.margin;
+  if (o.clearance_tolerance) problem.constraint_tolerance = *o.clearance_tolerance;
   if (o.extremal) {
     const int e = choose("extremal", *o.extremal, {"auto", "always", "never"});
     problem.refine.extremal = e == 0 ? ExtremalUse::kAuto : e == 1 ? ExtremalUse::kAlways : ExtremalUse::kNever;

@@ -1,5 +1,7 @@
 #include "ocp_group/refinement/refinement_stage.hpp"
 
+#include "ocp_group/refinement/hard_refinement.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -102,27 +104,6 @@ NlpSolution solve_nlp(const Problem& p, const StartGuess& candidate, const Trans
   nlp.search_value = candidate.search_value;
   if (nlp.z.size() != tr.variable_count()) nlp.z = start;
   return nlp;
-}
-
-StartResult solve_verified(const Problem& p, const StartGuess& candidate, const TranscriptionSettings& ts,
-                           const WarmStart& warm, const RefineSettings& settings, WorkerPool* pool,
-                           const StopRequest& stop) {
-  return verified(p, ts, solve_nlp(p, candidate, ts, warm, settings, pool, stop));
-}
-
-// Hard mode: while the continuous trajectory dips between the checked points, ask for more room
-// and solve again from where the last solve ended.
-StartResult push_out(const Problem& p, const StartGuess& candidate, StartResult out,
-                      const RefineSettings& settings, WorkerPool* pool, const StopRequest& stop) {
-  for (int round = 0; round < settings.margin_rounds && !out.feasible && !(stop && stop()); ++round) {
-    const Verification& v = out.verification;
-    if (!(v.simulated && v.terminal_error < p.cost.epsilon && out.nlp.converged)) break;
-    TranscriptionSettings ts = out.transcription;
-    ts.margin += 1.1 * worst_violation(p, v);
-    const Eigen::VectorXd last = out.nlp.z;
-    out = solve_verified(p, candidate, ts, [&](const ShootingTranscription&) { return last; }, settings, pool, stop);
-  }
-  return out;
 }
 
 }  // namespace
@@ -354,33 +335,18 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
       const NlpSolution& screened = report.starts[i].screen;
       TranscriptionSettings ts = around(settings.transcription, from[i].trajectory);
       WarmStart warm;  // empty: cold, from the candidate's trajectory
+      double hard_seconds = 0.0;
+      int restoration_failures = 0;
       if (screened.converged) {
         const ShootingTranscription& coarse = *screened_on[i];
         Eigen::VectorXd zc = screened.z;
-        if (hard) {
-          // The hard problem on the coarse grid first, from the soft solution (a short warm solve),
-          // so the full grid starts inside the hard problem's basin.
-          TranscriptionSettings hard_coarse = coarse.settings();
-          hard_coarse.mode = ConstraintMode::kHard;
-          hard_coarse.margin = settings.transcription.margin;
-          ShootingTranscription tr(problem, hard_coarse);
-          tr.use_pool(use);
-          couple_near(tr, zc);
-          const NlpSolution h = solve_transcription(tr, zc, settings, stop, StartKind::kWarm);
-          if (h.converged && h.z.size() == zc.size()) {
-            zc = h.z;
-            // Between two checked points a trajectory that follows a boundary cuts its chord's
-            // sagitta, ∝ (speed·spacing)²: the coarse solution's dip, scaled by the grids' squared
-            // ratio, is the margin the full grid needs, which saves the rounds of push_out.
-            const Evaluation e = reached_evaluation(problem, h.t_f, 0.0, 0.0);
-            const Verification v = verify_controls(problem, *recorded_controls(trajectory_of(tr, zc)), e);
-            const double ratio = static_cast<double>(screen_intervals) / settings.transcription.intervals;
-            if (v.simulated) ts.margin += 1.1 * worst_violation(problem, v) * ratio * ratio;
-          }
-        }
+        if (hard) zc = hard_coarse_start(problem, coarse, zc, settings, use, stop, &hard_seconds, &restoration_failures);
         warm = [&coarse, zc](const ShootingTranscription& fine) { return prolong(coarse, zc, fine); };
       }
-      return to_bytes(solve_nlp(problem, from[i], ts, warm, settings, use, stop));
+      ByteWriter w;  // the full grid's solution, then the hard coarse solve's cost
+      w.put(to_bytes(solve_nlp(problem, from[i], ts, warm, settings, use, stop)));
+      w.put(hard_seconds).put(static_cast<long long>(restoration_failures));
+      return w.take();
     };
     const auto done = [&](int t, const ProcessTaskResult& res) {
       std::ostringstream o;
@@ -388,7 +354,8 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
       if (!res.ok) {
         o << "failed (" << res.error << ")";
       } else {
-        const NlpSolution s = nlp_solution_from_bytes(res.bytes);
+        ByteReader in(res.bytes);
+        const NlpSolution s = nlp_solution_from_bytes(in.text());
         o << "J = " << s.J << ", t_f = " << s.t_f << " (" << s.status << ", " << s.iterations << " iterations, "
           << seconds_text(s.seconds) << ")";
       }
@@ -402,11 +369,19 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
         report.starts[i].nlp.message = results[t].error;
         continue;
       }
-      NlpSolution nlp = nlp_solution_from_bytes(results[t].bytes);
+      ByteReader in(results[t].bytes);
+      NlpSolution nlp = nlp_solution_from_bytes(in.text());
+      const double hard_seconds = in.real();
+      const int restoration_failures = static_cast<int>(in.integer());
       TranscriptionSettings ts = around(settings.transcription, from[i].trajectory);
       ts.margin = nlp.margin;
       StartResult r = verified(problem, ts, std::move(nlp));
-      if (hard && !r.feasible) r = push_out(problem, from[i], std::move(r), settings, &pool, stop);
+      if (hard) {
+        // Check points where the replay dips, solved again warm (hard_refinement.hpp).
+        r.hard_seconds = hard_seconds;
+        r.restoration_failures = restoration_failures;
+        r = tighten_hard(problem, from[i], std::move(r), settings, &pool, stop);
+      }
       r.screen = std::move(report.starts[i].screen);
       r.estimate = report.starts[i].estimate;
       r.rank = report.starts[i].rank;

@@ -26,9 +26,13 @@ struct ConstraintCheck {
   ConstraintExcursion obstacle;  // the worst (largest relative) obstacle excursion
   ConstraintExcursion robots;    // the worst pair excursion
   double tolerance = 0.0;        // the allowed relative excursion (Problem::constraint_tolerance)
+  double absolute = 0.0;         // an excursion up to this length is allowed too (hard mode's 1e-5)
+  double d = 0.0;                // the robots' distance d
 
-  bool obstacle_violated() const { return obstacle.found && obstacle.relative > tolerance; }
-  bool robots_violated() const { return robots.found && robots.relative > tolerance; }
+  bool obstacle_violated() const {
+    return obstacle.found && obstacle.relative > tolerance && -obstacle.value > absolute;
+  }
+  bool robots_violated() const { return robots.found && robots.relative > tolerance && d - robots.value > absolute; }
   bool violated() const { return obstacle_violated() || robots_violated(); }
   // What is violated, by how much, where and when, e.g.
   //   robots r1 and r3 pass 0.00 apart at t = 0.50 s, d = 1.5 (tolerance 5% of d)

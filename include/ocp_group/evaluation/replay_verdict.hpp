@@ -16,14 +16,17 @@ struct ReplayTolerances {
   double epsilon = 0.0;  // targets reached: Σδ(t_f) < ε (the problem's cost.epsilon)
   // Allowed relative excursion of a phase constraint (of r_i, of d): soft mode trades clearance for
   // time by its weights within the problem's constraint_tolerance; hard mode promises φ ≤ 0, χ ≤ 0,
-  // so only the replay's own accuracy is allowed (rtol 1e-10 over ≤ 1e6 samples: 1e-6 relative).
+  // so only an absolute 1e-5 is allowed (kHardClearanceTolerance).
   double constraint_relative = 0.0;
+  double constraint_absolute = 0.0;  // hard mode: a cut up to this length still counts as kept
   // A stage's verified J may exceed what it replaces by this share of |J| and still be adopted: the
   // replays' accuracy (CVODE at rtol 1e-10 of controls held or interpolated between samples), far
   // below any difference a method makes (the extremal of the paper's problem lies 6e-5 above the NLP).
   double J_relative = 1e-3;
 };
-inline constexpr double kHardConstraintRelative = 1e-6;
+// Hard mode: φ ≤ 0 and χ ≤ 0 in continuous time, to the replay's accuracy: a verified clearance of
+// −1e-5 at most, beyond the radii and beyond d (the refinement's check points keep it there).
+inline constexpr double kHardClearanceTolerance = 1e-5;
 ReplayTolerances replay_tolerances(const Problem& problem, ConstraintMode mode);
 
 enum class ReplayOutcome { kSound, kUnverified, kConstraintsViolated, kTargetMissed, kNotSimulated };

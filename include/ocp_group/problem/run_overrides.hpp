@@ -17,10 +17,11 @@ struct RunOverrides {
   std::optional<int> processes;    // the refinement's worker processes (RefineSettings::processes)
   std::optional<int> generations;  // the search's budget, with or without refinement
   std::optional<double> margin;
+  std::optional<double> clearance_tolerance;  // Problem::constraint_tolerance
   std::optional<std::string> integrator;   // cvode | rk4
   std::optional<std::string> objective;    // time | terminal
   std::optional<std::string> refine;       // nlp | none
-  std::optional<std::string> constraints;  // soft | hard
+  std::optional<std::string> constraints;  // soft | hard (soft asked for: no hard fallback)
   std::optional<std::string> extremal;     // auto | always | never
 };
 

@@ -47,7 +47,9 @@ NlpSolution nlp_solution_from_bytes(const std::string& bytes);
 // barrier small and decreases it monotonically, so the first iterations do not push the point
 // back into the interior, away from the constraints it already touches, and then spend a hundred
 // iterations coming back (measured on the hard problem: 230 iterations cold, 33–60 warm).
-enum class StartKind { kCold, kWarm };
+// A hot start (z0 the solution of the same grid with a few more rows or a slightly larger margin:
+// hard_refinement.hpp's rounds) starts the barrier smaller still, at 1e-6.
+enum class StartKind { kCold, kWarm, kHot };
 
 // Whether the transcription's NLP keeps the documented bounds (support/work_limits.hpp: dimension
 // and nonzeros); solve_transcription refuses one that does not (status "too_large").
