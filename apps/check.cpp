@@ -41,6 +41,7 @@ int print_check(const Problem& problem, Method method, const std::string& out_di
     o << fmt::format("output: {}  # usable; not written by --check\n", out_dir);
     o << fmt::format("runs: {}\nthreads: {}  # resolved from optimizer.threads\n", runs,
                      problem.optimizer.resolved_threads());
+    o << fmt::format("processes: {}  # the refinement's worker processes (--processes)\n", problem.refine.processes);
     o << "sizes:\n";
     o << fmt::format("  robots: {}\n  pairs: {}\n  obstacles: {}\n", g.robot_count(), g.pairs().size(),
                      g.obstacles().size());

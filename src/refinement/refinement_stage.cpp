@@ -150,6 +150,14 @@ double start_estimate(const Problem& p, const Trajectory& guess) {
 
 namespace {
 
+// A screened solution that ranks its basin: converged, or stopped at IPOPT's time or iteration limit
+// with its defects closed to 1e-3 (at 32 robots every screened start stopped at the 60 s limit after
+// 155–176 iterations, and without this the screening went past its limit, since nothing had
+// "converged").
+bool usable(const NlpSolution& s) {
+  return s.converged || ((s.status == "time_limit" || s.status == "iteration_limit") && s.constraint_violation <= 1e-3);
+}
+
 // Starts screened between two looks at the screening's limit: a fixed number, so that which starts
 // are screened does not depend on how many processes screen them.
 constexpr int kScreenRound = 4;
@@ -269,7 +277,7 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
         if (r.status == "not_run") continue;
         ++report.screened;
         screened_on[i] = std::make_unique<ShootingTranscription>(problem, coarse_for(i));
-        if (r.converged && r.z.size() == screened_on[i]->variable_count()) {
+        if (usable(r) && r.z.size() == screened_on[i]->variable_count()) {
           from[i].trajectory = trajectory_of(*screened_on[i], r.z);
           order.push_back(i);
         } else {
@@ -288,11 +296,11 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
   }
 
   const auto converge_start = std::chrono::steady_clock::now();
-  const double best_screened = screen && !order.empty() && report.starts[order[0]].screen.converged
+  const double best_screened = screen && !order.empty() && usable(report.starts[order[0]].screen)
                                    ? report.starts[order[0]].screen.J
                                    : std::numeric_limits<double>::infinity();
   const auto within_gap = [&](const NlpSolution& sc) {
-    return sc.converged && sc.J <= best_screened * (1.0 + settings.finalist_gap);
+    return usable(sc) && sc.J <= best_screened * (1.0 + settings.finalist_gap);
   };
   int feasible_count = 0;
   // A converged start that reaches the targets is a local optimum of the problem asked for, even
@@ -318,13 +326,13 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
       // Two starts that screened into one route class converge to one local optimum, and two whose
       // screened values tie to the screening's tolerance (1e-4) are, in practice, mirror images of
       // one optimum (the paper's layout is point-symmetric): one is enough.
-      const std::string route = sc.converged ? route_class(problem.group, from[i].trajectory) : std::string();
+      const std::string route = usable(sc) ? route_class(problem.group, from[i].trajectory) : std::string();
       const auto tie = [&](double v) { return std::abs(v - sc.J) <= 1e-4 * std::abs(v); };
-      if (sc.converged && (feasible_routes.count(route) || std::count(batch_routes.begin(), batch_routes.end(), route)))
+      if (usable(sc) && (feasible_routes.count(route) || std::count(batch_routes.begin(), batch_routes.end(), route)))
         continue;
       bool tied = std::any_of(feasible_screened.begin(), feasible_screened.end(), tie);
       for (int b : batch) tied = tied || tie(report.starts[b].screen.J);
-      if (sc.converged && tied) continue;
+      if (usable(sc) && tied) continue;
       batch.push_back(i);
       batch_routes.push_back(route);
     }
@@ -337,7 +345,7 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
       WarmStart warm;  // empty: cold, from the candidate's trajectory
       double hard_seconds = 0.0;
       int restoration_failures = 0;
-      if (screened.converged) {
+      if (usable(screened)) {
         const ShootingTranscription& coarse = *screened_on[i];
         Eigen::VectorXd zc = screened.z;
         if (hard) zc = hard_coarse_start(problem, coarse, zc, settings, use, stop, &hard_seconds, &restoration_failures);
