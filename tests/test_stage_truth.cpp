@@ -213,20 +213,20 @@ TEST_CASE("the answer does not depend on where the origin is", "[truth][scale][s
   CHECK_FALSE(layout_shift(p).any());  // the paper's origin lies in its layout: solved as given
   const Solution base = solve(p, Method::kDirect);
   REQUIRE(base.status == SolutionStatus::kLocallyOptimal);
+  // One solve per offset, no sections: Catch would solve the base again for each section.
   for (const double offset : {1e5 + 0.3, -1e6 + 0.7}) {
-    DYNAMIC_SECTION("translated by " << offset) {
-      const Problem q = translated(p, offset, 0.5 * offset);
-      REQUIRE(layout_shift(q).any());
-      const Solution s = solve(q, Method::kDirect);
-      INFO(s.message);
-      CHECK(s.status == SolutionStatus::kLocallyOptimal);
-      CHECK(s.evaluation.J == Approx(base.evaluation.J).epsilon(1e-4));
-      CHECK(s.verification.J == Approx(base.verification.J).epsilon(1e-4));
-      // Reported in the user's coordinates: the last row is at the targets.
-      REQUIRE_FALSE(s.trajectory.rows.empty());
-      CHECK(s.trajectory.rows.back()[1] == Approx(10.0 + offset).margin(0.05));
-      CHECK(s.trajectory.rows.back()[2] == Approx(10.0 + 0.5 * offset).margin(0.05));
-    }
+    INFO("translated by " << offset);
+    const Problem q = translated(p, offset, 0.5 * offset);
+    REQUIRE(layout_shift(q).any());
+    const Solution s = solve(q, Method::kDirect);
+    INFO(s.message);
+    CHECK(s.status == SolutionStatus::kLocallyOptimal);
+    CHECK(s.evaluation.J == Approx(base.evaluation.J).epsilon(1e-4));
+    CHECK(s.verification.J == Approx(base.verification.J).epsilon(1e-4));
+    // Reported in the user's coordinates: the last row is at the targets.
+    REQUIRE_FALSE(s.trajectory.rows.empty());
+    CHECK(s.trajectory.rows.back()[1] == Approx(10.0 + offset).margin(0.05));
+    CHECK(s.trajectory.rows.back()[2] == Approx(10.0 + 0.5 * offset).margin(0.05));
   }
 }
 
@@ -256,13 +256,13 @@ TEST_CASE("a scaled copy of a layout gives the same J", "[truth][scale][slow]") 
   };
   const Solution base = solve(make(1.0), Method::kDirect);
   REQUIRE(base.refined);
+  // One solve per scale, no sections: Catch would solve the base again for each section.
   for (const double k : {10.0, 0.1}) {
-    DYNAMIC_SECTION("scaled by " << k) {
-      const Solution s = solve(make(k), Method::kDirect);
-      REQUIRE(s.refined);
-      CHECK(s.evaluation.J == Approx(base.evaluation.J).epsilon(1e-5));
-      CHECK(s.verification.J == Approx(base.verification.J).epsilon(1e-5));
-      CHECK(s.status == base.status);
-    }
+    INFO("scaled by " << k);
+    const Solution s = solve(make(k), Method::kDirect);
+    REQUIRE(s.refined);
+    CHECK(s.evaluation.J == Approx(base.evaluation.J).epsilon(1e-5));
+    CHECK(s.verification.J == Approx(base.verification.J).epsilon(1e-5));
+    CHECK(s.status == base.status);
   }
 }
