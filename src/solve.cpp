@@ -334,10 +334,17 @@ std::string Solution::FullReport() const {
   std::ostringstream o;
   o << BriefReport() << "\n"
     << "  message: " << message << "\n"
-    << "  search:   t_f " << evaluation.t_f << ", sum_delta " << evaluation.sum_delta << ", P_phi "
-    << evaluation.p_phi << ", P_chi " << evaluation.p_chi << ", F " << evaluation.F << ", J " << evaluation.J
-    << " (" << to_string(evaluation.status) << ", " << evaluation.stats.steps << " steps, "
-    << evaluation.stats.events << " events)\n";
+    // The result's own numbers, labelled by the stage that produced them (the search's integration
+    // statistics belong to the search's vector only).
+    << (extremal_adopted ? "  extremal: " : refined ? "  nlp:      " : "  search:   ") << "t_f " << evaluation.t_f
+    << ", sum_delta " << evaluation.sum_delta << ", P_phi " << evaluation.p_phi << ", P_chi " << evaluation.p_chi
+    << ", F " << evaluation.F << ", J " << evaluation.J;
+  if (refined || extremal_adopted)
+    o << " (" << (extremal_adopted ? "indirect multiple shooting" : "multiple shooting, ")
+      << (extremal_adopted ? "" : std::to_string(refinement.intervals) + " intervals") << ")\n";
+  else
+    o << " (" << to_string(evaluation.status) << ", " << evaluation.stats.steps << " steps, " << evaluation.stats.events
+      << " events)\n";
   if (verification.simulated)
     o << "  verified: t_f " << verification.t_f << ", sum_delta " << verification.terminal_error << ", P_phi "
       << verification.p_phi << ", P_chi " << verification.p_chi << ", F " << verification.F << ", J "
