@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <csignal>
 #include <stdexcept>
 
@@ -130,4 +131,23 @@ TEST_CASE("the refinement's result does not depend on how many processes ran it"
   }
   CHECK(a.starts[a.winner].verification.J == b.starts[b.winner].verification.J);
   CHECK(a.starts[a.winner].verification.J < 1.762);
+}
+
+TEST_CASE("a worker process is told to stop through its pipe, not by a signal", "[process]") {
+  CHECK_FALSE(worker_told_to_stop());  // on the calling thread: never
+  const auto task = [](int i, bool) -> std::string {
+    if (i == 0) return "first";
+    const auto start = std::chrono::steady_clock::now();
+    while (std::chrono::steady_clock::now() - start < std::chrono::seconds(20))
+      if (worker_told_to_stop()) return "told";
+    return "not told";
+  };
+  int done = 0;
+  const auto start = std::chrono::steady_clock::now();
+  const auto results = run_tasks(3, 2, task, [&] { return done >= 1; }, [&](int, const ProcessTaskResult&) { ++done; });
+  CHECK(results[0].bytes == "first");
+  CHECK(results[1].ok);
+  CHECK(results[1].bytes == "told");
+  CHECK(results[2].error == "not run: stopped");
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
 }

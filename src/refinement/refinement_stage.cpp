@@ -190,6 +190,8 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
   const int P = report.processes;
   WorkerPool pool(std::max(1, problem.optimizer.resolved_threads()));
   const auto stopped = [&] { return stop && stop(); };
+  // What a task in a worker process polls: the run's stop, or its parent telling it.
+  const StopRequest task_stop = [&] { return stopped() || worker_told_to_stop(); };
   const auto say = [&](const std::string& message) {
     if (progress) progress(message);
   };
@@ -248,7 +250,7 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
         tr.use_pool(forked ? nullptr : &pool);  // a child has none of the parent's threads
         const Eigen::VectorXd guess = guess_from_trajectory(tr, candidates[i].trajectory);
         couple_near(tr, guess);
-        return to_bytes(solve_transcription(tr, guess, screening, stop));
+        return to_bytes(solve_transcription(tr, guess, screening, task_stop));
       };
       const auto done = [&](int t, const ProcessTaskResult& res) {
         const int i = batch[t];
@@ -348,11 +350,11 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
       if (usable(screened)) {
         const ShootingTranscription& coarse = *screened_on[i];
         Eigen::VectorXd zc = screened.z;
-        if (hard) zc = hard_coarse_start(problem, coarse, zc, settings, use, stop, &hard_seconds, &restoration_failures);
+        if (hard) zc = hard_coarse_start(problem, coarse, zc, settings, use, task_stop, &hard_seconds, &restoration_failures);
         warm = [&coarse, zc](const ShootingTranscription& fine) { return prolong(coarse, zc, fine); };
       }
       ByteWriter w;  // the full grid's solution, then the hard coarse solve's cost
-      w.put(to_bytes(solve_nlp(problem, from[i], ts, warm, settings, use, stop)));
+      w.put(to_bytes(solve_nlp(problem, from[i], ts, warm, settings, use, task_stop)));
       w.put(hard_seconds).put(static_cast<long long>(restoration_failures));
       return w.take();
     };

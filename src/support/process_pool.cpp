@@ -14,6 +14,9 @@ namespace ocp_group {
 
 namespace {
 
+// In a worker process: the read end of the pipe its parent writes to (or closes) to ask it to stop.
+int g_parent_stop_fd = -1;
+
 // A child's message: one byte (1: bytes follow, 0: an error message follows), then the payload.
 void write_all(int fd, const char* p, std::size_t n) {
   while (n > 0) {
@@ -46,6 +49,7 @@ void write_all(int fd, const char* p, std::size_t n) {
 struct Child {
   pid_t pid = -1;
   int fd = -1;
+  int stop_fd = -1;  // the parent's end of the child's stop pipe
   int task = -1;
   std::string received;
   bool told_to_stop = false;
@@ -95,21 +99,31 @@ std::vector<ProcessTaskResult> run_tasks(int count, int processes,
   int next = 0;
   while (next < count || !running.empty()) {
     while (next < count && static_cast<int>(running.size()) < processes && !stopped()) {
-      int fds[2];
+      int fds[2], stop_fds[2];
       if (::pipe(fds) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
-      const pid_t pid = ::fork();
-      if (pid < 0) {
+      if (::pipe(stop_fds) != 0) {
         ::close(fds[0]);
         ::close(fds[1]);
+        throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+      }
+      const pid_t pid = ::fork();
+      if (pid < 0) {
+        for (int f : {fds[0], fds[1], stop_fds[0], stop_fds[1]}) ::close(f);
         throw std::runtime_error(std::string("cannot start a worker process: ") + std::strerror(errno));
       }
       if (pid == 0) {
         ::close(fds[0]);
-        for (const Child& c : running) ::close(c.fd);
+        ::close(stop_fds[1]);
+        for (const Child& c : running) {
+          ::close(c.fd);
+          ::close(c.stop_fd);
+        }
+        g_parent_stop_fd = stop_fds[0];
         run_child(fds[1], next, task);
       }
       ::close(fds[1]);
-      running.push_back({pid, fds[0], next, {}, false});
+      ::close(stop_fds[0]);
+      running.push_back({pid, fds[0], stop_fds[1], next, {}, false});
       ++next;
     }
     if (running.empty()) break;  // stopped before the rest started
@@ -127,24 +141,32 @@ std::vector<ProcessTaskResult> run_tasks(int count, int processes,
         continue;
       }
       ::close(running[k].fd);  // end of the child's message
+      ::close(running[k].stop_fd);
       Child c = std::move(running[k]);
       running.erase(running.begin() + static_cast<long>(k));
       results[c.task] = collect(c);
       if (done) done(c.task, results[c.task]);
     }
-    // A parent told to stop passes it on: a child polls its own copy of the stop token, which a
-    // signal to the parent alone does not set.
-    // Once: a second signal of the same kind ends the command's process at once.
+    // A parent told to stop passes it on through the child's stop pipe (worker_told_to_stop): a
+    // child's own copy of the stop token does not see a signal sent to the parent alone, and a
+    // signal would reach whatever handler the child inherited.
     if (stopped())
       for (Child& c : running)
         if (!c.told_to_stop) {
-          ::kill(c.pid, SIGTERM);
+          const char byte = 1;
+          [[maybe_unused]] const ssize_t w = ::write(c.stop_fd, &byte, 1);
           c.told_to_stop = true;
         }
   }
   for (ProcessTaskResult& r : results)
     if (!r.ok && r.error.empty()) r.error = "not run: stopped";
   return results;
+}
+
+bool worker_told_to_stop() {
+  if (g_parent_stop_fd < 0) return false;
+  pollfd p{g_parent_stop_fd, POLLIN, 0};
+  return ::poll(&p, 1, 0) > 0;  // a byte from the parent, or its end closed (the parent is gone)
 }
 
 ByteWriter& ByteWriter::put(double v) {

@@ -23,12 +23,16 @@ struct ProcessTaskResult {
 // Runs task(i, forked) for i in [0, count): `forked` is true in a child process (where the parent's
 // threads do not exist: use no thread pool of the parent's). Tasks start in order of i; each
 // result is reported to `done` (on the calling thread, in completion order) and returned in order
-// of i. When `stop` returns true no further task is started; running ones finish (or stop by their
-// own stop polling) and are collected. A task that throws, or a child that dies, gives ok = false.
+// of i. When `stop` returns true no further task is started; running ones are told so
+// (worker_told_to_stop) and collected when they finish. A task that throws, or a child that dies, gives ok = false.
 std::vector<ProcessTaskResult> run_tasks(int count, int processes,
                                          const std::function<std::string(int task, bool forked)>& task,
                                          const std::function<bool()>& stop = {},
                                          const std::function<void(int task, const ProcessTaskResult&)>& done = {});
+
+// In a task running in a worker process: whether the parent has asked it to stop (its stop request
+// became true) or has gone. Always false on the calling thread. A task polls it beside its own stop.
+bool worker_told_to_stop();
 
 // A small binary record for task results: numbers, strings and vectors written in order and read
 // back in the same order (the reader throws std::runtime_error on a short or malformed record).
