@@ -1,6 +1,7 @@
 #include "ocp_group/support/process_pool.hpp"
 
 #include <poll.h>
+#include <sys/socket.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -101,7 +102,8 @@ std::vector<ProcessTaskResult> run_tasks(int count, int processes,
     while (next < count && static_cast<int>(running.size()) < processes && !stopped()) {
       int fds[2], stop_fds[2];
       if (::pipe(fds) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
-      if (::pipe(stop_fds) != 0) {
+      // A socket pair, so that telling a child that has already exited gives EPIPE, not SIGPIPE.
+      if (::socketpair(AF_UNIX, SOCK_STREAM, 0, stop_fds) != 0) {
         ::close(fds[0]);
         ::close(fds[1]);
         throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
@@ -154,7 +156,7 @@ std::vector<ProcessTaskResult> run_tasks(int count, int processes,
       for (Child& c : running)
         if (!c.told_to_stop) {
           const char byte = 1;
-          [[maybe_unused]] const ssize_t w = ::write(c.stop_fd, &byte, 1);
+          [[maybe_unused]] const ssize_t w = ::send(c.stop_fd, &byte, 1, MSG_NOSIGNAL);
           c.told_to_stop = true;
         }
   }
