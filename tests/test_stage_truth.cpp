@@ -235,7 +235,10 @@ TEST_CASE("a scaled copy of a layout gives the same J", "[truth][scale][slow]") 
   // control and node bounds × k, ε × k, the terminal weight c / k (δ ∝ k), the penalty weights
   // a, b / k⁴ (μ(r² − ‖·‖²)² ∝ k⁴): the same problem in other units, so the same J. Measured
   // agreement 5e-9 relative (the mirror-image routes it may pick have equal J); 1e-5 allows for
-  // IPOPT's tolerance 1e-7 on a KKT error scaled differently in each unit.
+  // IPOPT's tolerance 1e-7 on a KKT error scaled differently in each unit. The soft objective is
+  // asked for explicitly: its optimum cuts d by 8 %, and the default's hard fallback from it runs
+  // some 340 IPOPT iterations, which under the sanitizers (10× slower) reach IPOPT's CPU limit in one
+  // unit and not the other: a test of the time limit, not of the units.
   const auto make = [](double k) {
     const auto f = [](double v) { return std::to_string(v); };
     return load_problem_from_string(
@@ -252,10 +255,12 @@ TEST_CASE("a scaled copy of a layout gives the same J", "[truth][scale][slow]") 
         "weights: {a: " + std::to_string(2.0 / std::pow(k, 4)) + ", b: " + std::to_string(2.0 / std::pow(k, 4)) +
         ", c: " + f(1.0 / k) + "}\nobjective: time\n"
         "direct: {t_plus: 4, dt: 0.25, node_bounds: [" + f(-20 * k) + ", " + f(20 * k) + "], time_shift_bounds: [-2, 1]}\n"
-        "optimizer: {population: 32, seed: 3, threads: 2}\nintegrator: {type: rk4, rk4_dt: 0.01}\n");
+        "optimizer: {population: 32, seed: 3, threads: 2}\nintegrator: {type: rk4, rk4_dt: 0.01}\n"
+        "refine: {constraints: soft}\n");
   };
   const Solution base = solve(make(1.0), Method::kDirect);
   REQUIRE(base.refined);
+  REQUIRE_FALSE(base.refinement.hard_fallback);
   // One solve per scale, no sections: Catch would solve the base again for each section.
   for (const double k : {10.0, 0.1}) {
     INFO("scaled by " << k);
