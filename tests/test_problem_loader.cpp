@@ -53,6 +53,8 @@ TEST_CASE("a dumped problem reads back identically", "[problem]") {
   p.refine.transcription.mode = ConstraintMode::kHard;
   p.refine.transcription.intervals = 57;
   p.refine.starts = 3;
+  p.refine.acceptable_tolerance = 3e-6;
+  p.refine.acceptable_iterations = 0;
   const std::string text = problem_yaml(p);
   const Problem q = load_problem_from_string(text, "dump");
   REQUIRE(problem_yaml(q) == text);
@@ -62,6 +64,8 @@ TEST_CASE("a dumped problem reads back identically", "[problem]") {
   REQUIRE(q.refine.transcription.mode == ConstraintMode::kHard);
   REQUIRE(q.refine.transcription.intervals == 57);
   REQUIRE(q.refine.starts == 3);
+  REQUIRE(q.refine.acceptable_tolerance == 3e-6);
+  REQUIRE(q.refine.acceptable_iterations == 0);
 }
 
 TEST_CASE("every bad problem file is refused with file line key path and rule", "[problem]") {

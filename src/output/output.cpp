@@ -195,6 +195,8 @@ void emit_problem(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "finalist_gap" << YAML::Value << r.finalist_gap;
   e << YAML::Key << "max_iterations" << YAML::Value << r.max_iterations;
   e << YAML::Key << "tolerance" << YAML::Value << r.tolerance;
+  e << YAML::Key << "acceptable_tolerance" << YAML::Value << r.acceptable_tolerance;
+  e << YAML::Key << "acceptable_iterations" << YAML::Value << r.acceptable_iterations;
   e << YAML::Key << "max_seconds" << YAML::Value << r.max_seconds;
   e << YAML::Key << "margin_rounds" << YAML::Value << r.margin_rounds;
   e << YAML::Key << "hard_fallback" << YAML::Value << r.hard_fallback;

@@ -220,7 +220,7 @@ void fail_if_invalid(const Entry& section, const Settings& settings) {
 
 void read_refine(const Entry& e, RefineSettings& r) {
   e.expect_map({"enabled", "constraints", "intervals", "substeps", "margin", "starts", "geometric_starts",
-                "search_generations", "screen_intervals", "screen_limit", "finalists", "finalist_gap", "max_iterations", "tolerance", "max_seconds", "margin_rounds", "hard_fallback", "extremal",
+                "search_generations", "screen_intervals", "screen_limit", "finalists", "finalist_gap", "max_iterations", "tolerance", "acceptable_tolerance", "acceptable_iterations", "max_seconds", "margin_rounds", "hard_fallback", "extremal",
                 "extremal_epsilon", "extremal_intervals", "extremal_substeps"});
   auto flag = [&](const char* key, bool& out) {
     if (!e[key].defined()) return;
@@ -261,6 +261,8 @@ void read_refine(const Entry& e, RefineSettings& r) {
   e.optional("finalist_gap", r.finalist_gap);
   e.optional("max_iterations", r.max_iterations);
   e.optional("tolerance", r.tolerance);
+  e.optional("acceptable_tolerance", r.acceptable_tolerance);
+  e.optional("acceptable_iterations", r.acceptable_iterations);
   e.optional("max_seconds", r.max_seconds);
   e.optional("margin_rounds", r.margin_rounds);
   flag("hard_fallback", r.hard_fallback);

@@ -32,6 +32,10 @@ bool RefineSettings::IsValid(std::string* why) const {
   if (max_iterations < 1 || max_iterations > 100000)
     err << "max_iterations must be in [1, 100000], got " << max_iterations << "; ";
   if (!(tolerance > 0.0 && tolerance < 1.0)) err << "tolerance must be in (0, 1), got " << tolerance << "; ";
+  if (!(acceptable_tolerance > 0.0 && acceptable_tolerance < 1.0))
+    err << "acceptable_tolerance must be in (0, 1), got " << acceptable_tolerance << "; ";
+  if (!(acceptable_iterations >= 0 && acceptable_iterations <= 1000))
+    err << "acceptable_iterations must be in [0, 1000], got " << acceptable_iterations << "; ";
   if (!(max_seconds > 0.0 && max_seconds <= 86400.0))
     err << "max_seconds must be in (0, 86400], got " << max_seconds << "; ";
   if (search_generations < 0) err << "search_generations must be >= 0 (0: the method's), got " << search_generations << "; ";
@@ -376,6 +380,16 @@ NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::Ve
     opt->SetIntegerValue("max_iter", settings.max_iterations);
     opt->SetNumericValue("tol", settings.tolerance);
     opt->SetNumericValue("max_cpu_time", settings.max_seconds);
+    if (settings.acceptable_iterations > 0) {
+      opt->SetNumericValue("acceptable_tol", std::max(settings.acceptable_tolerance, settings.tolerance));
+      opt->SetIntegerValue("acceptable_iter", settings.acceptable_iterations);
+      // IPOPT's own acceptable defect and complementarity (1e-2 each) would accept a trajectory that
+      // does not close its intervals: an acceptable point must be nearly as feasible as an optimal one.
+      opt->SetNumericValue("acceptable_constr_viol_tol", 1e-6);
+      opt->SetNumericValue("acceptable_compl_inf_tol", 1e-6);
+    } else {
+      opt->SetIntegerValue("acceptable_iter", 0);  // IPOPT's 0: never stop at an acceptable point
+    }
     if (kind == StartKind::kWarm || kind == StartKind::kHot) {
       opt->SetStringValue("mu_strategy", "monotone");
       opt->SetNumericValue("mu_init", kind == StartKind::kHot ? 1e-6 : 1e-3);

@@ -60,6 +60,13 @@ struct RefineSettings {
   double finalist_gap = 0.02;
   int max_iterations = 3000;    // IPOPT iterations per start
   double tolerance = 1e-7;      // IPOPT's tol (scaled KKT error)
+  // IPOPT may stop earlier at a point whose KKT error stays below acceptable_tolerance for
+  // acceptable_iterations iterations in a row (with defects below 1e-6; IPOPT's optimal point allows
+  // 1e-4). At eight robots the full-grid solve has J to 7 digits after ~70 iterations and then crept
+  // for 70 more with the regularisation on (measured); the paper's problem reaches `tolerance` first.
+  // 0 iterations: only `tolerance` stops.
+  double acceptable_tolerance = 1e-5;
+  int acceptable_iterations = 3;
   double max_seconds = 60.0;    // IPOPT's CPU budget per start
   // Hard mode: when the verified clearance is negative, the margin grows by the violation (plus the
   // current margin) and the start is solved again, at most this many times.
