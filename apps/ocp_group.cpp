@@ -202,7 +202,7 @@ int main(int argc, char** argv) {
   int runs = 1, threads = -1, generations = -1, restart_generations = -1, processes = -1;
   bool quiet = false, check = false;
   std::string mpi_split = "islands";
-  app.add_option("--method", method_name, "pmp (indirect) or direct")->check(CLI::IsMember({"pmp", "direct"}));
+  app.add_option("--method", method_name, "pmp (indirect) or direct")->check(CLI::IsMember(enum_names<Method>()));
   app.add_option("problem", problem_path, "problem file (YAML, docs/problem-format.md); default: the paper's problem")
       ->capture_default_str();
   app.add_option("--runs", runs, "independent runs (seeds S, S+1, ...); each in DIR/run-NN")->check(CLI::Range(1, 100000));
@@ -214,18 +214,18 @@ int main(int argc, char** argv) {
   app.add_option("--restart-generations", restart_generations,
                  "redraw all but the best after this many generations without improvement (0: off, the paper's SOMA)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--integrator", integrator_name, "search integrator")->check(CLI::IsMember({"cvode", "rk4"}));
+  app.add_option("--integrator", integrator_name, "search integrator")->check(CLI::IsMember(enum_names<IntegratorKind>()));
   app.add_option("--objective", objective_name, "time: minimise t_f + F; terminal: minimise F")
-      ->check(CLI::IsMember({"time", "terminal"}));
+      ->check(CLI::IsMember(enum_names<ObjectiveKind>()));
   app.add_option("--evaluate", evaluate_text, "evaluate this search vector q1,q2,... instead of searching");
   app.add_option("--refine", refine_name, "nlp: converge the search's best routes by IPOPT (default); none: the paper's pure search")
       ->check(CLI::IsMember({"nlp", "none"}));
   app.add_option("--constraints", constraints_name,
                  "refinement objective: soft (the paper's penalised J, default) or hard (min t_f with phi <= 0, chi <= 0)")
-      ->check(CLI::IsMember({"soft", "hard"}));
+      ->check(CLI::IsMember(enum_names<ConstraintMode>()));
   app.add_option("--extremal", extremal_name,
                  "PMP extremal by indirect shooting after the refinement: auto (for --method pmp), always, never")
-      ->check(CLI::IsMember({"auto", "always", "never"}));
+      ->check(CLI::IsMember(enum_names<ExtremalUse>()));
   app.add_option("--margin", margin_text, "hard constraints: extra clearance beyond the radii and d, in [0, 1000]");
   app.add_option("--clearance-tolerance", clearance_tolerance,
                  "verification: relative cut of a radius or of d still accepted (default: the file's constraint_tolerance, 0.05)")
@@ -259,7 +259,7 @@ int main(int argc, char** argv) {
   // Everything is checked before anything is written.
   Problem problem;
   std::vector<double> given;
-  const Method method = method_name == "pmp" ? Method::kPmp : Method::kDirect;
+  const Method method = parse_method(method_name);
   const bool evaluating = app.count("--evaluate") > 0;  // an empty vector is an error, not a search
   try {
     problem = load_problem(problem_path);

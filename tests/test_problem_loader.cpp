@@ -5,10 +5,12 @@
 #include <cmath>
 
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <sstream>
 
 #include "ocp_group/output/output.hpp"
+#include "ocp_group/problem/example_problems.hpp"
 #include "ocp_group/problem/problem_loader.hpp"
 #include "test_helpers.hpp"
 
@@ -132,4 +134,42 @@ objective: terminal
   REQUIRE(p.integrator.kind == IntegratorKind::kRk4);
   REQUIRE(p.optimizer.population == 32);
   REQUIRE(p.integrator.rtol == 1e-6);
+}
+
+namespace {
+template <class E>
+void check_names(std::initializer_list<E> values) {
+  std::set<std::string> seen;
+  for (const E v : values) {
+    const std::string name = enum_name(v);
+    INFO(name);
+    CHECK(name != "?");
+    CHECK(seen.insert(name).second);  // one value, one name
+    REQUIRE(enum_from_name<E>(name).has_value());
+    CHECK(*enum_from_name<E>(name) == v);
+  }
+  CHECK(enum_names<E>().size() == values.size());  // no name without a value
+  CHECK_FALSE(enum_from_name<E>("no-such-name").has_value());
+}
+}  // namespace
+
+TEST_CASE("every named enum has one name per value, read and written alike", "[problem]") {
+  check_names({Method::kPmp, Method::kDirect});
+  check_names({ObjectiveKind::kTime, ObjectiveKind::kTerminal});
+  check_names({IntegratorKind::kCvode, IntegratorKind::kRk4});
+  check_names({ConstraintMode::kSoft, ConstraintMode::kHard});
+  check_names({ExtremalUse::kAuto, ExtremalUse::kAlways, ExtremalUse::kNever});
+  check_names({IslandTopology::kRing, IslandTopology::kAll});
+  // What a problem file is told it may write is the table's list, and the writer writes those names.
+  std::string text = problem_yaml(paper_problem());
+  const std::string type = std::string("type: ") + to_string(paper_problem().integrator.kind);
+  REQUIRE(text.find(type) != std::string::npos);
+  text.replace(text.find(type), type.size(), "type: euler");
+  REQUIRE_THROWS_WITH(load_problem_from_string(text, "f"), Catch::Contains("unknown integrator 'euler'; allowed: cvode, rk4"));
+  Problem p = paper_problem();
+  p.refine.extremal = ExtremalUse::kAlways;
+  p.islands.topology = IslandTopology::kAll;
+  const Problem q = load_problem_from_string(problem_yaml(p), "dump");
+  CHECK(q.refine.extremal == ExtremalUse::kAlways);
+  CHECK(q.islands.topology == IslandTopology::kAll);
 }

@@ -8,7 +8,6 @@
 
 namespace ocp_group {
 
-const char* to_string(IntegratorKind kind) { return kind == IntegratorKind::kCvode ? "cvode" : "rk4"; }
 
 const char* to_string(EvaluationStatus status) {
   switch (status) {

@@ -8,14 +8,6 @@
 
 namespace ocp_group {
 
-const char* to_string(IslandTopology topology) {
-  switch (topology) {
-    case IslandTopology::kRing: return "ring";
-    case IslandTopology::kAll: return "all";
-  }
-  return "unknown";
-}
-
 bool IslandSettings::IsValid(std::string* why) const {
   std::ostringstream err;
   if (migration_interval < 1)

@@ -440,6 +440,32 @@ std::string log_csv(const SomaResult& search) {
   return o.str();
 }
 
+// Which stage made the result, and how that stage integrated it: the search's integrator with its
+// step counts, or the refinement's (indirect) multiple shooting grid, whose result no search
+// integration produced.
+void emit_result_integration(YAML::Emitter& e, const Problem& problem, const Solution& s) {
+  const char* stage = s.extremal_adopted ? "extremal" : s.refined ? "nlp" : "search";
+  e << YAML::Key << "result_stage" << YAML::Value << stage;
+  if (s.extremal_adopted) {
+    e << YAML::Key << "integration" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "integrator"
+      << YAML::Value << "rk4 indirect multiple shooting" << YAML::Key << "arcs" << YAML::Value
+      << s.extremal.settings.intervals << YAML::Key << "substeps" << YAML::Value << s.extremal.settings.substeps
+      << YAML::EndMap;
+  } else if (s.refined && s.refinement.winner >= 0) {
+    const TranscriptionSettings& ts = s.refinement.starts[s.refinement.winner].transcription;
+    e << YAML::Key << "integration" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "integrator"
+      << YAML::Value << "rk4 multiple shooting" << YAML::Key << "intervals" << YAML::Value << ts.intervals
+      << YAML::Key << "substeps" << YAML::Value << ts.substeps << YAML::EndMap;
+  } else {
+    e << YAML::Key << "integration_status" << YAML::Value << to_string(s.evaluation.status);
+    e << YAML::Key << "integration" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "integrator"
+      << YAML::Value << to_string(problem.integrator.kind) << YAML::Key << "steps" << YAML::Value
+      << s.evaluation.stats.steps << YAML::Key << "rhs_evaluations" << YAML::Value
+      << s.evaluation.stats.rhs_evaluations << YAML::Key << "events" << YAML::Value << s.evaluation.stats.events
+      << YAML::EndMap;
+  }
+}
+
 std::string summary_yaml(const Problem& problem, const Solution& s, const RunInfo& info) {
   YAML::Emitter e;
   e.SetDoublePrecision(12);
@@ -459,11 +485,7 @@ std::string summary_yaml(const Problem& problem, const Solution& s, const RunInf
     e << YAML::EndSeq;
   }
   e << YAML::Key << "signal" << YAML::Value << (info.signal.empty() ? std::string("none") : info.signal);
-  e << YAML::Key << "integration_status" << YAML::Value << to_string(s.evaluation.status);
-  e << YAML::Key << "integration" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "integrator"
-    << YAML::Value << to_string(problem.integrator.kind) << YAML::Key << "steps" << YAML::Value
-    << s.evaluation.stats.steps << YAML::Key << "rhs_evaluations" << YAML::Value << s.evaluation.stats.rhs_evaluations
-    << YAML::Key << "events" << YAML::Value << s.evaluation.stats.events << YAML::EndMap;
+  emit_result_integration(e, problem, s);
   emit_evaluation_fields(e, s.evaluation.t_f, s.evaluation.J, s.evaluation.F, s.evaluation.sum_delta,
                          s.evaluation.p_phi, s.evaluation.p_chi);
   e << YAML::Key << "evaluations" << YAML::Value << (s.searched ? s.search.evaluations : 1LL);

@@ -2,6 +2,7 @@
 
 #include "ocp_group/problem/time_scale.hpp"
 
+#include <optional>
 #include <sys/stat.h>
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
@@ -208,6 +209,14 @@ void fail_if_problem_invalid(const Entry& top, const Problem& p) {
   at.fail(why);
 }
 
+// An enum's value by its one name (support/enum_names.hpp); `what` names it in the message.
+template <class E>
+E read_enum(const Entry& entry, const char* what) {
+  const std::string v = entry.text();
+  if (const std::optional<E> e = enum_from_name<E>(v)) return *e;
+  entry.fail("unknown " + std::string(what) + " '" + v + "'; allowed: " + enum_allowed<E>());
+}
+
 // Settings structs check themselves; their messages start with the field name, which is the key.
 template <class Settings>
 void fail_if_invalid(const Entry& section, const Settings& settings) {
@@ -232,20 +241,11 @@ void read_refine(const Entry& e, RefineSettings& r) {
   flag("enabled", r.enabled);
   flag("geometric_starts", r.geometric_starts);
   if (e["constraints"].defined()) {
-    const Entry c = e.required("constraints");
-    if (c.text() == "soft") {
-      r.transcription.mode = ConstraintMode::kSoft;
-      r.hard_fallback = false;  // soft asked for: the soft J, whatever its clearances
-    }
-    else if (c.text() == "hard") r.transcription.mode = ConstraintMode::kHard;
-    else c.fail("unknown constraints '" + c.text() + "'; allowed: soft, hard");
+    r.transcription.mode = read_enum<ConstraintMode>(e.required("constraints"), "constraints");
+    if (r.transcription.mode == ConstraintMode::kSoft) r.hard_fallback = false;  // soft asked for: the soft J, whatever its clearances
   }
   if (e["extremal"].defined()) {
-    const Entry x = e.required("extremal");
-    if (x.text() == "auto") r.extremal = ExtremalUse::kAuto;
-    else if (x.text() == "always") r.extremal = ExtremalUse::kAlways;
-    else if (x.text() == "never") r.extremal = ExtremalUse::kNever;
-    else x.fail("unknown extremal '" + x.text() + "'; allowed: auto, always, never");
+    r.extremal = read_enum<ExtremalUse>(e.required("extremal"), "extremal");
   }
   e.optional("extremal_epsilon", r.extremal_epsilon);
   e.optional("extremal_intervals", r.extremal_intervals);
@@ -316,10 +316,7 @@ void read_islands(const Entry& e, IslandSettings& s) {
   e.optional("migration_interval", s.migration_interval);
   e.optional("migrants", s.migrants);
   if (e["topology"].defined()) {
-    const Entry t = e.required("topology");
-    if (t.text() == "ring") s.topology = IslandTopology::kRing;
-    else if (t.text() == "all") s.topology = IslandTopology::kAll;
-    else t.fail("unknown topology '" + t.text() + "'; allowed: ring, all");
+    s.topology = read_enum<IslandTopology>(e.required("topology"), "topology");
   }
   fail_if_invalid(e, s);
 }
@@ -327,11 +324,7 @@ void read_islands(const Entry& e, IslandSettings& s) {
 void read_integrator(const Entry& e, IntegratorSettings& s) {
   e.expect_map({"type", "rtol", "atol", "max_steps", "max_step", "max_events", "rk4_dt", "output_dt", "stop_check_dt"});
   if (e["type"].defined()) {
-    const Entry t = e.required("type");
-    const std::string v = t.text();
-    if (v == "cvode") s.kind = IntegratorKind::kCvode;
-    else if (v == "rk4") s.kind = IntegratorKind::kRk4;
-    else t.fail("unknown integrator '" + v + "'; allowed: cvode, rk4");
+    s.kind = read_enum<IntegratorKind>(e.required("type"), "integrator");
   }
   e.optional("rtol", s.rtol);
   e.optional("atol", s.atol);
@@ -410,10 +403,7 @@ Problem read_problem(const YAML::Node& root, const std::string& source) {
   w.positive(p.cost.a, "a", true);
   w.positive(p.cost.b, "b", true);
   w.positive(p.cost.c, "c", true);
-  const Entry obj = top.required("objective");
-  if (obj.text() == "time") p.cost.objective = ObjectiveKind::kTime;
-  else if (obj.text() == "terminal") p.cost.objective = ObjectiveKind::kTerminal;
-  else obj.fail("unknown objective '" + obj.text() + "'; allowed: time, terminal");
+  p.cost.objective = read_enum<ObjectiveKind>(top.required("objective"), "objective");
 
   // The layout sets the time scale; the pmp and direct sections may override any of it.
   apply_layout_time_scale(p);

@@ -1,23 +1,18 @@
 #include "ocp_group/problem/run_overrides.hpp"
 
-#include <initializer_list>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace ocp_group {
 
 namespace {
 
-// The index of `value` among `choices`, or std::invalid_argument naming the option.
-int choose(const char* option, const std::string& value, std::initializer_list<const char*> choices) {
-  int i = 0;
-  std::string allowed;
-  for (const char* c : choices) {
-    if (value == c) return i;
-    allowed += (i ? ", " : "") + std::string(c);
-    ++i;
-  }
-  throw std::invalid_argument(std::string(option) + ": must be one of " + allowed + ", got '" + value + "'");
+// The enum value named `value`, or std::invalid_argument naming the option and the allowed names.
+template <class E>
+E choose(const char* option, const std::string& value) {
+  if (const std::optional<E> e = enum_from_name<E>(value)) return *e;
+  throw std::invalid_argument(std::string(option) + ": must be one of " + enum_allowed<E>() + ", got '" + value + "'");
 }
 
 template <class T>
@@ -30,7 +25,7 @@ void check_range(const char* option, const std::optional<T>& v, T lo, T hi) {
 }  // namespace
 
 Method parse_method(const std::string& name) {
-  return choose("method", name, {"pmp", "direct"}) == 0 ? Method::kPmp : Method::kDirect;
+  return choose<Method>("method", name);
 }
 
 void apply_overrides(Problem& problem, Method method, const RunOverrides& o, const std::string& context) {
@@ -57,22 +52,20 @@ void apply_overrides(Problem& problem, Method method, const RunOverrides& o, con
     problem.refine.search_generations = 0;
   }
   if (o.integrator)
-    problem.integrator.kind = choose("integrator", *o.integrator, {"cvode", "rk4"}) == 0 ? IntegratorKind::kCvode
-                                                                                         : IntegratorKind::kRk4;
+    problem.integrator.kind = choose<IntegratorKind>("integrator", *o.integrator);
   if (o.objective)
-    problem.cost.objective = choose("objective", *o.objective, {"time", "terminal"}) == 0 ? ObjectiveKind::kTime
-                                                                                          : ObjectiveKind::kTerminal;
-  if (o.refine) problem.refine.enabled = choose("refine", *o.refine, {"nlp", "none"}) == 0;
+    problem.cost.objective = choose<ObjectiveKind>("objective", *o.objective);
+  if (o.refine) {
+    if (*o.refine != "nlp" && *o.refine != "none")
+      throw std::invalid_argument("refine: must be one of nlp, none, got '" + *o.refine + "'");
+    problem.refine.enabled = *o.refine == "nlp";
+  }
   if (o.constraints)
-    problem.refine.transcription.mode =
-        choose("constraints", *o.constraints, {"soft", "hard"}) == 0 ? ConstraintMode::kSoft : ConstraintMode::kHard;
+    problem.refine.transcription.mode = choose<ConstraintMode>("constraints", *o.constraints);
   if (o.constraints) problem.refine.hard_fallback = *o.constraints == "hard";  // soft asked for: the soft J alone
   if (o.margin) problem.refine.transcription.margin = *o.margin;
   if (o.clearance_tolerance) problem.constraint_tolerance = *o.clearance_tolerance;
-  if (o.extremal) {
-    const int e = choose("extremal", *o.extremal, {"auto", "always", "never"});
-    problem.refine.extremal = e == 0 ? ExtremalUse::kAuto : e == 1 ? ExtremalUse::kAlways : ExtremalUse::kNever;
-  }
+  if (o.extremal) problem.refine.extremal = choose<ExtremalUse>("extremal", *o.extremal);
   if (o.intervals) problem.refine.transcription.intervals = *o.intervals;
   if (o.starts) problem.refine.starts = *o.starts;
   if (o.screen_intervals) problem.refine.screen_intervals = *o.screen_intervals;

@@ -15,15 +15,6 @@
 
 namespace ocp_group {
 
-const char* to_string(ExtremalUse use) {
-  switch (use) {
-    case ExtremalUse::kAuto: return "auto";
-    case ExtremalUse::kAlways: return "always";
-    case ExtremalUse::kNever: return "never";
-  }
-  return "unknown";
-}
-
 bool RefineSettings::IsValid(std::string* why) const {
   std::ostringstream err;
   std::string t;

@@ -10,8 +10,6 @@
 
 namespace ocp_group {
 
-const char* to_string(ConstraintMode mode) { return mode == ConstraintMode::kSoft ? "soft" : "hard"; }
-
 bool TranscriptionSettings::IsValid(std::string* why) const {
   std::ostringstream err;
   if (intervals < 2 || intervals > 5000) err << "intervals must be in [2, 5000], got " << intervals << "; ";

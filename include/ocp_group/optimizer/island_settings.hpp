@@ -6,13 +6,20 @@
 #include <string>
 #include <vector>
 
+#include "ocp_group/support/enum_names.hpp"
+
 namespace ocp_group {
 
 enum class IslandTopology {
   kRing,  // island i sends to i + 1 and hears from i − 1 (mod the island count)
   kAll,   // every island sends to every other; each takes the best arrivals of all
 };
-const char* to_string(IslandTopology topology);
+template <>
+struct EnumNames<IslandTopology> {
+  static constexpr std::array<std::pair<IslandTopology, const char*>, 2> table{
+      {{IslandTopology::kRing, "ring"}, {IslandTopology::kAll, "all"}}};
+};
+inline const char* to_string(IslandTopology topology) { return enum_name(topology); }
 
 struct IslandSettings {
   int migration_interval = 16;  // generations between migrations

@@ -2,9 +2,16 @@
 // How the evaluators integrate their ODEs.
 #include <string>
 
+#include "ocp_group/support/enum_names.hpp"
+
 namespace ocp_group {
 
 enum class IntegratorKind { kCvode, kRk4 };
+template <>
+struct EnumNames<IntegratorKind> {
+  static constexpr std::array<std::pair<IntegratorKind, const char*>, 2> table{
+      {{IntegratorKind::kCvode, "cvode"}, {IntegratorKind::kRk4, "rk4"}}};
+};
 
 struct IntegratorSettings {
   // RK4 with sample and hold searches as well as CVODE at a tenth of the cost (docs/results.md);
@@ -24,6 +31,6 @@ struct IntegratorSettings {
   bool IsValid(std::string* why) const;
 };
 
-const char* to_string(IntegratorKind kind);
+inline const char* to_string(IntegratorKind kind) { return enum_name(kind); }
 
 }  // namespace ocp_group

@@ -13,6 +13,15 @@ namespace ocp_group {
 
 enum class ObjectiveKind { kTime, kTerminal };  // SPEC §2: minimise J = t_f + F, or F alone
 enum class Method { kPmp, kDirect };
+template <>
+struct EnumNames<ObjectiveKind> {
+  static constexpr std::array<std::pair<ObjectiveKind, const char*>, 2> table{
+      {{ObjectiveKind::kTime, "time"}, {ObjectiveKind::kTerminal, "terminal"}}};
+};
+template <>
+struct EnumNames<Method> {
+  static constexpr std::array<std::pair<Method, const char*>, 2> table{{{Method::kPmp, "pmp"}, {Method::kDirect, "direct"}}};
+};
 
 struct CostSettings {
   double a = 2.0;  // weight of the obstacle penalty
@@ -68,7 +77,7 @@ struct Problem {
   bool IsValid(std::string* why) const;
 };
 
-const char* to_string(ObjectiveKind kind);
-const char* to_string(Method method);
+inline const char* to_string(ObjectiveKind kind) { return enum_name(kind); }
+inline const char* to_string(Method method) { return enum_name(method); }
 
 }  // namespace ocp_group

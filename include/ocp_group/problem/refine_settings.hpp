@@ -6,13 +6,20 @@
 #include <string>
 #include <vector>
 
+#include "ocp_group/support/enum_names.hpp"
+
 namespace ocp_group {
 
 // Polled while the refinement runs (every IPOPT iteration): true ends it early. Empty: never.
 using StopRequest = std::function<bool()>;
 
 enum class ConstraintMode { kSoft, kHard };
-const char* to_string(ConstraintMode mode);
+template <>
+struct EnumNames<ConstraintMode> {
+  static constexpr std::array<std::pair<ConstraintMode, const char*>, 2> table{
+      {{ConstraintMode::kSoft, "soft"}, {ConstraintMode::kHard, "hard"}}};
+};
+inline const char* to_string(ConstraintMode mode) { return enum_name(mode); }
 
 // Hard mode: one constraint checked at one more point of one interval, beyond the nodes and
 // midpoints (which check every constraint): the interval, the fraction θ ∈ (0, 1) of it, and the
@@ -40,7 +47,12 @@ struct TranscriptionSettings {
 
 // When the refined result is converged further into a PMP extremal (extremal_stage.hpp).
 enum class ExtremalUse { kAuto, kAlways, kNever };  // auto: for --method pmp
-const char* to_string(ExtremalUse use);
+template <>
+struct EnumNames<ExtremalUse> {
+  static constexpr std::array<std::pair<ExtremalUse, const char*>, 3> table{
+      {{ExtremalUse::kAuto, "auto"}, {ExtremalUse::kAlways, "always"}, {ExtremalUse::kNever, "never"}}};
+};
+inline const char* to_string(ExtremalUse use) { return enum_name(use); }
 
 struct RefineSettings {
   bool enabled = true;          // false: the paper's pure search (--refine none)
