@@ -61,6 +61,17 @@ TEST_CASE("an end-to-end run writes every file and they agree", "[cli]") {
       for (const char* key : {"terminal_error", "min_obstacle_clearance", "min_robot_distance", "J"})
         REQUIRE(s["verified"][key].IsDefined());
       REQUIRE(s["method"].as<std::string>() == method);
+      // The result's integration is described by the stage that made it: a refined result comes
+      // from the NLP's multiple shooting on the refinement's grid, not from a search integration.
+      const std::string stage = s["result_stage"].as<std::string>();
+      REQUIRE((stage == "nlp" || stage == "extremal" || stage == "search"));
+      if (stage == "nlp") {
+        CHECK(s["refinement"].IsDefined());
+        CHECK_FALSE(s["integration_status"].IsDefined());
+        CHECK(s["integration"]["intervals"].as<int>() == 30);
+        CHECK(s["integration"]["integrator"].as<std::string>() == "rk4 multiple shooting");
+      }
+      if (stage == "search") CHECK(s["integration"]["steps"].as<long>() > 0);
       REQUIRE(s["seed"].as<int>() == 3);
       REQUIRE(s["threads"].as<int>() == 2);
       REQUIRE(s["evaluations"].as<long>() == 32 + 2 * 32 * 36);
@@ -289,6 +300,8 @@ TEST_CASE("SIGINT stops the search and still writes the best result so far", "[c
   REQUIRE(WEXITSTATUS(status) == 130);
   const YAML::Node s = YAML::LoadFile((out / "summary.yaml").string());
   REQUIRE(s["interrupted"].as<bool>());
+  REQUIRE(s["result_stage"].as<std::string>() == "search");
+  REQUIRE(s["integration_status"].IsDefined());
   REQUIRE(s["stop_reason"].as<std::string>() == "interrupted");
   REQUIRE(s["best_vector"].size() == 11u);
   REQUIRE(s["verified"]["simulated"].IsDefined());
