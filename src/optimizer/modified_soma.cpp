@@ -198,173 +198,230 @@ ModifiedSoma::ModifiedSoma(SomaOptions options) : options_(options) {
   if (!options_.IsValid(&why)) throw std::invalid_argument("invalid SOMA options: " + why);
 }
 
-SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& space, const SomaProgress& progress,
-                                const std::vector<Eigen::VectorXd>& initial, const SomaObserver& observer,
-                                Migration* migration) const {
+namespace {
+
+void check_evolve_inputs(const SomaOptions& o, const SearchSpace& space, const std::vector<Eigen::VectorXd>& initial) {
   std::string why;
   if (!space.IsValid(&why)) throw std::invalid_argument("invalid search space: " + why);
-  if (static_cast<int>(initial.size()) > options_.population)
+  if (static_cast<int>(initial.size()) > o.population)
     throw std::invalid_argument("more initial vectors (" + std::to_string(initial.size()) + ") than the population (" +
-                                std::to_string(options_.population) + ")");
+                                std::to_string(o.population) + ")");
   for (const Eigen::VectorXd& v : initial)
     if (v.size() != space.dimension())
       throw std::invalid_argument("an initial vector has " + std::to_string(v.size()) + " components, the space " +
                                   std::to_string(space.dimension()));
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+}
 
-  const SomaOptions& o = options_;
-  const int island = migration ? migration->island() : 0;
-  const int H = o.population, d = space.dimension(), ns = o.steps_per_walk();
-  SomaResult result;
-  result.threads = o.resolved_threads();
-  WorkerPool pool(result.threads);
-  std::vector<std::unique_ptr<Objective::Scratch>> scratch(pool.size());
-  for (auto& s : scratch) s = objective.make_scratch();
+// One population under evolution: its individuals, historical vectors and values, and the workers
+// that evaluate them. The individuals go in tasks of B, each task one batch per evaluation round;
+// which task or thread an individual lands in changes nothing, as every draw comes from its own stream.
+class Population {
+ public:
+  Population(const SomaOptions& o, const Objective& objective, const SearchSpace& space,
+             const std::vector<Eigen::VectorXd>& initial, int island)
+      : o_(o), objective_(objective), space_(space), initial_(initial), island_(island), H_(o.population),
+        d_(space.dimension()), ns_(o.steps_per_walk()), B_(std::min(o.resolved_batch(), H_)),
+        tasks_((H_ + B_ - 1) / B_), pool_(o.resolved_threads()), scratch_(pool_.size()), q_(H_, Eigen::VectorXd(d_)),
+        hist_(H_, Eigen::VectorXd::Zero(d_)), f_(H_), q_next_(H_, Eigen::VectorXd(d_)), f_next_(H_),
+        buffers_(pool_.size()), streams_(pool_.size()) {
+    for (auto& sc : scratch_) sc = objective.make_scratch();
+    for (BatchBuffers& b : buffers_) b.resize(B_, d_);
+    for (auto& v : streams_) v.reserve(B_);
+  }
 
-  using Rows = std::vector<Eigen::VectorXd>;
-  Rows q(H, Eigen::VectorXd(d)), hist(H, Eigen::VectorXd::Zero(d));
-  std::vector<double> f(H);
+  int size() const { return H_; }
+  long long walk_evaluations() const { return static_cast<long long>(H_) * ns_; }
+  const std::vector<Eigen::VectorXd>& individuals() const { return q_; }
+  const std::vector<double>& values() const { return f_; }
+  // What a migration reads and changes (migration.hpp).
+  IslandPopulation island_view() { return {q_, f_, hist_}; }
+  int best_index() const { return static_cast<int>(std::min_element(f_.begin(), f_.end()) - f_.begin()); }
 
-  // The individuals go in tasks of B, each task one batch per evaluation round; which task or
-  // thread an individual lands in changes nothing, as every draw comes from its own stream.
-  const int B = std::min(o.resolved_batch(), H), tasks = (H + B - 1) / B;
-  std::vector<BatchBuffers> buffers(pool.size());
-  for (BatchBuffers& b : buffers) b.resize(B, d);
+  // Initial population (18)-(19): uniform in the box, sphere block normalised (or `initial`).
+  void initialise() {
+    pool_.run(tasks_, [&](int c, int worker) { populate(c, worker, 0, 0, [](int) { return true; }); });
+  }
+  // A restart redraws all but `keep` the same way, from streams of its own (individual index offset
+  // by H per restart).
+  void restart(int generation, int restarts, int keep) {
+    pool_.run(tasks_, [&](int c, int worker) {
+      populate(c, worker, generation, H_ * restarts, [&](int j) { return j != keep; });
+    });
+  }
+  // Generation g > 0: every individual walks once. Everything an individual reads of the others
+  // comes from the population as it stood before the generation.
+  void walk_all(int g) {
+    const int leader = best_index();
+    // The walks of a task advance together: step k of every individual is one batch.
+    pool_.run(tasks_, [&](int c, int worker) { walk_task(g, leader, c, worker); });
+    std::swap(q_, q_next_);
+    std::swap(f_, f_next_);
+  }
 
-  // Initial population (18)-(19): uniform in the box, sphere block normalised. A restart draws the
-  // same way from streams of its own (individual index offset by H per restart).
-  auto draw = [&](int j, int generation, int stream) {
-    Stream rng(o.seed, island, generation, stream);
-    for (int i = 0; i < d; ++i) q[j][i] = space.lower[i] + rng.uniform() * (space.upper[i] - space.lower[i]);
-    space.project(q[j].data());
-    hist[j].setZero();
-  };
+ private:
+  void draw(int j, int generation, int stream) {
+    Stream rng(o_.seed, island_, generation, stream);
+    for (int i = 0; i < d_; ++i) q_[j][i] = space_.lower[i] + rng.uniform() * (space_.upper[i] - space_.lower[i]);
+    space_.project(q_[j].data());
+    hist_[j].setZero();
+  }
   // Draws (or takes from `initial`) the individuals of task c that `redraw` selects and evaluates them.
-  auto populate = [&](int c, int worker, int generation, int stream_offset, const std::function<bool(int)>& redraw) {
-    BatchBuffers& b = buffers[worker];
+  void populate(int c, int worker, int generation, int stream_offset, const std::function<bool(int)>& redraw) {
+    BatchBuffers& b = buffers_[worker];
     int count = 0;
-    const int j1 = std::min(H, (c + 1) * B);
-    for (int j = c * B; j < j1; ++j) {
+    const int j1 = std::min(H_, (c + 1) * B_);
+    for (int j = c * B_; j < j1; ++j) {
       if (!redraw(j)) continue;
-      if (generation == 0 && j < static_cast<int>(initial.size())) {
-        q[j] = initial[j];
-        space.project(q[j].data());
+      if (generation == 0 && j < static_cast<int>(initial_.size())) {
+        q_[j] = initial_[j];
+        space_.project(q_[j].data());
       } else {
         draw(j, generation, stream_offset + j);
       }
-      std::copy(q[j].data(), q[j].data() + d, b.point(count, d));
+      std::copy(q_[j].data(), q_[j].data() + d_, b.point(count, d_));
       b.members[count++] = j;
     }
     if (count > 0) {
-      evaluate_batch(objective, b, count, d, scratch[worker].get());
-      for (int i = 0; i < count; ++i) f[b.members[i]] = b.values[i];
+      evaluate_batch(objective_, b, count, d_, scratch_[worker].get());
+      for (int i = 0; i < count; ++i) f_[b.members[i]] = b.values[i];
     }
-  };
-  pool.run(tasks, [&](int c, int worker) { populate(c, worker, 0, 0, [](int) { return true; }); });
-  result.evaluations = H;
-  int restarts = 0;
+  }
+  void walk_task(int g, int leader, int c, int worker) {
+    BatchBuffers& b = buffers_[worker];
+    const int j0 = c * B_, count = std::min(H_, j0 + B_) - j0;
+    std::vector<Stream>& rngs = streams_[worker];
+    rngs.clear();
+    for (int i = 0; i < count; ++i) {
+      const int j = j0 + i;
+      Stream& rng = rngs.emplace_back(o_.seed, island_, g, j);
+      // j*: the best of K+1 uniformly drawn individuals (24).
+      int star = rng.index(H_);
+      for (int l = 0; l < o_.tournament; ++l) {
+        const int cand = rng.index(H_);
+        if (f_[cand] < f_[star]) star = cand;
+      }
+      Eigen::VectorXd& h = hist_[j];
+      for (int x = 0; x < d_; ++x) h[x] = o_.alpha * h[x] + rng.uniform() * o_.beta * (q_[star][x] - q_[j][x]);  // (25)
+      q_next_[j] = q_[j];
+      f_next_[j] = f_[j];
+    }
+    // (26)-(28): the trial of step k from the walk's position; (30)-(31): accept at once.
+    auto draw_trial = [&](int i, int k, double* trial) {
+      const int j = j0 + i;
+      const double t = k * o_.step;
+      const Eigen::VectorXd& cur = q_next_[j];
+      for (int x = 0; x < d_; ++x) {
+        const double pull = rngs[i].uniform() < o_.prt ? t * (q_[leader][x] - cur[x]) : 0.0;
+        trial[x] = cur[x] + hist_[j][x] + pull;
+      }
+      space_.project(trial);
+    };
+    auto offer = [&](int i, double value, const double* trial) {
+      const int j = j0 + i;
+      if (value <= f_next_[j]) {  // the walk goes on from here
+        q_next_[j] = Eigen::Map<const Eigen::VectorXd>(trial, d_);
+        f_next_[j] = value;
+      }
+    };
+    WalkFeed feed(b, count, d_, ns_, draw_trial, offer);
+    objective_.values(feed, scratch_[worker].get());
+  }
+
+  const SomaOptions& o_;
+  const Objective& objective_;
+  const SearchSpace& space_;
+  const std::vector<Eigen::VectorXd>& initial_;
+  const int island_, H_, d_, ns_, B_, tasks_;
+  WorkerPool pool_;
+  std::vector<std::unique_ptr<Objective::Scratch>> scratch_;
+  std::vector<Eigen::VectorXd> q_, hist_;
+  std::vector<double> f_;
+  std::vector<Eigen::VectorXd> q_next_;
+  std::vector<double> f_next_;
+  std::vector<BatchBuffers> buffers_;
+  std::vector<std::vector<Stream>> streams_;
+};
+
+// The generations since the last improvement, against two references: the restart rule's (a
+// relative 1e-9 improvement of the best since the last restart) and the stall rule's (any).
+struct Progress {
   double restart_reference = std::numeric_limits<double>::infinity();
   int since_improvement = 0;
-
-  auto best_index = [&] { return static_cast<int>(std::min_element(f.begin(), f.end()) - f.begin()); };
-  auto log_generation = [&](int generation) {
-    GenerationRecord rec{generation, result.evaluations, f[best_index()], median_of(f), elapsed()};
-    result.log.push_back(rec);
-    return rec;
-  };
-  Rows q_next(H, Eigen::VectorXd(d));
-  std::vector<double> f_next(H);
-  std::vector<std::vector<Stream>> streams(pool.size());
-  for (auto& v : streams) v.reserve(B);
   double best_so_far = std::numeric_limits<double>::infinity();
   int stalled = 0;
-  // Generation 0 is the initial population; each later one walks every individual once.
-  for (int g = 0;; ++g) {
+
+  void record(int g, double best) {
     if (g > 0) {
-      if (o.restart_generations > 0 && since_improvement >= o.restart_generations &&
-          (o.max_evaluations == 0 || result.evaluations + static_cast<long long>(H) * (ns + 1) <= o.max_evaluations)) {
-        const int keep = best_index();
-        ++restarts;
-        pool.run(tasks, [&](int c, int worker) { populate(c, worker, g, H * restarts, [&](int j) { return j != keep; }); });
-        result.evaluations += H - 1;
-        since_improvement = 0;
-        restart_reference = f[keep];
-      }
-      // Everything an individual reads of the others comes from the population as it stood here.
-      const int leader = best_index();
-      // The walks of a task advance together: step k of every individual is one batch.
-      pool.run(tasks, [&](int c, int worker) {
-        BatchBuffers& b = buffers[worker];
-        const int j0 = c * B, count = std::min(H, j0 + B) - j0;
-        std::vector<Stream>& rngs = streams[worker];
-        rngs.clear();
-        for (int i = 0; i < count; ++i) {
-          const int j = j0 + i;
-          Stream& rng = rngs.emplace_back(o.seed, island, g, j);
-          // j*: the best of K+1 uniformly drawn individuals (24).
-          int star = rng.index(H);
-          for (int l = 0; l < o.tournament; ++l) {
-            const int cand = rng.index(H);
-            if (f[cand] < f[star]) star = cand;
-          }
-          Eigen::VectorXd& h = hist[j];
-          for (int x = 0; x < d; ++x) h[x] = o.alpha * h[x] + rng.uniform() * o.beta * (q[star][x] - q[j][x]);  // (25)
-          q_next[j] = q[j];
-          f_next[j] = f[j];
-        }
-        // (26)-(28): the trial of step k from the walk's position; (30)-(31): accept at once.
-        auto draw_trial = [&](int i, int k, double* trial) {
-          const int j = j0 + i;
-          const double t = k * o.step;
-          const Eigen::VectorXd& cur = q_next[j];
-          for (int x = 0; x < d; ++x) {
-            const double pull = rngs[i].uniform() < o.prt ? t * (q[leader][x] - cur[x]) : 0.0;
-            trial[x] = cur[x] + hist[j][x] + pull;
-          }
-          space.project(trial);
-        };
-        auto offer = [&](int i, double value, const double* trial) {
-          const int j = j0 + i;
-          if (value <= f_next[j]) {  // the walk goes on from here
-            q_next[j] = Eigen::Map<const Eigen::VectorXd>(trial, d);
-            f_next[j] = value;
-          }
-        };
-        WalkFeed feed(b, count, d, ns, draw_trial, offer);
-        objective.values(feed, scratch[worker].get());
-      });
-      std::swap(q, q_next);
-      std::swap(f, f_next);
-      result.evaluations += static_cast<long long>(H) * ns;
-    }
-    const GenerationRecord rec = log_generation(g);
-    if (observer) observer(g, q, f);
-    if (g > 0) {
-      if (rec.best < restart_reference - 1e-9 * std::max(1.0, std::abs(restart_reference))) {
-        restart_reference = rec.best;
+      if (best < restart_reference - 1e-9 * std::max(1.0, std::abs(restart_reference))) {
+        restart_reference = best;
         since_improvement = 0;
       } else {
         ++since_improvement;
       }
     }
-    if (g == 0 || rec.best < best_so_far) {
-      best_so_far = rec.best;
+    if (g == 0 || best < best_so_far) {
+      best_so_far = best;
       stalled = 0;
     } else {
       ++stalled;
     }
+  }
+};
+
+std::string stop_message(const SomaResult& r) {
+  std::ostringstream msg;
+  msg << "stopped by " << to_string(r.stop) << " after " << r.log.back().generation << " generations, "
+      << r.evaluations << " evaluations, best " << r.best_value;
+  if (r.restarts > 0) msg << ", " << r.restarts << " restarts";
+  return msg.str();
+}
+
+}  // namespace
+
+SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& space, const SomaProgress& progress,
+                                const std::vector<Eigen::VectorXd>& initial, const SomaObserver& observer,
+                                Migration* migration) const {
+  const SomaOptions& o = options_;
+  check_evolve_inputs(o, space, initial);
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  Population pop(o, objective, space, initial, migration ? migration->island() : 0);
+  SomaResult result;
+  result.threads = o.resolved_threads();
+  const int H = pop.size();
+  pop.initialise();
+  result.evaluations = H;
+  Progress track;
+  // Generation 0 is the initial population; each later one walks every individual once.
+  for (int g = 0;; ++g) {
+    if (g > 0) {
+      if (o.restart_generations > 0 && track.since_improvement >= o.restart_generations &&
+          (o.max_evaluations == 0 || result.evaluations + H + pop.walk_evaluations() <= o.max_evaluations)) {
+        const int keep = pop.best_index();
+        pop.restart(g, ++result.restarts, keep);
+        result.evaluations += H - 1;
+        track.since_improvement = 0;
+        track.restart_reference = pop.values()[keep];
+      }
+      pop.walk_all(g);
+      result.evaluations += pop.walk_evaluations();
+    }
+    const std::vector<double>& f = pop.values();
+    const GenerationRecord rec{g, result.evaluations, f[pop.best_index()], median_of(f), elapsed()};
+    result.log.push_back(rec);
+    if (observer) observer(g, pop.individuals(), f);
+    track.record(g, rec.best);
     // Why this population stops here, first reason first.
     std::optional<SomaStop> stop;
-    if (progress && !progress(rec, q[best_index()])) stop = SomaStop::kInterrupted;
+    if (progress && !progress(rec, pop.individuals()[pop.best_index()])) stop = SomaStop::kInterrupted;
     else if (rec.best <= o.target_value) stop = SomaStop::kTargetReached;
-    else if (o.stall_generations > 0 && stalled >= o.stall_generations) stop = SomaStop::kStalled;
+    else if (o.stall_generations > 0 && track.stalled >= o.stall_generations) stop = SomaStop::kStalled;
     else if (g >= o.generations) stop = SomaStop::kGenerations;
-    else if (o.max_evaluations > 0 && result.evaluations + static_cast<long long>(H) * ns > o.max_evaluations)
+    else if (o.max_evaluations > 0 && result.evaluations + pop.walk_evaluations() > o.max_evaluations)
       stop = SomaStop::kEvaluationBudget;  // the next generation would exceed the budget
     if (migration) {
       // Islands stop together, so that none waits for one that has stopped.
-      const std::optional<SomaStop> agreed = migration->after_generation(g, stop, {q, f, hist});
+      const std::optional<SomaStop> agreed = migration->after_generation(g, stop, pop.island_view());
       if (!stop) stop = agreed;
     }
     if (stop) {
@@ -372,16 +429,11 @@ SomaResult ModifiedSoma::evolve(const Objective& objective, const SearchSpace& s
       break;
     }
   }
-  const int b = best_index();
-  result.best = q[b];
-  result.best_value = f[b];
+  const int b = pop.best_index();
+  result.best = pop.individuals()[b];
+  result.best_value = pop.values()[b];
   result.wall_seconds = elapsed();
-  std::ostringstream msg;
-  msg << "stopped by " << to_string(result.stop) << " after " << result.log.back().generation << " generations, "
-      << result.evaluations << " evaluations, best " << result.best_value;
-  if (restarts > 0) msg << ", " << restarts << " restarts";
-  result.restarts = restarts;
-  result.message = msg.str();
+  result.message = stop_message(result);
   return result;
 }
 
