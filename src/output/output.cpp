@@ -103,8 +103,8 @@ void number(YAML::Emitter& e, double v) {
   else e << v;
 }
 
-void emit_problem(YAML::Emitter& e, const Problem& p) {
-  e << YAML::BeginMap;
+// The problem file's sections, in the loader's order (problem-format.md): each writes its keys.
+void emit_robots(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "robots" << YAML::Value << YAML::BeginSeq;
   for (const Robot& r : p.group.robots()) {
     e << YAML::BeginMap;
@@ -121,6 +121,9 @@ void emit_problem(YAML::Emitter& e, const Problem& p) {
     e << YAML::EndMap;
   }
   e << YAML::EndSeq;
+}
+
+void emit_layout_and_cost(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
   for (const CircularObstacle& o : p.group.obstacles()) {
     e << YAML::Flow << YAML::BeginMap << YAML::Key << "center" << YAML::Value;
@@ -136,6 +139,9 @@ void emit_problem(YAML::Emitter& e, const Problem& p) {
     << YAML::EndMap;
   e << YAML::Key << "objective" << YAML::Value << to_string(p.cost.objective);
   e << YAML::Key << "constraint_tolerance" << YAML::Value << p.constraint_tolerance;
+}
+
+void emit_method_sections(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "pmp" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "t_plus" << YAML::Value << p.pmp.t_plus;
   e << YAML::Key << "psi_bounds" << YAML::Value;
@@ -151,6 +157,9 @@ void emit_problem(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "time_shift_bounds" << YAML::Value;
   pair(e, p.direct.shift_lower, p.direct.shift_upper);
   e << YAML::Key << "generations" << YAML::Value << p.direct.generations << YAML::EndMap;
+}
+
+void emit_optimizer(YAML::Emitter& e, const Problem& p) {
   const SomaOptions& o = p.optimizer;
   e << YAML::Key << "optimizer" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "population" << YAML::Value << o.population;
@@ -167,6 +176,9 @@ void emit_problem(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "restart_generations" << YAML::Value << o.restart_generations;
   if (std::isfinite(o.target_value)) e << YAML::Key << "target_value" << YAML::Value << o.target_value;
   e << YAML::EndMap;
+}
+
+void emit_integrator(YAML::Emitter& e, const Problem& p) {
   const IntegratorSettings& s = p.integrator;
   e << YAML::Key << "integrator" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "type" << YAML::Value << to_string(s.kind);
@@ -179,6 +191,9 @@ void emit_problem(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "output_dt" << YAML::Value << s.output_dt;
   e << YAML::Key << "stop_check_dt" << YAML::Value << s.stop_check_dt;
   e << YAML::EndMap;
+}
+
+void emit_refine(YAML::Emitter& e, const Problem& p) {
   const RefineSettings& r = p.refine;
   e << YAML::Key << "refine" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "enabled" << YAML::Value << r.enabled;
@@ -205,11 +220,25 @@ void emit_problem(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "extremal_intervals" << YAML::Value << r.extremal_intervals;
   e << YAML::Key << "extremal_substeps" << YAML::Value << r.extremal_substeps;
   e << YAML::EndMap;
+}
+
+void emit_island_settings(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "islands" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "migration_interval" << YAML::Value << p.islands.migration_interval;
   e << YAML::Key << "migrants" << YAML::Value << p.islands.migrants;
   e << YAML::Key << "topology" << YAML::Value << to_string(p.islands.topology);
   e << YAML::EndMap;
+}
+
+void emit_problem(YAML::Emitter& e, const Problem& p) {
+  e << YAML::BeginMap;
+  emit_robots(e, p);
+  emit_layout_and_cost(e, p);
+  emit_method_sections(e, p);
+  emit_optimizer(e, p);
+  emit_integrator(e, p);
+  emit_refine(e, p);
+  emit_island_settings(e, p);
   e << YAML::EndMap;
 }
 

@@ -337,20 +337,7 @@ void read_integrator(const Entry& e, IntegratorSettings& s) {
   fail_if_invalid(e, s);
 }
 
-Problem read_problem(const YAML::Node& root, const std::string& source) {
-  Problem p;
-  p.source = source;
-  const Entry top(root, "", &p.source, root.Mark().line >= 0 ? root.Mark().line + 1 : 1);
-  if (!root.IsMap()) top.fail("the file must be a YAML mapping (see docs/problem-format.md)");
-  top.expect_map({"robots", "obstacles", "min_distance", "epsilon", "epsilon0", "weights", "objective", "pmp",
-                  "direct", "optimizer", "integrator", "refine", "islands", "constraint_tolerance"});
-
-  const Entry robots = top.required("robots");
-  const std::size_t count = robots.sequence_size();
-  if (count == 0) robots.fail("must list at least one robot");
-  std::vector<Robot> list;
-  for (std::size_t j = 0; j < count; ++j) list.push_back(read_robot(robots.at(j), static_cast<int>(j)));
-
+std::vector<CircularObstacle> read_obstacles(const Entry& top) {
   std::vector<CircularObstacle> obstacles;
   const Entry obs = top.required("obstacles");
   for (std::size_t i = 0; i < obs.sequence_size(); ++i) {
@@ -361,10 +348,13 @@ Problem read_problem(const YAML::Node& root, const std::string& source) {
     o.positive(r, "radius");
     obstacles.push_back({c[0], c[1], r});
   }
-  const double d = top.required("min_distance").number();
-  top.positive(d, "min_distance", /*allow_zero=*/true);
+  return obstacles;
+}
 
-  // Phase constraints must hold where the robots start and where they must end.
+// Phase constraints must hold where the robots start and where they must end.
+void check_ends_clear(const Entry& robots, const std::vector<Robot>& list, const std::vector<CircularObstacle>& obstacles,
+                      double d) {
+  const std::size_t count = list.size();
   for (std::size_t j = 0; j < count; ++j) {
     const Robot& r = list[j];
     const int ix = r.model->position_x_index(), iy = r.model->position_y_index();
@@ -389,8 +379,9 @@ Problem read_problem(const YAML::Node& root, const std::string& source) {
                                  " apart, closer than min_distance " + num(d));
       }
   }
-  p.group = Group(std::move(list), std::move(obstacles), d);
+}
 
+void read_cost(const Entry& top, Problem& p) {
   p.cost.epsilon = top.required("epsilon").number();
   top.positive(p.cost.epsilon, "epsilon");
   p.cost.epsilon0 = top.required("epsilon0").number();
@@ -404,36 +395,63 @@ Problem read_problem(const YAML::Node& root, const std::string& source) {
   w.positive(p.cost.b, "b", true);
   w.positive(p.cost.c, "c", true);
   p.cost.objective = read_enum<ObjectiveKind>(top.required("objective"), "objective");
+}
 
+void read_pmp(const Entry& top, Problem& p) {
+  const Entry e = top.required("pmp");
+  e.expect_map({"t_plus", "psi_bounds", "time_shift_bounds", "generations"});
+  e.optional("t_plus", p.pmp.t_plus);
+  e.positive(p.pmp.t_plus, "t_plus");
+  e.optional_bounds("psi_bounds", p.pmp.psi_lower, p.pmp.psi_upper, true);
+  e.optional_bounds("time_shift_bounds", p.pmp.shift_lower, p.pmp.shift_upper, false);
+  if (!(p.pmp.t_plus + p.pmp.shift_lower > 0.0))
+    e["time_shift_bounds"].fail("t_plus + lower shift must be > 0 so every simulation has a positive length");
+  e.optional("generations", p.pmp.generations);
+  e.positive(p.pmp.generations, "generations", true);
+}
+
+void read_direct(const Entry& top, Problem& p) {
+  const Entry e = top.required("direct");
+  e.expect_map({"t_plus", "dt", "node_bounds", "time_shift_bounds", "generations"});
+  e.optional("t_plus", p.direct.t_plus);
+  e.positive(p.direct.t_plus, "t_plus");
+  e.optional("dt", p.direct.dt);
+  e.positive(p.direct.dt, "dt");
+  if (p.direct.dt > p.direct.t_plus) e["dt"].fail("must not exceed t_plus");
+  e.optional_bounds("node_bounds", p.direct.node_lower, p.direct.node_upper, true);
+  e.optional_bounds("time_shift_bounds", p.direct.shift_lower, p.direct.shift_upper, false);
+  if (!(p.direct.t_plus + p.direct.shift_lower > 0.0))
+    e["time_shift_bounds"].fail("t_plus + lower shift must be > 0 so every simulation has a positive length");
+  e.optional("generations", p.direct.generations);
+  e.positive(p.direct.generations, "generations", true);
+}
+
+Problem read_problem(const YAML::Node& root, const std::string& source) {
+  Problem p;
+  p.source = source;
+  const Entry top(root, "", &p.source, root.Mark().line >= 0 ? root.Mark().line + 1 : 1);
+  if (!root.IsMap()) top.fail("the file must be a YAML mapping (see docs/problem-format.md)");
+  top.expect_map({"robots", "obstacles", "min_distance", "epsilon", "epsilon0", "weights", "objective", "pmp",
+                  "direct", "optimizer", "integrator", "refine", "islands", "constraint_tolerance"});
+
+  const Entry robots = top.required("robots");
+  const std::size_t count = robots.sequence_size();
+  if (count == 0) robots.fail("must list at least one robot");
+  std::vector<Robot> list;
+  for (std::size_t j = 0; j < count; ++j) list.push_back(read_robot(robots.at(j), static_cast<int>(j)));
+
+  std::vector<CircularObstacle> obstacles = read_obstacles(top);
+  const double d = top.required("min_distance").number();
+  top.positive(d, "min_distance", /*allow_zero=*/true);
+
+  check_ends_clear(robots, list, obstacles, d);
+  p.group = Group(std::move(list), std::move(obstacles), d);
+
+  read_cost(top, p);
   // The layout sets the time scale; the pmp and direct sections may override any of it.
   apply_layout_time_scale(p);
-  if (top["pmp"].defined()) {
-    const Entry e = top.required("pmp");
-    e.expect_map({"t_plus", "psi_bounds", "time_shift_bounds", "generations"});
-    e.optional("t_plus", p.pmp.t_plus);
-    e.positive(p.pmp.t_plus, "t_plus");
-    e.optional_bounds("psi_bounds", p.pmp.psi_lower, p.pmp.psi_upper, true);
-    e.optional_bounds("time_shift_bounds", p.pmp.shift_lower, p.pmp.shift_upper, false);
-    if (!(p.pmp.t_plus + p.pmp.shift_lower > 0.0))
-      e["time_shift_bounds"].fail("t_plus + lower shift must be > 0 so every simulation has a positive length");
-    e.optional("generations", p.pmp.generations);
-    e.positive(p.pmp.generations, "generations", true);
-  }
-  if (top["direct"].defined()) {
-    const Entry e = top.required("direct");
-    e.expect_map({"t_plus", "dt", "node_bounds", "time_shift_bounds", "generations"});
-    e.optional("t_plus", p.direct.t_plus);
-    e.positive(p.direct.t_plus, "t_plus");
-    e.optional("dt", p.direct.dt);
-    e.positive(p.direct.dt, "dt");
-    if (p.direct.dt > p.direct.t_plus) e["dt"].fail("must not exceed t_plus");
-    e.optional_bounds("node_bounds", p.direct.node_lower, p.direct.node_upper, true);
-    e.optional_bounds("time_shift_bounds", p.direct.shift_lower, p.direct.shift_upper, false);
-    if (!(p.direct.t_plus + p.direct.shift_lower > 0.0))
-      e["time_shift_bounds"].fail("t_plus + lower shift must be > 0 so every simulation has a positive length");
-    e.optional("generations", p.direct.generations);
-    e.positive(p.direct.generations, "generations", true);
-  }
+  if (top["pmp"].defined()) read_pmp(top, p);
+  if (top["direct"].defined()) read_direct(top, p);
   if (top["optimizer"].defined()) read_optimizer(top.required("optimizer"), p.optimizer);
   if (top["integrator"].defined()) read_integrator(top.required("integrator"), p.integrator);
   if (top["refine"].defined()) read_refine(top.required("refine"), p.refine);
