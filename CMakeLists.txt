@@ -86,6 +86,7 @@ add_library(ocp_group_lib STATIC
   src/refinement/nlp_solver.cpp
   src/search/route_class.cpp
   src/problem/time_scale.cpp
+  src/refinement/path_trajectory.cpp
   src/refinement/geometric_starts.cpp
   src/problem/layout_shift.cpp
   src/refinement/refinement_stage.cpp

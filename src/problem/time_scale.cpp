@@ -24,33 +24,32 @@ double corner_speed(const Robot& r, const Eigen::VectorXd& x) {
 
 }  // namespace
 
+double robot_travel_time(const Robot& r) {
+  const RobotModel& model = *r.model;
+  const double D = std::hypot(r.target[model.position_x_index()] - r.initial[model.position_x_index()],
+                              r.target[model.position_y_index()] - r.initial[model.position_y_index()]);
+  if (D <= 0.0 || model.control_size() > 16) return 0.0;
+  const double v = corner_speed(r, r.initial);
+  if (v > 1e-9) return D / v;
+  // At rest: the speed reached after a short push under each corner gives the acceleration.
+  const double h = 1e-3;
+  double a = 0.0;
+  const int m = model.control_size();
+  std::vector<double> u(m);
+  Eigen::VectorXd dx(model.state_size());
+  for (int corner = 0; corner < (1 << m); ++corner) {
+    for (int i = 0; i < m; ++i) u[i] = (corner >> i) & 1 ? r.control_upper[i] : r.control_lower[i];
+    model.dynamics(r.initial.data(), u.data(), dx.data());
+    const Eigen::VectorXd pushed = r.initial + h * dx;
+    model.dynamics(pushed.data(), u.data(), dx.data());
+    a = std::max(a, std::hypot(dx[model.position_x_index()], dx[model.position_y_index()]) / h);
+  }
+  return a > 1e-9 ? 2.0 * std::sqrt(D / a) : 0.0;
+}
+
 double layout_travel_time(const Group& g) {
   double longest = 0.0;
-  for (const Robot& r : g.robots()) {
-    const RobotModel& model = *r.model;
-    const double D = std::hypot(r.target[model.position_x_index()] - r.initial[model.position_x_index()],
-                                r.target[model.position_y_index()] - r.initial[model.position_y_index()]);
-    if (D <= 0.0 || model.control_size() > 16) continue;
-    const double v = corner_speed(r, r.initial);
-    if (v > 1e-9) {
-      longest = std::max(longest, D / v);
-      continue;
-    }
-    // At rest: the speed reached after a short push under each corner gives the acceleration.
-    const double h = 1e-3;
-    double a = 0.0;
-    const int m = model.control_size();
-    std::vector<double> u(m);
-    Eigen::VectorXd dx(model.state_size());
-    for (int corner = 0; corner < (1 << m); ++corner) {
-      for (int i = 0; i < m; ++i) u[i] = (corner >> i) & 1 ? r.control_upper[i] : r.control_lower[i];
-      model.dynamics(r.initial.data(), u.data(), dx.data());
-      const Eigen::VectorXd pushed = r.initial + h * dx;
-      model.dynamics(pushed.data(), u.data(), dx.data());
-      a = std::max(a, std::hypot(dx[model.position_x_index()], dx[model.position_y_index()]) / h);
-    }
-    if (a > 1e-9) longest = std::max(longest, 2.0 * std::sqrt(D / a));
-  }
+  for (const Robot& r : g.robots()) longest = std::max(longest, robot_travel_time(r));
   return longest > 0.0 ? longest : 1.0;
 }
 

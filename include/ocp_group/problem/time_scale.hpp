@@ -6,9 +6,13 @@
 
 namespace ocp_group {
 
-// The longest of the robots' straight-run times: distance over the largest planar speed the
-// controls give at the initial state, or, where that speed is 0 (an acceleration-controlled
-// robot at rest), 2·√(distance / acceleration), the bang-bang time of a point mass.
+// One robot's straight-run time: distance over the largest planar speed the controls give at the
+// initial state, or, where that speed is 0 (an acceleration-controlled robot at rest),
+// 2·√(distance / acceleration), the bang-bang time of a point mass. 0 for a robot that need not
+// move (or whose controls move it nowhere).
+double robot_travel_time(const Robot& robot);
+
+// The longest of the robots' straight-run times (robot_travel_time); 1 if no robot moves.
 double layout_travel_time(const Group& group);
 
 // Sets pmp.{t_plus, time shift bounds} and direct.{t_plus, dt, node bounds, time shift bounds}
