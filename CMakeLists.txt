@@ -88,6 +88,8 @@ add_library(ocp_group_lib STATIC
   src/problem/time_scale.cpp
   src/refinement/path_trajectory.cpp
   src/refinement/geometric_starts.cpp
+  src/refinement/route_rollout.cpp
+  src/refinement/rollout_starts.cpp
   src/problem/layout_shift.cpp
   src/refinement/refinement_stage.cpp
   src/refinement/hard_refinement.cpp

@@ -24,6 +24,7 @@ add_executable(ocp_group_tests
   test_faults.cpp
   test_process_pool.cpp
   test_stage_truth.cpp
+  test_route_rollout.cpp
 )
 target_compile_options(ocp_group_tests PRIVATE ${OCP_WARNINGS})
 target_compile_definitions(ocp_group_tests PRIVATE

@@ -1,0 +1,173 @@
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "ocp_group/problem/problem_loader.hpp"
+#include "ocp_group/problem/time_scale.hpp"
+#include "ocp_group/refinement/geometric_starts.hpp"
+#include "ocp_group/refinement/rollout_starts.hpp"
+#include "ocp_group/refinement/route_rollout.hpp"
+#include "test_helpers.hpp"
+
+using namespace ocp_group;
+
+namespace {
+
+struct Room {
+  double obstacle = std::numeric_limits<double>::infinity();  // least distance to an obstacle's edge
+  double pair = std::numeric_limits<double>::infinity();      // least distance between two robots
+};
+
+// Measured from the positions themselves, not from the plan's own figures.
+Room room_of(const Group& g, const RolloutPlan& plan) {
+  Room room;
+  std::size_t steps = 0;
+  for (const auto& path : plan.positions) steps = std::max(steps, path.size());
+  for (std::size_t i = 0; i < steps; ++i) {
+    for (int j = 0; j < g.robot_count(); ++j)
+      for (const CircularObstacle& o : g.obstacles()) {
+        const PlanarPoint p = plan.at(j, static_cast<int>(i));
+        room.obstacle = std::min(room.obstacle, std::hypot(p.x - o.x, p.y - o.y) - o.radius);
+      }
+    for (const auto& [a, b] : g.pairs()) {
+      const PlanarPoint p = plan.at(a, static_cast<int>(i)), q = plan.at(b, static_cast<int>(i));
+      room.pair = std::min(room.pair, std::hypot(p.x - q.x, p.y - q.y));
+    }
+  }
+  return room;
+}
+
+// The same for a trajectory's rows (positions of the stacked states).
+Room room_of(const Group& g, const Trajectory& t) {
+  Room room;
+  for (const auto& row : t.rows) {
+    for (int j = 0; j < g.robot_count(); ++j) room.obstacle = std::min(room.obstacle, g.obstacle_clearance(row.data() + 1, j));
+    for (int j = 0; j < g.robot_count(); ++j) room.pair = std::min(room.pair, g.nearest_robot_distance(row.data() + 1, j));
+  }
+  return room;
+}
+
+bool ends_at_targets(const Group& g, const RolloutPlan& plan) {
+  for (int j = 0; j < g.robot_count(); ++j) {
+    const Robot& r = g.robot(j);
+    const PlanarPoint p = plan.positions[j].back();
+    if (p.x != r.target[r.model->position_x_index()] || p.y != r.target[r.model->position_y_index()]) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("A rollout of the paper's swap keeps clear of both obstacles and of each other", "[rollout]") {
+  const Problem p = load_problem(test::source_path("data/paper_two_robots.yaml"));
+  const RouteRollout rollout(p.group);
+  for (bool left : {true, false}) {
+    const std::vector<double> keys = uniform_route_keys(p.group, left, false);
+    const RolloutPlan plan = rollout.run(route_choices(p.group, keys));
+    const Room room = room_of(p.group, plan);
+    INFO("left " << left << ": obstacle room " << room.obstacle << ", pair distance " << room.pair);
+    CHECK(plan.collision_free());
+    CHECK(room.obstacle >= 0.0);
+    CHECK(room.pair >= p.group.min_distance());
+    CHECK(ends_at_targets(p.group, plan));
+    // Round the obstacles at the robots' speed: longer than the straight run, not by much.
+    CHECK(plan.makespan > layout_travel_time(p.group));
+    CHECK(plan.makespan < 2.0 * layout_travel_time(p.group));
+  }
+}
+
+TEST_CASE("Route keys decode into an order, sides, paces and dodge sides", "[rollout]") {
+  const Problem p = load_problem(test::source_path("data/paper_two_robots.yaml"));
+  REQUIRE(route_key_count(p.group) == 2 * (3 + 2));
+  const std::vector<double> keys = {0.9, 0.1, 0.2, 0.7, 0.5, 0.4, 0.0, 1.0, 0.3, 0.6};
+  const RouteChoices c = route_choices(p.group, keys);
+  CHECK(c.order == std::vector<int>{1, 0});
+  CHECK(c.side == std::vector<signed char>{1, -1, -1, 1});
+  CHECK(c.pace == std::vector<double>{0.5, 1.0});
+  CHECK(c.dodge == std::vector<signed char>{1, -1});
+}
+
+TEST_CASE("On the eight-robot circle the search finds a collision-free rollout where straight lines collide",
+          "[rollout]") {
+  const Problem p = load_problem(test::source_path("data/eight_robot_circle.yaml"));
+  const Group& g = p.group;
+  const double d = g.min_distance();
+  const Room straight = room_of(g, straight_line_candidates(p, 1.25 * layout_travel_time(g)).front().trajectory);
+  CHECK((straight.obstacle < 0.0 || straight.pair < d));
+  const std::vector<RolloutProposal> proposals = best_rollouts(g, 3, 7);
+  REQUIRE(!proposals.empty());
+  const RolloutProposal& best = proposals.front();
+  const Room room = room_of(g, best.plan);
+  INFO("best makespan " << best.plan.makespan << ", obstacle room " << room.obstacle << ", pair distance " << room.pair);
+  CHECK(best.plan.collision_free());
+  CHECK(room.obstacle >= 0.0);
+  CHECK(room.pair >= d);
+  CHECK(ends_at_targets(g, best.plan));
+  for (std::size_t k = 1; k < proposals.size(); ++k) {
+    CHECK(proposals[k].value >= proposals[k - 1].value);
+    for (std::size_t l = 0; l < k; ++l) CHECK(proposals[k].route != proposals[l].route);
+  }
+}
+
+TEST_CASE("Rollout proposals are the same for the same seed, on any number of threads", "[rollout]") {
+  const Problem p = load_problem(test::source_path("data/eight_robot_circle.yaml"));
+  const std::vector<RolloutProposal> a = best_rollouts(p.group, 3, 11, {.threads = 1});
+  const std::vector<RolloutProposal> b = best_rollouts(p.group, 3, 11, {.threads = 2});
+  REQUIRE(a.size() == b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    CHECK(a[k].keys == b[k].keys);
+    CHECK(a[k].route == b[k].route);
+    CHECK(a[k].value == b[k].value);
+  }
+}
+
+TEST_CASE("Rollout starts run from the initial states to the targets over their makespan", "[rollout]") {
+  const Problem p = load_problem(test::source_path("data/eight_robot_circle.yaml"));
+  const Group& g = p.group;
+  const std::vector<StartGuess> starts = rollout_candidates(p, 2, 3);
+  REQUIRE(!starts.empty());
+  const Eigen::VectorXd x0 = g.initial_state(), xf = g.target_state();
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const Trajectory& t = starts[k].trajectory;
+    CHECK(starts[k].route == "rollout_" + std::to_string(k + 1));
+    REQUIRE(t.state_size == g.state_size());
+    REQUIRE(t.control_size == g.control_size());
+    REQUIRE(t.rows.size() == 41);
+    CHECK(t.rows.front()[0] == 0.0);
+    CHECK(t.rows.back()[0] > layout_travel_time(g));
+    for (int i = 0; i < g.state_size(); ++i) {
+      CHECK(t.rows.front()[1 + i] == x0[i]);
+      CHECK(t.rows.back()[1 + i] == xf[i]);
+    }
+    // Controls inside the box.
+    const Eigen::VectorXd lo = g.control_lower(), hi = g.control_upper();
+    for (const auto& row : t.rows)
+      for (int i = 0; i < g.control_size(); ++i) {
+        CHECK(row[1 + g.state_size() + i] >= lo[i]);
+        CHECK(row[1 + g.state_size() + i] <= hi[i]);
+      }
+  }
+}
+
+// Not part of the suite: how long one rollout takes (run with "[.rollout_timing]").
+TEST_CASE("Rollout timing", "[.rollout_timing]") {
+  for (const char* file : {"data/paper_two_robots.yaml", "data/eight_robot_circle.yaml"}) {
+    const Problem p = load_problem(test::source_path(file));
+    const RouteRollout rollout(p.group);
+    const std::vector<std::vector<double>> keys =
+        test::random_points({Eigen::VectorXd::Zero(route_key_count(p.group)), Eigen::VectorXd::Ones(route_key_count(p.group))}, 500, 5);
+    int clean = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (const auto& k : keys) clean += rollout.run(route_choices(p.group, k)).collision_free();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto search_start = std::chrono::steady_clock::now();
+    const std::vector<RolloutProposal> best = best_rollouts(p.group, 3, 1);
+    const double search_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - search_start).count();
+    std::printf("%s: %.1f us per rollout (%d of %zu random keys collision-free), dt %.4f; search %.3f s, best %.4f (makespan %.4f)\n",
+                file, 1e6 * seconds / keys.size(), clean, keys.size(), rollout.dt(), search_seconds,
+                best.empty() ? 0.0 : best.front().value, best.empty() ? 0.0 : best.front().plan.makespan);
+  }
+}
