@@ -1,6 +1,7 @@
 #include "ocp_group/solve.hpp"
 
 #include "ocp_group/refinement/hard_refinement.hpp"
+#include "ocp_group/refinement/rollout_starts.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -31,6 +32,10 @@ const char* to_string(SolutionStatus status) {
 }
 
 namespace {
+
+// Rollout starts (rollout_starts.hpp) beside the geometric ones: the best of this many distinct
+// route classes.
+constexpr int kRolloutStarts = 3;
 
 // The constraint mode a result is judged in: the refinement's, or soft for the paper's pure search.
 ConstraintMode result_mode(const Problem& p) {
@@ -271,6 +276,12 @@ Solution solve_here(const Problem& problem, Method method, const SomaProgress& p
     std::vector<StartGuess> candidates =
         candidates_from_archive(*evaluator, best_routes);
     if (problem.refine.geometric_starts) {
+      // Collision-aware routes round the obstacles first (the ranking keeps their order among equal
+      // estimates); the straight lines below go through them and leave that to the NLP.
+      RolloutSearchSettings rollout_search;
+      rollout_search.threads = problem.optimizer.threads;
+      std::vector<StartGuess> rollouts = rollout_candidates(problem, kRolloutStarts, problem.optimizer.seed, rollout_search);
+      candidates.insert(candidates.begin(), std::make_move_iterator(rollouts.begin()), std::make_move_iterator(rollouts.end()));
       // Timed by the layout and by the search's best: which pace suits a crowded layout differs.
       const double paced = 1.25 * layout_travel_time(problem.group), searched = s.evaluation.t_f;
       const bool distinct = std::abs(searched - paced) >= 0.05 * paced;
