@@ -33,10 +33,6 @@ const char* to_string(SolutionStatus status) {
 
 namespace {
 
-// Rollout starts (rollout_starts.hpp) beside the geometric ones: the best of this many distinct
-// route classes.
-constexpr int kRolloutStarts = 3;
-
 // The constraint mode a result is judged in: the refinement's, or soft for the paper's pure search.
 ConstraintMode result_mode(const Problem& p) {
   return p.refine.enabled ? p.refine.transcription.mode : ConstraintMode::kSoft;
@@ -280,7 +276,7 @@ Solution solve_here(const Problem& problem, Method method, const SomaProgress& p
       // estimates); the straight lines below go through them and leave that to the NLP.
       RolloutSearchSettings rollout_search;
       rollout_search.threads = problem.optimizer.threads;
-      std::vector<StartGuess> rollouts = rollout_candidates(problem, kRolloutStarts, problem.optimizer.seed, rollout_search);
+      std::vector<StartGuess> rollouts = rollout_candidates(problem, problem.refine.rollout_starts, problem.optimizer.seed, rollout_search);
       candidates.insert(candidates.begin(), std::make_move_iterator(rollouts.begin()), std::make_move_iterator(rollouts.end()));
       // Timed by the layout and by the search's best: which pace suits a crowded layout differs.
       const double paced = 1.25 * layout_travel_time(problem.group), searched = s.evaluation.t_f;

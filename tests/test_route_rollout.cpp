@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <limits>
 
 #include "ocp_group/problem/problem_loader.hpp"
@@ -150,6 +152,18 @@ TEST_CASE("Rollout starts run from the initial states to the targets over their 
         CHECK(row[1 + g.state_size() + i] <= hi[i]);
       }
   }
+}
+
+TEST_CASE("refine.rollout_starts is read and checked", "[rollout]") {
+  const std::string path = test::source_path("data/paper_two_robots.yaml");
+  CHECK(load_problem(path).refine.rollout_starts == 3);
+  std::ifstream file(path);
+  const std::string base((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  CHECK(load_problem_from_string(base + "refine: {rollout_starts: 0}\n").refine.rollout_starts == 0);
+  CHECK_THROWS_WITH(load_problem_from_string(base + "refine: {rollout_starts: 17}\n"),
+                    Catch::Contains("rollout_starts must be in [0, 16]"));
+  const Problem p = load_problem(path);
+  CHECK(rollout_candidates(p, 0, 1).empty());
 }
 
 // Not part of the suite: how long one rollout takes (run with "[.rollout_timing]").

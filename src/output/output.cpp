@@ -188,6 +188,7 @@ void emit_problem(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "margin" << YAML::Value << r.transcription.margin;
   e << YAML::Key << "starts" << YAML::Value << r.starts;
   e << YAML::Key << "geometric_starts" << YAML::Value << r.geometric_starts;
+  e << YAML::Key << "rollout_starts" << YAML::Value << r.rollout_starts;
   e << YAML::Key << "search_generations" << YAML::Value << r.search_generations;
   e << YAML::Key << "screen_intervals" << YAML::Value << r.screen_intervals;
   e << YAML::Key << "screen_limit" << YAML::Value << r.screen_limit;

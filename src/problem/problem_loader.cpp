@@ -219,7 +219,7 @@ void fail_if_invalid(const Entry& section, const Settings& settings) {
 }
 
 void read_refine(const Entry& e, RefineSettings& r) {
-  e.expect_map({"enabled", "constraints", "intervals", "substeps", "margin", "starts", "geometric_starts",
+  e.expect_map({"enabled", "constraints", "intervals", "substeps", "margin", "starts", "geometric_starts", "rollout_starts",
                 "search_generations", "screen_intervals", "screen_limit", "finalists", "finalist_gap", "max_iterations", "tolerance", "max_seconds", "margin_rounds", "hard_fallback", "extremal",
                 "extremal_epsilon", "extremal_intervals", "extremal_substeps"});
   auto flag = [&](const char* key, bool& out) {
@@ -254,6 +254,7 @@ void read_refine(const Entry& e, RefineSettings& r) {
   e.optional("substeps", r.transcription.substeps);
   e.optional("margin", r.transcription.margin);
   e.optional("starts", r.starts);
+  e.optional("rollout_starts", r.rollout_starts);
   e.optional("search_generations", r.search_generations);
   e.optional("screen_intervals", r.screen_intervals);
   e.optional("screen_limit", r.screen_limit);

@@ -45,6 +45,7 @@ bool RefineSettings::IsValid(std::string* why) const {
     err << "screen_intervals must be in [0, intervals = " << transcription.intervals << "] (0: automatic), got "
         << screen_intervals << "; ";
   if (screen_intervals == 1) err << "screen_intervals must not be 1 (a grid needs 2 intervals), got 1; ";
+  if (rollout_starts < 0 || rollout_starts > 16) err << "rollout_starts must be in [0, 16], got " << rollout_starts << "; ";
   if (screen_limit < 0 || screen_limit > 1000) err << "screen_limit must be in [0, 1000] (0: all), got " << screen_limit << "; ";
   if (processes < 1 || processes > 256) err << "processes must be in [1, 256], got " << processes << "; ";
   if (finalists < 1 || finalists > 64) err << "finalists must be in [1, 64], got " << finalists << "; ";

@@ -138,6 +138,7 @@ StartGuess rollout_start(const Group& g, const RolloutPlan& plan, const std::str
 std::vector<StartGuess> rollout_candidates(const Problem& p, int count, std::uint64_t seed,
                                            const RolloutSearchSettings& settings) {
   std::vector<StartGuess> out;
+  if (count <= 0) return out;
   for (const RolloutProposal& proposal : best_rollouts(p.group, count, seed, settings)) {
     if (proposal.plan.makespan <= 0.0) continue;  // nobody needs to move
     out.push_back(rollout_start(p.group, proposal.plan, "rollout_" + std::to_string(out.size() + 1)));

@@ -49,6 +49,9 @@ struct RefineSettings {
   // generations (0: the method's own generations, as --refine none always does).
   int search_generations = 48;
   bool geometric_starts = true; // also refine the straight-line "keep left" and "keep right" starts
+  // With the geometric starts: this many collision-aware rollout starts (rollout_starts.hpp), the
+  // best of distinct route classes of a short search over priority orders and passing sides.
+  int rollout_starts = 3;
   TranscriptionSettings transcription;
   // Screening: every start is first solved on a grid of screen_intervals (0: automatic, see
   // screening_intervals() in route_refinement.hpp; equal to intervals: no screening), then the
