@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -166,10 +167,14 @@ TEST_CASE("refine.rollout_starts is read and checked", "[rollout]") {
   CHECK(rollout_candidates(p, 0, 1).empty());
 }
 
-// Not part of the suite: how long one rollout takes (run with "[.rollout_timing]").
+// Not part of the suite: how long one rollout and one search take (run with "[.rollout_timing]";
+// OCP_GROUP_ROLLOUT_TIMING may name one more problem file, e.g. one of bench/scale_layouts.py's).
 TEST_CASE("Rollout timing", "[.rollout_timing]") {
-  for (const char* file : {"data/paper_two_robots.yaml", "data/eight_robot_circle.yaml"}) {
-    const Problem p = load_problem(test::source_path(file));
+  std::vector<std::string> files = {test::source_path("data/paper_two_robots.yaml"),
+                                    test::source_path("data/eight_robot_circle.yaml")};
+  if (const char* more = std::getenv("OCP_GROUP_ROLLOUT_TIMING")) files.push_back(more);
+  for (const std::string& file : files) {
+    const Problem p = load_problem(file);
     const RouteRollout rollout(p.group);
     const std::vector<std::vector<double>> keys =
         test::random_points({Eigen::VectorXd::Zero(route_key_count(p.group)), Eigen::VectorXd::Ones(route_key_count(p.group))}, 500, 5);
@@ -181,7 +186,7 @@ TEST_CASE("Rollout timing", "[.rollout_timing]") {
     const std::vector<RolloutProposal> best = best_rollouts(p.group, 3, 1);
     const double search_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - search_start).count();
     std::printf("%s: %.1f us per rollout (%d of %zu random keys collision-free), dt %.4f; search %.3f s, best %.4f (makespan %.4f)\n",
-                file, 1e6 * seconds / keys.size(), clean, keys.size(), rollout.dt(), search_seconds,
+                file.c_str(), 1e6 * seconds / keys.size(), clean, keys.size(), rollout.dt(), search_seconds,
                 best.empty() ? 0.0 : best.front().value, best.empty() ? 0.0 : best.front().plan.makespan);
   }
 }

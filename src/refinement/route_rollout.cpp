@@ -78,7 +78,6 @@ PlanarPoint RolloutPlan::at(int j, int step) const {
 RouteRollout::RouteRollout(const Group& g) : group_(g) {
   const int R = g.robot_count();
   const auto& obstacles = g.obstacles();
-  // The margin the robots keep beyond r_i and d: room for the NLP's smoothing of the corners.
   double longest = 0.0;
   for (int j = 0; j < R; ++j) {
     start_.push_back(position_of(g.robot(j), g.robot(j).initial));
@@ -86,6 +85,7 @@ RouteRollout::RouteRollout(const Group& g) : group_(g) {
     longest = std::max(longest, distance(start_[j], target_[j]));
   }
   const double scale = g.min_distance() > 0.0 ? g.min_distance() : std::max(longest, 1.0) / 8.0;
+  // The margin the robots keep beyond r_i and d: room for the NLP's smoothing of the corners.
   const double margin = 0.1 * scale;
   pair_distance_ = g.min_distance() + margin;
   double fastest = 0.0, slowest_time = 0.0;
@@ -183,9 +183,11 @@ int RouteRollout::last_visit(const RolloutPlan& plan, const std::vector<int>& pl
   return last;
 }
 
-// Robot j's positions, step by step, given the robots planned before it: of the moves it may make
-// (on along its heading at its pace, or aside at full speed, or staying) the one that makes most
-// headway among those that keep clear; if none does, the one that keeps the most room.
+// Robot j's positions, step by step, given the robots planned before it: on along its heading at
+// its pace where that keeps clear of them and of the obstacles; else it yields, staying or stepping
+// aside at full speed, whichever keeps clear and makes most headway (if none keeps clear, the one
+// that keeps the most room). Once at its target it stays there, stepping aside while a robot
+// planned before it passes, and stops recording when none will come by again.
 void RouteRollout::plan_robot(int j, const RouteChoices& choices, const std::vector<int>& planned,
                               RolloutPlan& plan) const {
   const PlanarPoint goal = target_[j];
