@@ -73,6 +73,7 @@ add_library(ocp_group_lib STATIC
   src/evaluation/direct_evaluator.cpp
   src/support/worker_pool.cpp
   src/support/process_pool.cpp
+  src/support/task_runner.cpp
   src/evaluation/batch_kernel.cpp
   src/evaluation/lanes/lanes_sse2.cpp
   src/evaluation/lanes/lanes_avx2.cpp
@@ -119,7 +120,7 @@ target_compile_options(ocp_group_lib PRIVATE ${OCP_WARNINGS})
 # MPI comes before IPOPT on the link line: IPOPT's sequential MUMPS exports stub MPI_Init & co., and
 # the first library named is the one whose symbols the program binds.
 if(OCP_GROUP_MPI)
-  target_sources(ocp_group_lib PRIVATE src/search/mpi_session.cpp src/search/mpi_islands.cpp)
+  target_sources(ocp_group_lib PRIVATE src/search/mpi_session.cpp src/search/mpi_islands.cpp src/search/mpi_tasks.cpp)
   target_link_libraries(ocp_group_lib PRIVATE MPI::MPI_CXX)
 endif()
 target_link_libraries(ocp_group_lib

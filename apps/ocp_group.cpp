@@ -201,7 +201,7 @@ int main(int argc, char** argv) {
   double clearance_tolerance = -1.0;
   int runs = 1, threads = -1, generations = -1, restart_generations = -1, processes = -1;
   bool quiet = false, check = false;
-  std::string mpi_split = "islands";
+  std::string mpi_split = "islands", mpi_refine = "spread";
   app.add_option("--method", method_name, "pmp (indirect) or direct")->check(CLI::IsMember({"pmp", "direct"}));
   app.add_option("problem", problem_path, "problem file (YAML, docs/problem-format.md); default: the paper's problem")
       ->capture_default_str();
@@ -246,6 +246,11 @@ int main(int argc, char** argv) {
                  "under mpirun: islands (every run one island model over the ranks, the islands: section) or "
                  "runs (the --runs spread over the ranks, each run on one rank)")
       ->check(CLI::IsMember({"islands", "runs"}))
+      ->capture_default_str();
+  app.add_option("--mpi-refine", mpi_refine,
+                 "under mpirun --mpi islands: spread (the refinement's NLP solves spread over the ranks) or rank0 "
+                 "(rank 0 refines alone); the result is the same")
+      ->check(CLI::IsMember({"spread", "rank0"}))
       ->capture_default_str();
   try {
     app.parse(argc, argv);
@@ -404,7 +409,8 @@ int main(int argc, char** argv) {
 #if OCP_GROUP_WITH_MPI
       if (session && !spread)
         islands = std::make_unique<mpi::MpiIslands>(*session, run_problem.islands,
-                                                    make_evaluator(run_problem, method)->search_space().dimension());
+                                                    make_evaluator(run_problem, method)->search_space().dimension(),
+                                                    mpi_refine == "spread");
 #endif
       const Solution s = solve(
           run_problem, method,

@@ -212,6 +212,33 @@ void unshift_solution(const Group& shifted, const LayoutShift& shift, Solution& 
 Solution solve_here(const Problem& problem, Method method, const SomaProgress& progress, const StopRequest& stop,
                     IslandSearch* islands, const RefineProgress& refine_progress);
 
+// The refinement's starts: the search's best route classes, then the geometric starts, timed by
+// the layout and by the search's best (`s`, finished).
+std::vector<StartGuess> refinement_starts(const Problem& problem, const ShootingEvaluator& evaluator,
+                                          const std::vector<RouteArchive::Entry>& best_routes, const Solution& s) {
+  std::vector<StartGuess> candidates = candidates_from_archive(evaluator, best_routes);
+  if (!problem.refine.geometric_starts) return candidates;
+  // Timed by the layout and by the search's best: which pace suits a crowded layout differs.
+  const double paced = 1.25 * layout_travel_time(problem.group), searched = s.evaluation.t_f;
+  const bool distinct = std::abs(searched - paced) >= 0.05 * paced;
+  for (int pace = 0; pace < (distinct ? 2 : 1); ++pace)
+    for (auto& c : straight_line_candidates(problem, pace == 0 ? paced : searched, pace == 0)) {
+      if (pace == 1) c.route += "_searched_pace";
+      candidates.push_back(std::move(c));
+    }
+  return candidates;
+}
+
+// Another island's part of a refinement spread over the islands: island 0's starts (none when it
+// does not refine), refined alike through `tasks` so that island 0's refinement finds every island
+// at each of its steps. Island 0's report is the result; this island returns its own search only.
+Solution refine_beside_island0(const Problem& problem, IslandSearch& islands, TaskRunner& tasks,
+                               const StopRequest& stop, Solution s) {
+  const std::string starts = islands.share({});
+  if (!starts.empty()) refine_candidates(problem, start_guesses_from_bytes(starts), problem.refine, stop, {}, &tasks);
+  return s;
+}
+
 }  // namespace
 
 Solution solve(const Problem& problem, Method method, const SomaProgress& progress, const StopRequest& stop,
@@ -249,8 +276,11 @@ Solution solve_here(const Problem& problem, Method method, const SomaProgress& p
   // The refinement's starts: the best route classes of the archive, or of every island's archive.
   std::vector<RouteArchive::Entry> best_routes = archive.archive().best(problem.refine.starts);
   int routes_seen = archive.archive().size();
+  // Spread, the refinement runs on every island alike; otherwise island 0 goes on alone.
+  TaskRunner* spread = islands && refine ? islands->refinement_tasks() : nullptr;
   if (islands) {
-    if (!islands->gather(s.search, best_routes, s.islands)) return s;  // island 0 goes on alone
+    if (!islands->gather(s.search, best_routes, s.islands))
+      return spread ? refine_beside_island0(problem, *islands, *spread, stop, std::move(s)) : s;
     RouteArchive merged;
     for (const RouteArchive::Entry& e : best_routes) merged.offer(e.route, e.value, e.q);
     best_routes = merged.best(problem.refine.starts);
@@ -267,20 +297,13 @@ Solution solve_here(const Problem& problem, Method method, const SomaProgress& p
   s.q = s.search.best;
   finish_solution(*evaluator, s);
   if (refine && !s.interrupted && stopped()) cut("refinement");  // asked to stop before it began
-  if (refine && !s.interrupted) {
-    std::vector<StartGuess> candidates =
-        candidates_from_archive(*evaluator, best_routes);
-    if (problem.refine.geometric_starts) {
-      // Timed by the layout and by the search's best: which pace suits a crowded layout differs.
-      const double paced = 1.25 * layout_travel_time(problem.group), searched = s.evaluation.t_f;
-      const bool distinct = std::abs(searched - paced) >= 0.05 * paced;
-      for (int pace = 0; pace < (distinct ? 2 : 1); ++pace)
-        for (auto& c : straight_line_candidates(problem, pace == 0 ? paced : searched, pace == 0)) {
-          if (pace == 1) c.route += "_searched_pace";
-          candidates.push_back(std::move(c));
-        }
-    }
-    s.refinement = refine_candidates(problem, candidates, problem.refine, stop, refine_progress);
+  const bool refining = refine && !s.interrupted;
+  const std::vector<StartGuess> candidates =
+      refining ? refinement_starts(problem, *evaluator, best_routes, s) : std::vector<StartGuess>();
+  // The other islands wait for these starts (refine_beside_island0), or for none.
+  if (spread) islands->share(refining ? start_guesses_to_bytes(candidates) : std::string());
+  if (refining) {
+    s.refinement = refine_candidates(problem, candidates, problem.refine, stop, refine_progress, spread);
     s.refinement.routes_seen = routes_seen;
     if (stopped()) cut("refinement");
     // The default run keeps the constraints: a soft winner beyond the tolerance goes on to the hard problem.

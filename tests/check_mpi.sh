@@ -6,6 +6,9 @@
 #   runs_spread   --mpi runs --runs 3 over 2 ranks writes what a local series writes
 #   sigterm       SIGTERM to mpirun mid-search: the ranks end by themselves, before mpirun's SIGKILL,
 #                 rank 0 having written the output whole with `signal:`; mpirun's own exit code is 1
+#   refine_spread the refinement's NLP solves spread over 2 ranks give what rank 0 alone gives after
+#                 the same 2-island search, and summary.yaml says 2 ranks refined; on 1 rank (the
+#                 MPI task runner with one rank) the refinement gives what a plain start gives
 #   refused_without_mpi  a build without MPI refuses mpirun -np 2 (exit 1, the reason, nothing written)
 set -euo pipefail
 exe=$1 scenario=$2 work=$3
@@ -16,6 +19,10 @@ args=(--method pmp --generations 24 --refine none --quiet --threads 1 --seed 5)
 # The search's result: the best vector and the search's J, without times and command lines.
 result() { grep -A40 '^best_vector:' "$1/summary.yaml" | sed '/^parameter_names/q'; grep '^J:' "$1/summary.yaml"; }
 fail() { echo "check_mpi $scenario: $*" >&2; exit 1; }
+# summary.yaml's top-level block KEY (its indented lines).
+block() { awk -v k="$2:" '$0 == k { on = 1; next } on && /^[^ ]/ { exit } on' "$1/summary.yaml"; }
+# The refinement's result: every start's screening and final solve, without times and the ranks.
+refined() { block "$1" refinement | grep -v -e 'seconds' -e '^  ranks:' -e '^  processes:'; grep '^J:' "$1/summary.yaml"; }
 
 case $scenario in
   reproducible)
@@ -101,6 +108,30 @@ case $scenario in
     grep -q '^interrupted: true' "$work/out/summary.yaml" || fail "summary.yaml not interrupted"
     for f in trajectory.csv log.csv; do [[ -s "$work/out/$f" ]] || fail "$f missing"; done
     ! ls -d "$work"/.out.staging.* 2>/dev/null || fail "a staging directory is left"
+    ;;
+  refine_spread)
+    # 8 generations: a search too short to migrate (every 16), so island 0 searches as a plain start
+    # does; island 1 adds its own best routes to the starts, so 2 ranks are compared with 2 ranks.
+    rargs=(--method direct "$(dirname "$0")/../data/paper_two_robots.yaml" --generations 8 --quiet --threads 1 --seed 5)
+    "${mpi[@]}" "$exe" "${rargs[@]}" --out "$work/spread"
+    "${mpi[@]}" "$exe" "${rargs[@]}" --mpi-refine rank0 --out "$work/rank0"
+    block "$work/spread" refinement | grep -q '^  ranks: 2' || fail "summary.yaml does not record 2 refining ranks"
+    block "$work/rank0" refinement | grep -q '^  ranks: 1' || fail "--mpi-refine rank0: not 1 refining rank"
+    block "$work/spread" refinement | grep -q '^  adopted: true' || fail "the refinement's winner is not adopted"
+    grep "refined_J" "$work/spread/summary.yaml"
+    diff <(refined "$work/rank0") <(refined "$work/spread") || fail "the spread refinement differs from rank 0's alone"
+    "${mpi[@]/2/1}" "$exe" "${rargs[@]}" --out "$work/one"
+    "$exe" "${rargs[@]}" --out "$work/plain"
+    # routes_seen counts, under islands, the routes gathered from the islands, not an archive's size.
+    diff <(refined "$work/plain" | grep -v routes_seen) <(refined "$work/one" | grep -v routes_seen) ||
+      fail "one rank's refinement differs from a plain start's"
+    # A plain start refines other starts than 2 islands (not island 1's routes, another searched
+    # pace), so in general its J may differ; here the winner is the layout-paced keep_left, which no
+    # search changes, and the J must then be the plain start's to the last digit.
+    J=$(block "$work/spread" refinement | sed -n 's/^  refined_J: //p')
+    grep -q "{route: keep_left, .* verified_J: $J," "$work/spread/summary.yaml" || fail "the winner is not keep_left"
+    diff <(grep refined_J "$work/plain/summary.yaml") <(grep refined_J "$work/spread/summary.yaml") ||
+      fail "the refined J of 2 ranks differs from a plain start's"
     ;;
   refused_without_mpi)
     set +e

@@ -6,7 +6,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
+#include <limits>
 #include <stdexcept>
 
 #include "ocp_group/problem/example_problems.hpp"
@@ -14,11 +16,40 @@
 #include "ocp_group/refinement/nlp_solver.hpp"
 #include "ocp_group/refinement/refinement_stage.hpp"
 #include "ocp_group/support/process_pool.hpp"
+#include "ocp_group/support/task_runner.hpp"
 
 using namespace ocp_group;
 
 namespace {
 std::string square_text(int i, bool) { return std::to_string(i * i); }
+
+// A runner as one rank of two sees it (search/mpi_tasks.hpp): the tasks run in another order than
+// the stage asked for, and a stop may be agreed by another rank while this one's is false.
+class ReversedRunner final : public TaskRunner {
+ public:
+  explicit ReversedRunner(bool others_stop) : others_stop_(others_stop) {}
+  std::vector<ProcessTaskResult> run(int count, const Task& task, const std::function<bool()>&,
+                                     const TaskDone& done) override {
+    std::vector<ProcessTaskResult> out(static_cast<std::size_t>(count));
+    for (int t = count - 1; t >= 0; --t) {
+      out[t].bytes = task(t, false);
+      out[t].ok = true;
+    }
+    for (int t = 0; t < count; ++t)
+      if (done) done(t, out[t]);
+    return out;
+  }
+  bool agree_stop(bool local) override {
+    ++agreements;
+    return local || others_stop_;
+  }
+  int workers() const override { return 2; }
+  int ranks() const override { return 2; }
+  int agreements = 0;
+
+ private:
+  bool others_stop_;
+};
 }  // namespace
 
 TEST_CASE("tasks in worker processes return what they return on the calling thread, in order", "[process]") {
@@ -150,4 +181,59 @@ TEST_CASE("a worker process is told to stop through its pipe, not by a signal", 
   CHECK(results[1].bytes == "told");
   CHECK(results[2].error == "not run: stopped");
   CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
+}
+
+TEST_CASE("the refinement through another task runner gives the process pool's result", "[process][refine]") {
+  Problem p = paper_problem();
+  p.refine.transcription.intervals = 40;
+  const std::vector<StartGuess> starts = straight_line_candidates(p, 1.8, true);
+  RefineSettings serial = p.refine;
+  serial.processes = 1;
+  const RefinementReport a = refine_candidates(p, starts, serial);
+  ReversedRunner runner(false);
+  const RefinementReport b = refine_candidates(p, starts, serial, {}, {}, &runner);
+  REQUIRE(a.winner >= 0);
+  CHECK(a.ranks == 1);
+  CHECK(b.ranks == 2);
+  CHECK(b.processes == 1);
+  CHECK(runner.agreements > 0);  // every decision on a stop went through the runner
+  CHECK(a.winner == b.winner);
+  CHECK(a.screened == b.screened);
+  for (std::size_t i = 0; i < a.starts.size(); ++i) {
+    CHECK(a.starts[i].finalist == b.starts[i].finalist);
+    CHECK(a.starts[i].screen.J == b.starts[i].screen.J);
+    CHECK(a.starts[i].nlp.J == b.starts[i].nlp.J);
+  }
+  CHECK(a.starts[a.winner].verification.J == b.starts[b.winner].verification.J);
+}
+
+TEST_CASE("a stop agreed by the other ranks ends the refinement on this one", "[process][refine]") {
+  Problem p = paper_problem();
+  p.refine.transcription.intervals = 40;
+  p.refine.processes = 1;
+  ReversedRunner runner(true);
+  const RefinementReport r = refine_candidates(p, straight_line_candidates(p, 1.8, true), p.refine, {}, {}, &runner);
+  CHECK(r.screening_stop == "interrupted");
+  CHECK(r.screened == 0);
+  CHECK(r.winner == -1);
+  for (const StartResult& s : r.starts) CHECK_FALSE(s.finalist);
+}
+
+TEST_CASE("the refinement's starts read back from their bytes bit for bit", "[process][refine]") {
+  const Problem p = paper_problem();
+  std::vector<StartGuess> starts = straight_line_candidates(p, 1.8, true);
+  REQUIRE(!starts.empty());
+  starts[0].search_value = 1.0 / 3.0;
+  starts.push_back({"empty", std::numeric_limits<double>::quiet_NaN(), {}});
+  const std::vector<StartGuess> back = start_guesses_from_bytes(start_guesses_to_bytes(starts));
+  REQUIRE(back.size() == starts.size());
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    CHECK(back[i].route == starts[i].route);
+    CHECK((back[i].search_value == starts[i].search_value || std::isnan(starts[i].search_value)));
+    CHECK(back[i].trajectory.state_size == starts[i].trajectory.state_size);
+    CHECK(back[i].trajectory.control_size == starts[i].trajectory.control_size);
+    CHECK(back[i].trajectory.has_costates == starts[i].trajectory.has_costates);
+    CHECK(back[i].trajectory.rows == starts[i].trajectory.rows);
+  }
+  CHECK_THROWS_AS(start_guesses_from_bytes(start_guesses_to_bytes(starts).substr(0, 20)), std::runtime_error);
 }

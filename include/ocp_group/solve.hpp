@@ -61,7 +61,8 @@ struct Solution {
 // best problem.refine.starts of them are refined by the NLP; `stop` (may be null) ends the NLP early.
 // With `islands` the search is one island of several (island_search.hpp): island 0 refines the best
 // of every island and returns the whole solution; another island returns after the search with
-// only its own search in `search`.
+// only its own search in `search`, having first run the refinement's solves beside island 0 when
+// islands->refinement_tasks() spreads them (island 0's report alone is the result).
 // `refine_progress` receives the refinement stage's lines (each screened start, each finalist).
 Solution solve(const Problem& problem, Method method, const SomaProgress& progress = {},
                const StopRequest& stop = {}, IslandSearch* islands = nullptr,

@@ -238,6 +238,7 @@ void emit_refinement(YAML::Emitter& e, const Solution& s) {
   e << YAML::Key << "refined_J" << YAML::Value << (r.winner >= 0 ? r.starts[r.winner].verification.J : s.search.best_value);
   e << YAML::Key << "seconds" << YAML::Value << r.seconds;
   e << YAML::Key << "processes" << YAML::Value << r.processes;
+  e << YAML::Key << "ranks" << YAML::Value << r.ranks;
   if (r.screen_intervals > 0) {
     e << YAML::Key << "screened" << YAML::Value << r.screened;
     e << YAML::Key << "screening_stop" << YAML::Value << r.screening_stop;

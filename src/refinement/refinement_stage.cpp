@@ -11,8 +11,10 @@
 #include <set>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 
 #include "ocp_group/support/process_pool.hpp"
+#include "ocp_group/support/task_runner.hpp"
 
 namespace ocp_group {
 
@@ -120,6 +122,40 @@ std::vector<StartGuess> candidates_from_archive(const ShootingEvaluator& evaluat
   return out;
 }
 
+std::string start_guesses_to_bytes(const std::vector<StartGuess>& guesses) {
+  ByteWriter w;
+  w.put(static_cast<long long>(guesses.size()));
+  for (const StartGuess& g : guesses) {
+    const Trajectory& t = g.trajectory;
+    w.put(g.route).put(g.search_value);
+    w.put(static_cast<long long>(t.state_size)).put(static_cast<long long>(t.control_size));
+    w.put(static_cast<long long>(t.has_costates)).put(static_cast<long long>(t.rows.size()));
+    for (const std::vector<double>& row : t.rows) w.put(row);
+  }
+  return w.take();
+}
+
+std::vector<StartGuess> start_guesses_from_bytes(const std::string& bytes) {
+  ByteReader r(bytes);
+  const long long n = r.integer();
+  if (n < 0 || n > static_cast<long long>(bytes.size())) throw std::runtime_error("a start list record of " + std::to_string(n) + " starts");
+  std::vector<StartGuess> out(static_cast<std::size_t>(n));
+  for (StartGuess& g : out) {
+    Trajectory& t = g.trajectory;
+    g.route = r.text();
+    g.search_value = r.real();
+    t.state_size = static_cast<int>(r.integer());
+    t.control_size = static_cast<int>(r.integer());
+    t.has_costates = r.integer() != 0;
+    const long long rows = r.integer();
+    if (rows < 0 || rows > static_cast<long long>(bytes.size())) throw std::runtime_error("a start of " + std::to_string(rows) + " rows");
+    t.rows.resize(static_cast<std::size_t>(rows));
+    for (std::vector<double>& row : t.rows) row = r.reals();
+  }
+  if (!r.done()) throw std::runtime_error("a start list record has trailing bytes");
+  return out;
+}
+
 int screening_intervals(const Problem& p, const RefineSettings& settings) {
   if (settings.screen_intervals > 0) return settings.screen_intervals;
   const int N = settings.transcription.intervals, base = std::min(N, std::max(10, N / 4));
@@ -173,7 +209,9 @@ std::string seconds_text(double s) {
 
 RefinementReport refine_candidates(const Problem& problem, const std::vector<StartGuess>& candidates,
                                    const RefineSettings& settings, const StopRequest& stop,
-                                   const RefineProgress& progress) {
+                                   const RefineProgress& progress, TaskRunner* tasks) {
+  ProcessTaskRunner processes(settings.processes);
+  TaskRunner& runner = tasks ? *tasks : processes;
   const auto start = std::chrono::steady_clock::now();
   const auto since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -186,10 +224,14 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
   report.mode = settings.transcription.mode;
   report.intervals = settings.transcription.intervals;
   report.screen_intervals = screen ? screen_intervals : 0;
-  report.processes = std::max(1, settings.processes);
-  const int P = report.processes;
+  report.processes = tasks ? 1 : processes.workers();
+  report.ranks = runner.ranks();
+  const int P = runner.workers();
   WorkerPool pool(std::max(1, problem.optimizer.resolved_threads()));
   const auto stopped = [&] { return stop && stop(); };
+  // Every decision of the stage on a stop is the runner's agreement, so that every rank that runs
+  // the stage alike (mpi_tasks.hpp) takes it at the same point; a task polls its own stop only.
+  const auto agreed_stop = [&] { return runner.agree_stop(stopped()); };
   // What a task in a worker process polls: the run's stop, or its parent telling it.
   const StopRequest task_stop = [&] { return stopped() || worker_told_to_stop(); };
   const auto say = [&](const std::string& message) {
@@ -232,12 +274,12 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
     const int limit = settings.screen_limit > 0 ? std::min(settings.screen_limit, count) : count;
     say("screening " + std::to_string(limit) + " of " + std::to_string(count) + " starts on " +
         std::to_string(screen_intervals) + " intervals, best estimate first, in " + std::to_string(P) +
-        (P == 1 ? " process" : " processes"));
+        (runner.ranks() > 1 ? " ranks" : P == 1 ? " process" : " processes"));
     std::vector<int> failed;
     report.screening_stop = limit < count ? "the limit of " + std::to_string(limit) + " starts (refine.screen_limit)"
                                           : "every start screened";
     for (int r0 = 0; r0 < count; r0 += kScreenRound) {
-      if (stopped()) {
+      if (agreed_stop()) {
         report.screening_stop = "interrupted";
         break;
       }
@@ -264,14 +306,15 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
         }
         say(o.str());
       };
-      const std::vector<ProcessTaskResult> results = run_tasks(static_cast<int>(batch.size()), P, task, stop, done);
+      const std::vector<ProcessTaskResult> results = runner.run(static_cast<int>(batch.size()), task, stop, done);
+      const bool cut = agreed_stop();  // a failed task is one that was not run when the stage was stopped
       for (std::size_t t = 0; t < batch.size(); ++t) {
         const int i = batch[t];
         NlpSolution& r = report.starts[i].screen;
         if (results[t].ok) {
           r = nlp_solution_from_bytes(results[t].bytes);
         } else {
-          r.status = stopped() ? "not_run" : "failed";
+          r.status = cut ? "not_run" : "failed";
           r.message = results[t].error;
         }
         r.route = candidates[i].route;
@@ -314,7 +357,9 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
   // Finalists go in batches chosen from the screening alone (so that which starts are converged
   // does not depend on how many processes converge them): the best screened start not yet tried,
   // with the next ones within the gap, up to the feasible finalists still wanted.
-  while (pos < order.size() && !stopped()) {
+  // The stop is agreed first, on every pass: what follows reads state that only a stop can make
+  // differ between ranks (a tighten_hard cut short on one of them).
+  while (!agreed_stop() && pos < order.size()) {
     if (screen && any_reached && (feasible_count >= settings.finalists || !within_gap(report.starts[order[pos]].screen)))
       break;
     const int want = screen ? std::max(1, settings.finalists - feasible_count) : P;
@@ -371,11 +416,12 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
       }
       say(o.str());
     };
-    const std::vector<ProcessTaskResult> results = run_tasks(static_cast<int>(batch.size()), P, task, stop, done);
+    const std::vector<ProcessTaskResult> results = runner.run(static_cast<int>(batch.size()), task, stop, done);
+    const bool cut = agreed_stop();
     for (std::size_t t = 0; t < batch.size(); ++t) {
       const int i = batch[t];
       if (!results[t].ok) {
-        report.starts[i].nlp.status = stopped() ? "not_run" : "failed";
+        report.starts[i].nlp.status = cut ? "not_run" : "failed";
         report.starts[i].nlp.message = results[t].error;
         continue;
       }

@@ -33,8 +33,9 @@ Eigen::VectorXd get_vector(ByteReader& r) {
 
 }  // namespace
 
-MpiIslands::MpiIslands(const Session& session, const IslandSettings& settings, int dimension)
-    : session_(session), settings_(settings), dimension_(dimension) {
+MpiIslands::MpiIslands(const Session& session, const IslandSettings& settings, int dimension, bool spread_refinement)
+    : session_(session), settings_(settings), dimension_(dimension), spread_refinement_(spread_refinement),
+      tasks_(session) {
   if (const char* exit = std::getenv("OCP_GROUP_TEST_EXIT_RANK"))
     if (std::sscanf(exit, "%d:%d", &exit_rank_, &exit_generation_) != 2)
       throw std::invalid_argument(std::string("OCP_GROUP_TEST_EXIT_RANK must be RANK:GENERATION, got '") + exit + "'");

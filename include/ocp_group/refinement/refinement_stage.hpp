@@ -11,6 +11,7 @@
 #include "ocp_group/search/route_class.hpp"
 #include "ocp_group/evaluation/shooting_evaluator.hpp"
 #include "ocp_group/evaluation/verification.hpp"
+#include "ocp_group/support/task_runner.hpp"
 
 namespace ocp_group {
 
@@ -39,6 +40,7 @@ struct RefinementReport {
   int screen_intervals = 0;  // 0: no screening (every start solved on the full grid)
   int routes_seen = 0;  // route classes the search's archive held
   int processes = 1;    // worker processes the NLP solves ran in (RefineSettings::processes)
+  int ranks = 1;        // MPI ranks they were spread over (TaskRunner::ranks; 1: this process alone)
   int screened = 0;     // starts screened (best estimate first)
   std::string screening_stop;  // why the screening ended where it did
   double screen_seconds = 0.0, converge_seconds = 0.0;
@@ -81,10 +83,17 @@ using RefineProgress = std::function<void(const std::string& line)>;
 // (RefineSettings::screen_intervals; at most screen_limit of them), converges the best few
 // (RefineSettings::finalists) on the full grid, each from its coarse solution, verifies them by the
 // independent simulation and picks the best feasible one. A finalist that fails makes room for the
-// next-best screened start. With settings.processes > 1 the solves run in that many forked worker
-// processes (support/process_pool.hpp); the result does not depend on their number.
+// next-best screened start. The solves run through `tasks`; without one, with settings.processes > 1
+// in that many forked worker processes (support/process_pool.hpp). The result depends on neither.
+// Every caller sharing one runner (the ranks of search/mpi_tasks.hpp) must pass the same inputs:
+// each then takes the same decisions, and returns the same report up to a stop.
 RefinementReport refine_candidates(const Problem& problem, const std::vector<StartGuess>& candidates,
                                    const RefineSettings& settings, const StopRequest& stop = {},
-                                   const RefineProgress& progress = {});
+                                   const RefineProgress& progress = {}, TaskRunner* tasks = nullptr);
+
+// The candidates as bytes and back (support/process_pool.hpp's ByteWriter): how the ranks of an
+// MPI job get rank 0's starts, bit for bit.
+std::string start_guesses_to_bytes(const std::vector<StartGuess>& guesses);
+std::vector<StartGuess> start_guesses_from_bytes(const std::string& bytes);
 
 }  // namespace ocp_group

@@ -2,7 +2,8 @@
 // The island model over MPI: one modified SOMA population per rank of MPI_COMM_WORLD, migrating
 // on the schedule of IslandSettings (ring: MPI_Sendrecv to the next rank; all: MPI_Allgather), the
 // ranks agreeing after every generation on whether to stop (MPI_Allgather of one int), and the
-// islands' results reduced to rank 0 at the end. Built only when OCP_GROUP_MPI is on.
+// islands' results reduced to rank 0 at the end; the refinement after it, with `spread_refinement`,
+// has its solves spread over the ranks (mpi_tasks.hpp). Built only when OCP_GROUP_MPI is on.
 //
 // For the tests, OCP_GROUP_TEST_EXIT_RANK="R:G" makes rank R leave at once (exit code 3, without
 // MPI_Finalize) after generation G, as a crashed rank would.
@@ -11,15 +12,18 @@
 #include "ocp_group/search/island_search.hpp"
 #include "ocp_group/optimizer/island_settings.hpp"
 #include "ocp_group/search/mpi_session.hpp"
+#include "ocp_group/search/mpi_tasks.hpp"
 
 namespace ocp_group::mpi {
 
 class MpiIslands final : public IslandSearch, private Migration {
  public:
   // `dimension`: the search space's, the same on every rank.
-  MpiIslands(const Session& session, const IslandSettings& settings, int dimension);
+  MpiIslands(const Session& session, const IslandSettings& settings, int dimension, bool spread_refinement);
   Migration& migration() override { return *this; }
   bool gather(SomaResult& search, std::vector<RouteArchive::Entry>& candidates, IslandReport& report) override;
+  TaskRunner* refinement_tasks() override { return spread_refinement_ ? &tasks_ : nullptr; }
+  std::string share(const std::string& bytes) override { return broadcast_bytes(bytes); }
 
  private:
   int island() const override { return session_.rank(); }
@@ -30,6 +34,8 @@ class MpiIslands final : public IslandSearch, private Migration {
   const Session& session_;
   IslandSettings settings_;
   int dimension_;
+  bool spread_refinement_;
+  MpiTaskRunner tasks_;
   int exit_rank_ = -1, exit_generation_ = -1;  // OCP_GROUP_TEST_EXIT_RANK
   int migrations_ = 0;
   long long bytes_per_migration_ = 0;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace ocp_group::mpi {
 
@@ -47,6 +48,12 @@ class Session {
 // Blocking point-to-point transfers of a byte string (length first, then the bytes).
 void send_bytes(const std::string& bytes, int to, int tag);
 std::string receive_bytes(int from, int tag);
+
+// Collectives on byte strings over MPI_COMM_WORLD (every rank calls them, in the same order),
+// waited for without spinning: rank 0's `bytes` on every rank (the others' argument is ignored);
+// and every rank's `mine` on every rank, in order of rank.
+std::string broadcast_bytes(std::string bytes);
+std::vector<std::string> allgather_bytes(const std::string& mine);
 
 // A little writer and reader of the byte strings ranks exchange: numbers and strings in order.
 class ByteWriter {

@@ -1,0 +1,30 @@
+#pragma once
+// The refinement's tasks spread over the ranks of MPI_COMM_WORLD (support/task_runner.hpp): every
+// rank runs the same stage on the same inputs and calls run() alike; task t runs on rank t % P, on
+// that rank's calling thread (forked = false: its thread pools are there), and every task's result
+// bytes reach every rank (one allgather per call), so that every rank takes the same decisions
+// from them. Which task runs where changes no result, as the number of worker processes does not.
+//
+// Stops: a rank that is asked to stop starts none of its remaining tasks (they report "not run");
+// agree_stop() is an MPI all-reduce of every rank's wish, so a rank that sees a stop never leaves
+// the others waiting. The stop request must stay true once it has been (a signal's flag does).
+// Built only when OCP_GROUP_MPI is on.
+#include "ocp_group/search/mpi_session.hpp"
+#include "ocp_group/support/task_runner.hpp"
+
+namespace ocp_group::mpi {
+
+class MpiTaskRunner final : public TaskRunner {
+ public:
+  explicit MpiTaskRunner(const Session& session) : session_(session) {}
+  std::vector<ProcessTaskResult> run(int count, const Task& task, const std::function<bool()>& stop,
+                                     const TaskDone& done) override;
+  bool agree_stop(bool local) override { return session_.maximum(local ? 1 : 0) != 0; }
+  int workers() const override { return session_.size(); }
+  int ranks() const override { return session_.size(); }
+
+ private:
+  const Session& session_;
+};
+
+}  // namespace ocp_group::mpi

@@ -1,0 +1,45 @@
+#pragma once
+// Where a stage's independent tasks run: the refinement's NLP solves take a TaskRunner, so that the
+// same stage runs them in forked worker processes (ProcessTaskRunner, the default) or spread over
+// the ranks of an MPI job (search/mpi_tasks.hpp), whose ranks all run the stage alike.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "ocp_group/support/process_pool.hpp"
+
+namespace ocp_group {
+
+using Task = std::function<std::string(int task, bool forked)>;
+using TaskDone = std::function<void(int task, const ProcessTaskResult&)>;
+
+class TaskRunner {
+ public:
+  virtual ~TaskRunner() = default;
+  // Runs task(i, forked) for i in [0, count) with run_tasks' contract (process_pool.hpp): results
+  // in order of i, each also reported to `done`; when `stop` returns true no further task starts;
+  // a task that throws gives ok = false. Every caller of one runner gets the same results.
+  virtual std::vector<ProcessTaskResult> run(int count, const Task& task, const std::function<bool()>& stop,
+                                             const TaskDone& done) = 0;
+  // Whether to stop, as every caller of this runner decides it: `local` is this caller's own wish.
+  // A caller that takes its decisions from it takes the same ones as the others.
+  virtual bool agree_stop(bool local) = 0;
+  virtual int workers() const = 0;  // tasks that run at once
+  virtual int ranks() const = 0;    // MPI ranks the tasks spread over (1: this process alone)
+};
+
+// The tasks in at most `processes` forked worker processes (processes ≤ 1: on the calling thread).
+class ProcessTaskRunner final : public TaskRunner {
+ public:
+  explicit ProcessTaskRunner(int processes);
+  std::vector<ProcessTaskResult> run(int count, const Task& task, const std::function<bool()>& stop,
+                                     const TaskDone& done) override;
+  bool agree_stop(bool local) override { return local; }  // the only caller decides alone
+  int workers() const override { return processes_; }
+  int ranks() const override { return 1; }
+
+ private:
+  int processes_;
+};
+
+}  // namespace ocp_group

@@ -1,0 +1,56 @@
+#include "ocp_group/search/mpi_tasks.hpp"
+
+#include <exception>
+
+namespace ocp_group::mpi {
+
+namespace {
+
+// One task on this rank: an exception is a failed result (every rank learns it), not an end of the
+// job, as a failed child is in the process pool.
+ProcessTaskResult run_one(const Task& task, int t) {
+  ProcessTaskResult r;
+  try {
+    r.bytes = task(t, false);
+    r.ok = true;
+  } catch (const std::exception& e) {
+    r.error = e.what();
+  } catch (...) {
+    r.error = "the task threw a non-standard exception";
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<ProcessTaskResult> MpiTaskRunner::run(int count, const Task& task, const std::function<bool()>& stop,
+                                                  const TaskDone& done) {
+  const int P = session_.size(), me = session_.rank();
+  ByteWriter mine;  // this rank's results: task number, ok, bytes, error
+  for (int t = me; t < count; t += P) {
+    ProcessTaskResult r;
+    if (stop && stop())
+      r.error = "not run: stopped";
+    else
+      r = run_one(task, t);
+    mine.put<int>(t).put<bool>(r.ok).put_string(r.bytes).put_string(r.error);
+  }
+  std::vector<ProcessTaskResult> results(static_cast<std::size_t>(count));
+  const std::vector<std::string> all = allgather_bytes(mine.bytes());
+  for (int from = 0; from < P; ++from) {
+    ByteReader in(all[from]);
+    for (int t = from; t < count; t += P) {
+      if (in.get<int>() != t) throw MpiError("rank " + std::to_string(from) + " sent the results of other tasks");
+      ProcessTaskResult& r = results[t];
+      r.ok = in.get<bool>();
+      r.bytes = in.get_string();
+      r.error = in.get_string();
+    }
+  }
+  // In order of task on every rank, so that the progress lines (rank 0's) follow the batch.
+  if (done)
+    for (int t = 0; t < count; ++t) done(t, results[t]);
+  return results;
+}
+
+}  // namespace ocp_group::mpi
