@@ -43,9 +43,13 @@ class ReversedRunner final : public TaskRunner {
     ++agreements;
     return local || others_stop_;
   }
+  std::string lead(const std::string& mine) override {
+    ++leads;
+    return mine;
+  }
   int workers() const override { return 2; }
   int ranks() const override { return 2; }
-  int agreements = 0;
+  int agreements = 0, leads = 0;
 
  private:
   bool others_stop_;
@@ -197,6 +201,7 @@ TEST_CASE("the refinement through another task runner gives the process pool's r
   CHECK(b.ranks == 2);
   CHECK(b.processes == 1);
   CHECK(runner.agreements > 0);  // every decision on a stop went through the runner
+  CHECK(runner.leads > 0);       // and every decision on the finalists
   CHECK(a.winner == b.winner);
   CHECK(a.screened == b.screened);
   for (std::size_t i = 0; i < a.starts.size(); ++i) {

@@ -442,13 +442,23 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
       r.estimate = report.starts[i].estimate;
       r.rank = report.starts[i].rank;
       r.finalist = true;
-      any_reached = any_reached || r.reached;
-      feasible_count += r.feasible;
-      if (r.feasible && !batch_routes[t].empty()) {
-        feasible_routes.insert(batch_routes[t]);
-        feasible_screened.push_back(r.screen.J);
-      }
       report.starts[i] = std::move(r);
+    }
+    // What comes next follows the lead caller's finalists: a replay or a hard follow-up solve may
+    // end otherwise on another rank (IPOPT's time limit met on one rank only).
+    ByteWriter mine;
+    for (int i : batch)
+      mine.put(static_cast<long long>(report.starts[i].reached)).put(static_cast<long long>(report.starts[i].feasible));
+    const std::string lead = runner.lead(mine.take());
+    ByteReader lead_in(lead);
+    for (std::size_t t = 0; t < batch.size(); ++t) {
+      const bool reached = lead_in.integer() != 0, feasible = lead_in.integer() != 0;
+      any_reached = any_reached || reached;
+      feasible_count += feasible;
+      if (feasible && !batch_routes[t].empty()) {
+        feasible_routes.insert(batch_routes[t]);
+        feasible_screened.push_back(report.starts[batch[t]].screen.J);
+      }
     }
   }
   report.converge_seconds = since(converge_start);

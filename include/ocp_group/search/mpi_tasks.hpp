@@ -8,6 +8,8 @@
 // Stops: a rank that is asked to stop starts none of its remaining tasks (they report "not run");
 // agree_stop() is an MPI all-reduce of every rank's wish, so a rank that sees a stop never leaves
 // the others waiting. The stop request must stay true once it has been (a signal's flag does).
+// What a rank computes on its own between run()s (the refinement's replays and hard follow-ups)
+// decides through lead(): rank 0's view for all.
 // Built only when OCP_GROUP_MPI is on.
 #include "ocp_group/search/mpi_session.hpp"
 #include "ocp_group/support/task_runner.hpp"
@@ -20,6 +22,7 @@ class MpiTaskRunner final : public TaskRunner {
   std::vector<ProcessTaskResult> run(int count, const Task& task, const std::function<bool()>& stop,
                                      const TaskDone& done) override;
   bool agree_stop(bool local) override { return session_.maximum(local ? 1 : 0) != 0; }
+  std::string lead(const std::string& mine) override { return broadcast_bytes(mine); }  // rank 0 leads
   int workers() const override { return session_.size(); }
   int ranks() const override { return session_.size(); }
 

@@ -24,6 +24,9 @@ class TaskRunner {
   // Whether to stop, as every caller of this runner decides it: `local` is this caller's own wish.
   // A caller that takes its decisions from it takes the same ones as the others.
   virtual bool agree_stop(bool local) = 0;
+  // The lead caller's `mine` for every caller: decisions taken from what a caller computed on its
+  // own (not from run()'s results) are taken from the lead's.
+  virtual std::string lead(const std::string& mine) = 0;
   virtual int workers() const = 0;  // tasks that run at once
   virtual int ranks() const = 0;    // MPI ranks the tasks spread over (1: this process alone)
 };
@@ -35,6 +38,7 @@ class ProcessTaskRunner final : public TaskRunner {
   std::vector<ProcessTaskResult> run(int count, const Task& task, const std::function<bool()>& stop,
                                      const TaskDone& done) override;
   bool agree_stop(bool local) override { return local; }  // the only caller decides alone
+  std::string lead(const std::string& mine) override { return mine; }
   int workers() const override { return processes_; }
   int ranks() const override { return 1; }
 
