@@ -9,6 +9,8 @@
 #   refine_spread the refinement's NLP solves spread over 2 ranks give what rank 0 alone gives after
 #                 the same 2-island search, and summary.yaml says 2 ranks refined; on 1 rank (the
 #                 MPI task runner with one rank) the refinement gives what a plain start gives
+#   refine_sigterm  SIGTERM to mpirun while 2 ranks screen the refinement's starts: every rank
+#                 stops at the same batch, before mpirun's SIGKILL, rank 0 writes `signal:`
 #   refused_without_mpi  a build without MPI refuses mpirun -np 2 (exit 1, the reason, nothing written)
 set -euo pipefail
 exe=$1 scenario=$2 work=$3
@@ -21,6 +23,8 @@ result() { grep -A40 '^best_vector:' "$1/summary.yaml" | sed '/^parameter_names/
 fail() { echo "check_mpi $scenario: $*" >&2; exit 1; }
 # summary.yaml's top-level block KEY (its indented lines).
 block() { awk -v k="$2:" '$0 == k { on = 1; next } on && /^[^ ]/ { exit } on' "$1/summary.yaml"; }
+# Whether block KEY of DIR has a line matching PATTERN (grep reads it whole: no SIGPIPE to awk under pipefail).
+in_block() { block "$1" "$2" | grep -- "$3" >/dev/null; }
 # The refinement's result: every start's screening and final solve, without times and the ranks.
 refined() { block "$1" refinement | grep -v -e 'seconds' -e '^  ranks:' -e '^  processes:'; grep '^J:' "$1/summary.yaml"; }
 
@@ -115,9 +119,9 @@ case $scenario in
     rargs=(--method direct "$(dirname "$0")/../data/paper_two_robots.yaml" --generations 8 --quiet --threads 1 --seed 5)
     "${mpi[@]}" "$exe" "${rargs[@]}" --out "$work/spread"
     "${mpi[@]}" "$exe" "${rargs[@]}" --mpi-refine rank0 --out "$work/rank0"
-    block "$work/spread" refinement | grep -q '^  ranks: 2' || fail "summary.yaml does not record 2 refining ranks"
-    block "$work/rank0" refinement | grep -q '^  ranks: 1' || fail "--mpi-refine rank0: not 1 refining rank"
-    block "$work/spread" refinement | grep -q '^  adopted: true' || fail "the refinement's winner is not adopted"
+    in_block "$work/spread" refinement '^  ranks: 2' || fail "summary.yaml does not record 2 refining ranks"
+    in_block "$work/rank0" refinement '^  ranks: 1' || fail "--mpi-refine rank0: not 1 refining rank"
+    in_block "$work/spread" refinement '^  adopted: true' || fail "the refinement's winner is not adopted"
     grep "refined_J" "$work/spread/summary.yaml"
     diff <(refined "$work/rank0") <(refined "$work/spread") || fail "the spread refinement differs from rank 0's alone"
     "${mpi[@]/2/1}" "$exe" "${rargs[@]}" --out "$work/one"
@@ -132,6 +136,43 @@ case $scenario in
     grep -q "{route: keep_left, .* verified_J: $J," "$work/spread/summary.yaml" || fail "the winner is not keep_left"
     diff <(grep refined_J "$work/plain/summary.yaml") <(grep refined_J "$work/spread/summary.yaml") ||
       fail "the refined J of 2 ranks differs from a plain start's"
+    ;;
+  refine_sigterm)
+    # T = 3 s: a rank stops at its solve's next IPOPT iteration, then the batch's results meet and
+    # rank 0 writes, which on a loaded machine took up to 1.2 s past the ranks' SIGTERM.
+    T=3
+    [[ -n ${OCP_GROUP_SANITIZED:-} ]] && T=10
+    # Eight robots: screening solves of seconds, so the signal finds both ranks in one.
+    loud=(--method direct "$(dirname "$0")/../data/eight_robot_circle.yaml" --generations 8 --threads 1 --seed 1)
+    "${mpi[@]}" --mca odls_base_sigkill_timeout $T "$exe" "${loud[@]}" --out "$work/out" \
+      </dev/null >"$work/stdout" 2>"$work/stderr" &
+    pid=$!
+    for ((i = 0; i < 3000; ++i)); do
+      grep -q 'refinement: screened 1/' "$work/stderr" 2>/dev/null && break
+      kill -0 $pid 2>/dev/null || break
+      sleep 0.1
+    done
+    kill -TERM $pid
+    sent=$(date +%s.%N)
+    for ((i = 0; i < 1200; ++i)); do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
+    took=$(awk -v a="$sent" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
+    if kill -0 $pid 2>/dev/null; then
+      kill -KILL $pid
+      fail "mpirun still running ${took} s after SIGTERM"
+    fi
+    set +e
+    wait $pid
+    rc=$?
+    set -e
+    grep -v generation "$work/stderr" || true
+    echo "mpirun ended ${took} s after SIGTERM (ranks' SIGTERM at ${T} s, SIGKILL at $((2 * T)) s), exit code $rc"
+    ! pgrep -f -- "--out $work/out" >/dev/null || fail "a rank is still running"
+    ((rc == 1)) || fail "mpirun's exit code $rc, not 1"
+    [[ -n ${OCP_GROUP_SANITIZED:-} ]] ||
+      awk -v t="$took" -v k="$T" 'BEGIN { exit !(t < 1.9 * k) }' || fail "the ranks ended only at mpirun's SIGKILL"
+    grep -q '^signal: SIGTERM stopped the refinement' "$work/out/summary.yaml" || fail "no signal: in summary.yaml"
+    in_block "$work/out" refinement '^  screening_stop: interrupted' || fail "the screening was not interrupted"
+    in_block "$work/out" refinement '^  ranks: 2' || fail "not 2 refining ranks"
     ;;
   refused_without_mpi)
     set +e
