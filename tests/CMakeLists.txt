@@ -63,7 +63,7 @@ if(OCP_GROUP_MPI)
   if(OCP_GROUP_SANITIZE)
     list(APPEND OCP_MPI_TEST_ENV "OCP_GROUP_SANITIZED=1")
   endif()
-  foreach(scenario reproducible one_rank rank_exits runs_spread sigterm refine_spread refine_sigterm)
+  foreach(scenario reproducible one_rank rank_exits runs_spread sigterm refine_spread refine_sigterm refine_task_throws)
     add_test(NAME mpi_island_${scenario}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.sh $<TARGET_FILE:ocp_group> ${scenario}
               ${CMAKE_CURRENT_BINARY_DIR}/mpi-check-${scenario})

@@ -11,6 +11,8 @@
 #                 MPI task runner with one rank) the refinement gives what a plain start gives
 #   refine_sigterm  SIGTERM to mpirun while 2 ranks screen the refinement's starts: every rank
 #                 stops at the same batch, before mpirun's SIGKILL, rank 0 writes `signal:`
+#   refine_task_throws  every refinement task on rank 1 throws: those starts fail on every rank, the
+#                 others go on, and the run ends with rank 0's tasks' result
 #   refused_without_mpi  a build without MPI refuses mpirun -np 2 (exit 1, the reason, nothing written)
 set -euo pipefail
 exe=$1 scenario=$2 work=$3
@@ -173,6 +175,16 @@ case $scenario in
     grep -q '^signal: SIGTERM stopped the refinement' "$work/out/summary.yaml" || fail "no signal: in summary.yaml"
     in_block "$work/out" refinement '^  screening_stop: interrupted' || fail "the screening was not interrupted"
     in_block "$work/out" refinement '^  ranks: 2' || fail "not 2 refining ranks"
+    ;;
+  refine_task_throws)
+    rargs=(--method direct "$(dirname "$0")/../data/paper_two_robots.yaml" --generations 8 --threads 1 --seed 5)
+    OCP_GROUP_TEST_THROW_RANK=1 "${mpi[@]}" -x OCP_GROUP_TEST_THROW_RANK "$exe" "${rargs[@]}" --out "$work/out" \
+      </dev/null >"$work/stdout" 2>"$work/stderr"
+    grep -v generation "$work/stderr"
+    grep -q 'failed (task 1 threw on rank 1 (OCP_GROUP_TEST_THROW_RANK))' "$work/stderr" || fail "no failed task said"
+    grep -q 'screen_status: failed' "$work/out/summary.yaml" || fail "no failed screening in summary.yaml"
+    grep -q 'screen_status: optimal' "$work/out/summary.yaml" || fail "rank 0's screenings are lost"
+    in_block "$work/out" refinement '^  adopted: true' || fail "rank 0's finalist is not adopted"
     ;;
   refused_without_mpi)
     set +e

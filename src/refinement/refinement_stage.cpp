@@ -224,7 +224,7 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
   report.mode = settings.transcription.mode;
   report.intervals = settings.transcription.intervals;
   report.screen_intervals = screen ? screen_intervals : 0;
-  report.processes = tasks ? 1 : processes.workers();
+  report.processes = runner.workers() / runner.ranks();  // on each rank
   report.ranks = runner.ranks();
   const int P = runner.workers();
   WorkerPool pool(std::max(1, problem.optimizer.resolved_threads()));

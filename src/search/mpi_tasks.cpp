@@ -1,6 +1,9 @@
 #include "ocp_group/search/mpi_tasks.hpp"
 
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <stdexcept>
 
 namespace ocp_group::mpi {
 
@@ -21,7 +24,19 @@ ProcessTaskResult run_one(const Task& task, int t) {
   return r;
 }
 
+// What a task on OCP_GROUP_TEST_THROW_RANK's rank does instead of its work.
+std::string thrown_task(int t, int rank) {
+  throw std::runtime_error("task " + std::to_string(t) + " threw on rank " + std::to_string(rank) +
+                           " (OCP_GROUP_TEST_THROW_RANK)");
+}
+
 }  // namespace
+
+MpiTaskRunner::MpiTaskRunner(const Session& session) : session_(session) {
+  if (const char* rank = std::getenv("OCP_GROUP_TEST_THROW_RANK"))
+    if (std::sscanf(rank, "%d", &throw_rank_) != 1)
+      throw std::invalid_argument(std::string("OCP_GROUP_TEST_THROW_RANK must be a rank, got '") + rank + "'");
+}
 
 std::vector<ProcessTaskResult> MpiTaskRunner::run(int count, const Task& task, const std::function<bool()>& stop,
                                                   const TaskDone& done) {
@@ -30,7 +45,9 @@ std::vector<ProcessTaskResult> MpiTaskRunner::run(int count, const Task& task, c
   for (int t = me; t < count; t += P) {
     ProcessTaskResult r;
     const bool ran = !(stop && stop());
-    if (ran)
+    if (ran && me == throw_rank_)
+      r = run_one([me](int task_number, bool) { return thrown_task(task_number, me); }, t);
+    else if (ran)
       r = run_one(task, t);
     else
       r.error = "not run: stopped";  // as the process pool says it

@@ -1,6 +1,6 @@
 #pragma once
 // One MPI session per process (MPI_Init to MPI_Finalize) and the few operations the ocp_group
-// command needs beyond the island model: blocking transfers of byte strings. Built only when
+// command needs beyond the island model: transfers of byte strings, point to point and collective. Built only when
 // OCP_GROUP_MPI is on; mpi.h stays out of the headers. Every MPI call's return code is checked and
 // a failure becomes an MpiError naming the rank and the call.
 #include <cstdint>

@@ -9,7 +9,10 @@
 // agree_stop() is an MPI all-reduce of every rank's wish, so a rank that sees a stop never leaves
 // the others waiting. The stop request must stay true once it has been (a signal's flag does).
 // What a rank computes on its own between run()s (the refinement's replays and hard follow-ups)
-// decides through lead(): rank 0's view for all.
+// decides through lead(): rank 0's view for all. A task that throws is a failed result on every
+// rank (its message as the error), as a failed child is in the process pool.
+//
+// For the tests, OCP_GROUP_TEST_THROW_RANK="R" makes every task on rank R throw instead of running.
 // Built only when OCP_GROUP_MPI is on.
 #include "ocp_group/search/mpi_session.hpp"
 #include "ocp_group/support/task_runner.hpp"
@@ -18,7 +21,7 @@ namespace ocp_group::mpi {
 
 class MpiTaskRunner final : public TaskRunner {
  public:
-  explicit MpiTaskRunner(const Session& session) : session_(session) {}
+  explicit MpiTaskRunner(const Session& session);
   std::vector<ProcessTaskResult> run(int count, const Task& task, const std::function<bool()>& stop,
                                      const TaskDone& done) override;
   bool agree_stop(bool local) override { return session_.maximum(local ? 1 : 0) != 0; }
@@ -28,6 +31,7 @@ class MpiTaskRunner final : public TaskRunner {
 
  private:
   const Session& session_;
+  int throw_rank_ = -1;  // OCP_GROUP_TEST_THROW_RANK
 };
 
 }  // namespace ocp_group::mpi
