@@ -357,8 +357,8 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
   // Finalists go in batches chosen from the screening alone (so that which starts are converged
   // does not depend on how many processes converge them): the best screened start not yet tried,
   // with the next ones within the gap, up to the feasible finalists still wanted.
-  // The stop is agreed first, on every pass: what follows reads state that only a stop can make
-  // differ between ranks (a tighten_hard cut short on one of them).
+  // The stop is agreed on every pass, the last one too, so that every rank takes part in each
+  // agreement whatever this pass would decide.
   while (!agreed_stop() && pos < order.size()) {
     if (screen && any_reached && (feasible_count >= settings.finalists || !within_gap(report.starts[order[pos]].screen)))
       break;
