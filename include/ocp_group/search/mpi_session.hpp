@@ -1,11 +1,12 @@
 #pragma once
 // One MPI session per process (MPI_Init to MPI_Finalize) and the few operations the ocp_group
-// command needs beyond the island model: blocking transfers of byte strings. Built only when
+// command needs beyond the island model: transfers of byte strings, point to point and collective. Built only when
 // OCP_GROUP_MPI is on; mpi.h stays out of the headers. Every MPI call's return code is checked and
 // a failure becomes an MpiError naming the rank and the call.
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace ocp_group::mpi {
 
@@ -47,6 +48,12 @@ class Session {
 // Blocking point-to-point transfers of a byte string (length first, then the bytes).
 void send_bytes(const std::string& bytes, int to, int tag);
 std::string receive_bytes(int from, int tag);
+
+// Collectives on byte strings over MPI_COMM_WORLD (every rank calls them, in the same order),
+// waited for without spinning: rank 0's `bytes` on every rank (the others' argument is ignored);
+// and every rank's `mine` on every rank, in order of rank.
+std::string broadcast_bytes(std::string bytes);
+std::vector<std::string> allgather_bytes(const std::string& mine);
 
 // A little writer and reader of the byte strings ranks exchange: numbers and strings in order.
 class ByteWriter {
