@@ -173,7 +173,9 @@ case $scenario in
     [[ -n ${OCP_GROUP_SANITIZED:-} ]] ||
       awk -v t="$took" -v k="$T" 'BEGIN { exit !(t < 1.9 * k) }' || fail "the ranks ended only at mpirun's SIGKILL"
     grep -q '^signal: SIGTERM stopped the refinement' "$work/out/summary.yaml" || fail "no signal: in summary.yaml"
-    in_block "$work/out" refinement '^  screening_stop: interrupted' || fail "the screening was not interrupted"
+    # Where the signal lands (screening or the finalists) depends on the machine's speed; either way
+    # the refinement is the stage cut.
+    grep -q '^interrupted_stage: refinement' "$work/out/summary.yaml" || fail "the refinement was not interrupted"
     in_block "$work/out" refinement '^  ranks: 2' || fail "not 2 refining ranks"
     ;;
   refine_task_throws)
