@@ -27,6 +27,26 @@ fail() { echo "check_mpi $scenario: $*" >&2; exit 1; }
 block() { awk -v k="$2:" '$0 == k { on = 1; next } on && /^[^ ]/ { exit } on' "$1/summary.yaml"; }
 # Whether block KEY of DIR has a line matching PATTERN (grep reads it whole: no SIGPIPE to awk under pipefail).
 in_block() { block "$1" "$2" | grep -- "$3" >/dev/null; }
+# SIGTERM to mpirun ($pid), then wait up to POLLS × 0.05 s for it to end: sets took (seconds) and rc,
+# prints the run's stderr, and fails if mpirun or a rank is still running.
+terminate_and_wait() {
+  local polls=$1 sent i
+  kill -TERM $pid
+  sent=$(date +%s.%N)
+  for ((i = 0; i < polls; ++i)); do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
+  took=$(awk -v a="$sent" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
+  if kill -0 $pid 2>/dev/null; then
+    kill -KILL $pid
+    fail "mpirun still running ${took} s after SIGTERM"
+  fi
+  set +e
+  wait $pid
+  rc=$?
+  set -e
+  grep -v generation "$work/stderr" || true
+  echo "mpirun ended ${took} s after SIGTERM (ranks' SIGTERM at ${T} s, SIGKILL at $((2 * T)) s), exit code $rc"
+  ! pgrep -f -- "--out $work/out" >/dev/null || fail "a rank is still running"
+}
 # The refinement's result: every start's screening and final solve, without times and the ranks.
 refined() { block "$1" refinement | grep -v -e 'seconds' -e '^  ranks:' -e '^  processes:'; grep '^J:' "$1/summary.yaml"; }
 
@@ -87,21 +107,7 @@ case $scenario in
       sleep 0.1
     done
     sleep 1
-    kill -TERM $pid
-    sent=$(date +%s.%N)
-    for ((i = 0; i < 600; ++i)); do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
-    took=$(awk -v a="$sent" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
-    if kill -0 $pid 2>/dev/null; then
-      kill -KILL $pid
-      fail "mpirun still running ${took} s after SIGTERM"
-    fi
-    set +e
-    wait $pid
-    rc=$?
-    set -e
-    grep -v generation "$work/stderr" || true
-    echo "mpirun ended ${took} s after SIGTERM (ranks' SIGTERM at ${T} s, SIGKILL at $((2 * T)) s), exit code $rc"
-    ! pgrep -f -- "--out $work/out" >/dev/null || fail "a rank is still running"
+    terminate_and_wait 600
     ((rc == 1)) || fail "mpirun's exit code $rc, not 1 (OpenMPI's for a job it ended on a signal)"
     if [[ -n ${OCP_GROUP_SANITIZED:-} ]]; then
       # Sanitized ranks exit within a generation too, but mpirun was seen to notice only seconds later.
@@ -154,21 +160,7 @@ case $scenario in
       kill -0 $pid 2>/dev/null || break
       sleep 0.1
     done
-    kill -TERM $pid
-    sent=$(date +%s.%N)
-    for ((i = 0; i < 1200; ++i)); do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
-    took=$(awk -v a="$sent" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
-    if kill -0 $pid 2>/dev/null; then
-      kill -KILL $pid
-      fail "mpirun still running ${took} s after SIGTERM"
-    fi
-    set +e
-    wait $pid
-    rc=$?
-    set -e
-    grep -v generation "$work/stderr" || true
-    echo "mpirun ended ${took} s after SIGTERM (ranks' SIGTERM at ${T} s, SIGKILL at $((2 * T)) s), exit code $rc"
-    ! pgrep -f -- "--out $work/out" >/dev/null || fail "a rank is still running"
+    terminate_and_wait 1200
     ((rc == 1)) || fail "mpirun's exit code $rc, not 1"
     [[ -n ${OCP_GROUP_SANITIZED:-} ]] ||
       awk -v t="$took" -v k="$T" 'BEGIN { exit !(t < 1.9 * k) }' || fail "the ranks ended only at mpirun's SIGKILL"

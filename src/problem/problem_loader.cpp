@@ -399,17 +399,23 @@ void read_cost(const Entry& top, Problem& p) {
   p.cost.objective = read_enum<ObjectiveKind>(top.required("objective"), "objective");
 }
 
+// The keys both method sections share: the time-shift bounds (every simulation keeps a positive
+// length) and the generations.
+void read_shifts_and_generations(const Entry& e, double t_plus, double& lower, double& upper, int& generations) {
+  e.optional_bounds("time_shift_bounds", lower, upper, false);
+  if (!(t_plus + lower > 0.0))
+    e["time_shift_bounds"].fail("t_plus + lower shift must be > 0 so every simulation has a positive length");
+  e.optional("generations", generations);
+  e.positive(generations, "generations", true);
+}
+
 void read_pmp(const Entry& top, Problem& p) {
   const Entry e = top.required("pmp");
   e.expect_map({"t_plus", "psi_bounds", "time_shift_bounds", "generations"});
   e.optional("t_plus", p.pmp.t_plus);
   e.positive(p.pmp.t_plus, "t_plus");
   e.optional_bounds("psi_bounds", p.pmp.psi_lower, p.pmp.psi_upper, true);
-  e.optional_bounds("time_shift_bounds", p.pmp.shift_lower, p.pmp.shift_upper, false);
-  if (!(p.pmp.t_plus + p.pmp.shift_lower > 0.0))
-    e["time_shift_bounds"].fail("t_plus + lower shift must be > 0 so every simulation has a positive length");
-  e.optional("generations", p.pmp.generations);
-  e.positive(p.pmp.generations, "generations", true);
+  read_shifts_and_generations(e, p.pmp.t_plus, p.pmp.shift_lower, p.pmp.shift_upper, p.pmp.generations);
 }
 
 void read_direct(const Entry& top, Problem& p) {
@@ -421,11 +427,7 @@ void read_direct(const Entry& top, Problem& p) {
   e.positive(p.direct.dt, "dt");
   if (p.direct.dt > p.direct.t_plus) e["dt"].fail("must not exceed t_plus");
   e.optional_bounds("node_bounds", p.direct.node_lower, p.direct.node_upper, true);
-  e.optional_bounds("time_shift_bounds", p.direct.shift_lower, p.direct.shift_upper, false);
-  if (!(p.direct.t_plus + p.direct.shift_lower > 0.0))
-    e["time_shift_bounds"].fail("t_plus + lower shift must be > 0 so every simulation has a positive length");
-  e.optional("generations", p.direct.generations);
-  e.positive(p.direct.generations, "generations", true);
+  read_shifts_and_generations(e, p.direct.t_plus, p.direct.shift_lower, p.direct.shift_upper, p.direct.generations);
 }
 
 Problem read_problem(const YAML::Node& root, const std::string& source) {
