@@ -8,10 +8,14 @@ import yaml
 
 
 def kind(route):
+    if route.endswith("_hard"):
+        return kind(route[: -len("_hard")]) + " (hard fallback)"
     if route.startswith("keep_"):
         return "keep_left/right" + (" (searched pace)" if "searched" in route else "")
     if route.startswith("priority_"):
         return "priority"
+    if route.startswith("rollout_"):
+        return "rollout"
     return "search class"
 
 

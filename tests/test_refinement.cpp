@@ -464,33 +464,3 @@ TEST_CASE("the Hessian keeps only the blocks of robot pairs within reach", "[ref
   INFO("largest dropped entry " << dropped << " of " << scale);
   CHECK(dropped == 0.0);
 }
-
-TEST_CASE("the screening keeps a place for the best rollout its estimate would leave out", "[refine]") {
-  // Paper's problem: three layout starts with short durations (estimates 1.8–2.0) and a rollout
-  // start that takes 3.0 (its estimate is worse than every layout start's). With a screening limit
-  // of 2 the rollout would be ranked third, past the limit; it takes the second place instead.
-  Problem p = paper_problem();
-  p.refine.screen_limit = 2;
-  p.refine.finalists = 1;
-  std::vector<StartGuess> candidates = straight_line_candidates(p, 1.8);
-  for (auto& c : straight_line_candidates(p, 2.0)) {
-    c.route += "_slow";
-    candidates.push_back(std::move(c));
-  }
-  candidates.resize(3);
-  StartGuess rollout = straight_line_candidates(p, 3.0)[0];
-  rollout.route = "rollout_1";
-  rollout.origin = StartOrigin::kRollout;
-  candidates.push_back(rollout);
-  const RefinementReport r = refine_candidates(p, candidates, p.refine);
-  REQUIRE(r.starts.size() == 4);
-  CHECK(r.starts[0].rank == 0);
-  CHECK(r.starts[3].rank == 1);  // the rollout, in the last screened place
-  CHECK(r.starts[1].rank == 2);  // pushed past the limit by it
-  CHECK(r.starts[3].screen.status != "not_run");  // (screening goes in rounds of 4: all four are screened)
-  // Without a rollout among the candidates the order is the estimates' alone.
-  candidates.pop_back();
-  const RefinementReport plain = refine_candidates(p, candidates, p.refine);
-  CHECK(plain.starts[1].rank == 1);
-  CHECK(plain.starts[2].rank == 2);
-}

@@ -47,8 +47,7 @@ std::vector<StartGuess> straight_line_candidates(const Problem& p, double t_f, b
       return PathPoint{ax + s * dx + nx * bend, ay + s * dy + ny * bend, (dx + nx * dbend) * ds,
                        (dy + ny * dbend) * ds, s >= 1.0};
     };
-    out.push_back({pattern.name, std::numeric_limits<double>::quiet_NaN(), trajectory_along_paths(g, t_f, samples, bent),
-                   StartOrigin::kLayout});
+    out.push_back({pattern.name, std::numeric_limits<double>::quiet_NaN(), trajectory_along_paths(g, t_f, samples, bent)});
   }
   return out;
 }

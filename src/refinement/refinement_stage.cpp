@@ -127,7 +127,7 @@ std::string start_guesses_to_bytes(const std::vector<StartGuess>& guesses) {
   w.put(static_cast<long long>(guesses.size()));
   for (const StartGuess& g : guesses) {
     const Trajectory& t = g.trajectory;
-    w.put(g.route).put(g.search_value).put(static_cast<long long>(g.origin));
+    w.put(g.route).put(g.search_value);
     w.put(static_cast<long long>(t.state_size)).put(static_cast<long long>(t.control_size));
     w.put(static_cast<long long>(t.has_costates)).put(static_cast<long long>(t.rows.size()));
     for (const std::vector<double>& row : t.rows) w.put(row);
@@ -144,9 +144,6 @@ std::vector<StartGuess> start_guesses_from_bytes(const std::string& bytes) {
     Trajectory& t = g.trajectory;
     g.route = r.text();
     g.search_value = r.real();
-    const long long origin = r.integer();
-    if (origin < 0 || origin > static_cast<long long>(StartOrigin::kRollout)) throw std::runtime_error("a start of unknown origin");
-    g.origin = static_cast<StartOrigin>(origin);
     t.state_size = static_cast<int>(r.integer());
     t.control_size = static_cast<int>(r.integer());
     t.has_costates = r.integer() != 0;
@@ -208,22 +205,6 @@ std::string seconds_text(double s) {
   return o.str();
 }
 
-// A rollout's estimate is its collision-free makespan, a straight line's its length alone, through
-// obstacles and robots: ranked by estimate, the rollouts fall past the screening limit exactly on
-// the layouts where no straight pattern is right (measured: an eight-robot obstacle field whose
-// best optimum, 2.4 % below the straight patterns', came from a rollout). The best-ranked rollout
-// therefore takes the last screened place when none is within it.
-void keep_a_rollout_in_reach(const std::vector<StartGuess>& candidates, const RefineSettings& settings,
-                             std::vector<int>& ranked) {
-  const int count = static_cast<int>(ranked.size());
-  const int limit = settings.screen_limit > 0 ? std::min(settings.screen_limit, count) : count;
-  const auto is_rollout = [&](int i) { return candidates[i].origin == StartOrigin::kRollout; };
-  if (limit == 0 || std::any_of(ranked.begin(), ranked.begin() + limit, is_rollout)) return;
-  const auto best = std::find_if(ranked.begin() + limit, ranked.end(), is_rollout);
-  if (best == ranked.end()) return;
-  std::rotate(ranked.begin() + (limit - 1), best, best + 1);
-}
-
 }  // namespace
 
 RefinementReport refine_candidates(const Problem& problem, const std::vector<StartGuess>& candidates,
@@ -273,7 +254,6 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
     const double ea = report.starts[a].estimate, eb = report.starts[b].estimate;
     return std::isnan(eb) ? !std::isnan(ea) : ea < eb;
   });
-  keep_a_rollout_in_reach(candidates, settings, ranked);
   for (int r = 0; r < count; ++r) report.starts[ranked[r]].rank = r;
 
   // What the full grid starts from: the screened solution where there is one.

@@ -9,17 +9,11 @@
 
 namespace ocp_group {
 
-// Which stage proposed a start: the search's route classes, the layout's straight-line patterns, or
-// the rollouts' route-choice search (rollout_starts.hpp). The screening keeps a place for each
-// kind that its estimate alone would leave out (refinement_stage.hpp).
-enum class StartOrigin { kSearch, kLayout, kRollout };
-
 // Where a refinement starts: a trajectory (rows [t, x, u, …]) and where it came from.
 struct StartGuess {
   std::string route;          // the route class, or the name of a geometric start
   double search_value = 0.0;  // the search's objective for it (NaN for a geometric start)
   Trajectory trajectory;
-  StartOrigin origin = StartOrigin::kSearch;
 };
 
 // Geometric starts that need no search: every robot on the straight line from its initial to its
