@@ -216,13 +216,15 @@ Solution solve_here(const Problem& problem, Method method, const SomaProgress& p
 // The refinement's starts: the search's best route classes, then the geometric starts, timed by
 // the layout and by the search's best (`s`, finished).
 std::vector<StartGuess> refinement_starts(const Problem& problem, const ShootingEvaluator& evaluator,
-                                          const std::vector<RouteArchive::Entry>& best_routes, const Solution& s) {
+                                          const std::vector<RouteArchive::Entry>& best_routes, const Solution& s,
+                                          const StopRequest& stop) {
   std::vector<StartGuess> candidates = candidates_from_archive(evaluator, best_routes);
   if (!problem.refine.geometric_starts) return candidates;
   // Collision-aware routes round the obstacles first (the ranking keeps their order among equal
   // estimates); the straight lines below go through them and leave that to the NLP.
   RolloutSearchSettings rollout_search;
   rollout_search.threads = problem.optimizer.threads;
+  rollout_search.stop = stop;
   std::vector<StartGuess> rollouts =
       rollout_candidates(problem, problem.refine.rollout_starts, problem.optimizer.seed, rollout_search);
   candidates.insert(candidates.begin(), std::make_move_iterator(rollouts.begin()), std::make_move_iterator(rollouts.end()));
@@ -307,7 +309,7 @@ Solution solve_here(const Problem& problem, Method method, const SomaProgress& p
   if (refine && !s.interrupted && stopped()) cut("refinement");  // asked to stop before it began
   const bool refining = refine && !s.interrupted;
   const std::vector<StartGuess> candidates =
-      refining ? refinement_starts(problem, *evaluator, best_routes, s) : std::vector<StartGuess>();
+      refining ? refinement_starts(problem, *evaluator, best_routes, s, stop) : std::vector<StartGuess>();
   // The other islands wait for these starts (refine_beside_island0), or for none.
   if (spread) islands->share(refining ? start_guesses_to_bytes(candidates) : std::string());
   if (refining) {

@@ -190,3 +190,15 @@ TEST_CASE("Rollout timing", "[.rollout_timing]") {
                 best.empty() ? 0.0 : best.front().value, best.empty() ? 0.0 : best.front().plan.makespan);
   }
 }
+
+TEST_CASE("A stop ends the rollout search after its generation, with the proposals found so far", "[rollout]") {
+  const Problem p = load_problem(test::source_path("data/eight_robot_circle.yaml"));
+  int polls = 0;
+  RolloutSearchSettings settings;
+  settings.generations = 50;
+  settings.stop = [&polls] { return ++polls >= 2; };  // stop at the second look (generation 1)
+  const std::vector<RolloutProposal> stopped = best_rollouts(p.group, 3, 7, settings);
+  CHECK(polls == 2);
+  REQUIRE_FALSE(stopped.empty());  // the initial population's patterns at least
+  for (const RolloutProposal& r : stopped) CHECK(ends_at_targets(p.group, r.plan));
+}

@@ -102,7 +102,10 @@ std::vector<RolloutProposal> best_rollouts(const Group& g, int count, std::uint6
   const SomaObserver observer = [&](int, const std::vector<Eigen::VectorXd>& population, const std::vector<double>& values) {
     for (std::size_t i = 0; i < population.size(); ++i) offer(population[i], values[i]);
   };
-  const SomaResult result = ModifiedSoma(options).evolve(objective, space, {}, initial, observer);
+  const SomaProgress progress = [&](const GenerationRecord&, const Eigen::VectorXd&) {
+    return !(settings.stop && settings.stop());
+  };
+  const SomaResult result = ModifiedSoma(options).evolve(objective, space, progress, initial, observer);
   offer(result.best, result.best_value);
   std::vector<RolloutProposal> proposals;
   for (const RouteArchive::Entry& e : archive.best(count)) {

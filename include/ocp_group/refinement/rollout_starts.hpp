@@ -21,6 +21,9 @@ struct RolloutSearchSettings {
   int generations = 4;
   double path_length = 8.0;  // the SOMA's walk length (its step stays the paper's)
   int threads = 1;  // the SOMA's threads (0: the machine's); the result does not depend on them
+  // Polled after every generation (a generation is 1–2 s at 16 robots): true ends the search with
+  // the proposals found so far.
+  StopRequest stop;
 };
 
 // One searched rollout: its keys, its plan, the search's value of it and its route class.
