@@ -1,5 +1,7 @@
 // Faults of the machine, seen from the library: a thread that cannot start, a full disk, debris
 // of a killed run. Each ends with a message naming the cause, never a hang.
+#include <chrono>
+#include <thread>
 #include <catch2/catch.hpp>
 #include <fcntl.h>
 #include <unistd.h>
@@ -30,6 +32,21 @@ TEST_CASE("a worker thread that cannot start is an error, not a deadlock", "[fau
   std::atomic<int> sum{0};
   pool.run(10, [&](int i, int) { sum += i; });
   REQUIRE(sum == 45);
+}
+
+TEST_CASE("a worker pool returns only when every helper runs, so that a fork finds none starting", "[faults]") {
+  // A helper still starting is inside the allocator (thread stacks, the sanitizers' thread state);
+  // a fork then hands the child a locked allocator. Each helper here is slow to start.
+  std::atomic<int> entered{0};
+  const WorkerPool::ThreadStarter slow_start = [&](std::function<void()> loop) {
+    return std::thread([&entered, loop = std::move(loop)] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      ++entered;
+      loop();
+    });
+  };
+  WorkerPool pool(4, slow_start);
+  CHECK(entered == 3);
 }
 
 TEST_CASE("a full disk is named as the cause", "[faults]") {

@@ -173,3 +173,16 @@ TEST_CASE("every named enum has one name per value, read and written alike", "[p
   CHECK(q.refine.extremal == ExtremalUse::kAlways);
   CHECK(q.islands.topology == IslandTopology::kAll);
 }
+
+TEST_CASE("the search's generations before the refinement follow the group's size unless the file says", "[problem]") {
+  CHECK(load_problem(test::source_path("data/paper_two_robots.yaml")).refine.search_generations == 48);
+  CHECK(load_problem(test::source_path("data/four_robot_swap.yaml")).refine.search_generations == 48);
+  const Problem eight = load_problem(test::source_path("data/eight_robot_circle.yaml"));
+  CHECK(eight.refine.search_generations == 16);
+  CHECK(default_search_generations(7) == 48);
+  CHECK(default_search_generations(8) == 16);
+  // Said in the file: kept, whatever the group.
+  Problem asked = eight;
+  asked.refine.search_generations = 40;
+  CHECK(load_problem_from_string(problem_yaml(asked), "dump").refine.search_generations == 40);
+}

@@ -458,6 +458,7 @@ Problem read_problem(const YAML::Node& root, const std::string& source) {
   if (top["direct"].defined()) read_direct(top, p);
   if (top["optimizer"].defined()) read_optimizer(top.required("optimizer"), p.optimizer);
   if (top["integrator"].defined()) read_integrator(top.required("integrator"), p.integrator);
+  p.refine.search_generations = default_search_generations(p.group.robot_count());
   if (top["refine"].defined()) read_refine(top.required("refine"), p.refine);
   if (top["islands"].defined()) read_islands(top.required("islands"), p.islands);
   top.optional("constraint_tolerance", p.constraint_tolerance);

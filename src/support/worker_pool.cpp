@@ -17,6 +17,12 @@ WorkerPool::WorkerPool(int threads, const ThreadStarter& start) : threads_(threa
                                std::to_string(threads_) + ": " + e.what() + " (try fewer --threads)");
     }
   }
+  // The pool returns only when every helper runs its own loop: a thread still starting is inside
+  // the C library's (or a sanitizer's) allocator, and a fork then (the refinement's worker processes)
+  // would give the child that allocator locked for ever. GCC 12's AddressSanitizer, whose allocator
+  // has no fork handlers, hung a worker that way once in a loaded test run.
+  std::unique_lock lock(mutex_);
+  done_.wait(lock, [&] { return started_ == static_cast<int>(helpers_.size()); });
 }
 
 WorkerPool::~WorkerPool() { stop_helpers(); }
@@ -53,6 +59,11 @@ void WorkerPool::drain(int worker) {
 }
 
 void WorkerPool::work(int worker) {
+  {
+    std::lock_guard lock(mutex_);
+    ++started_;
+  }
+  done_.notify_all();
   long seen = 0;
   while (true) {
     {

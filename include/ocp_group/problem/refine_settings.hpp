@@ -58,7 +58,8 @@ struct RefineSettings {
   bool enabled = true;          // false: the paper's pure search (--refine none)
   int starts = 8;               // distinct routes of the search refined, best first
   // The search only has to find the basins, so with refinement it runs at most this many
-  // generations (0: the method's own generations, as --refine none always does).
+  // generations (0: the method's own generations, as --refine none always does). A problem file
+  // that does not set it gets default_search_generations(robots).
   int search_generations = 48;
   bool geometric_starts = true; // also refine the straight-line "keep left" and "keep right" starts
   // With the geometric starts: this many collision-aware rollout starts (rollout_starts.hpp), the
@@ -106,5 +107,11 @@ struct RefineSettings {
 
   bool IsValid(std::string* why) const;
 };
+
+// The search's generations before the refinement when the problem file does not say: 48, or 16 for
+// 8 robots or more. From 8 robots on, no start of the trajectory search won in 18 runs on 9 layouts
+// (docs/performance.md), and 16 generations gave the same J to 1e-10 on all four 8-robot layouts of
+// the benchmark set, the search's 3.5–5.9 s down to 1.0–2.9 s.
+inline int default_search_generations(int robots) { return robots >= 8 ? 16 : 48; }
 
 }  // namespace ocp_group

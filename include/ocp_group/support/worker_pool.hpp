@@ -41,6 +41,7 @@ class WorkerPool {
   int next_ = 0;
   int unfinished_ = 0;
   long batch_ = 0;
+  int started_ = 0;  // helpers that have entered work()
   bool stop_ = false;
   std::exception_ptr error_;
 };
