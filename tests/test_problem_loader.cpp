@@ -186,3 +186,31 @@ TEST_CASE("the search's generations before the refinement follow the group's siz
   asked.refine.search_generations = 40;
   CHECK(load_problem_from_string(problem_yaml(asked), "dump").refine.search_generations == 40);
 }
+
+TEST_CASE("the starts screened follow the group's size unless the file says", "[problem]") {
+  CHECK(default_screen_limit(15) == 8);
+  CHECK(default_screen_limit(16) == 4);
+  const Problem eight = load_problem(test::source_path("data/eight_robot_circle.yaml"));
+  CHECK(eight.refine.screen_limit == 8);
+  CHECK(eight.refine.screen_iterations == 150);
+  // Sixteen robots on a circle (the eight-robot file's robots, twice, on a wider circle).
+  Problem sixteen = eight;
+  std::vector<Robot> robots;
+  for (int j = 0; j < 16; ++j) {
+    Robot r = eight.group.robot(j % 8);
+    r.name = "r" + std::to_string(j + 1);
+    const double a = 2.0 * 3.14159265358979 * j / 16.0;
+    r.initial[0] = 20.0 * std::cos(a);
+    r.initial[1] = 20.0 * std::sin(a);
+    r.target[0] = -r.initial[0];
+    r.target[1] = -r.initial[1];
+    robots.push_back(r);
+  }
+  sixteen.group = Group(robots, {}, eight.group.min_distance());
+  std::string text = problem_yaml(sixteen);
+  text = text.substr(0, text.find("refine:"));  // a problem-only file: no refine section
+  CHECK(load_problem_from_string(text, "sixteen").refine.screen_limit == 4);
+  // Said in the file: kept, whatever the group.
+  sixteen.refine.screen_limit = 6;
+  CHECK(load_problem_from_string(problem_yaml(sixteen), "dump").refine.screen_limit == 6);
+}

@@ -229,7 +229,7 @@ void fail_if_invalid(const Entry& section, const Settings& settings) {
 
 void read_refine(const Entry& e, RefineSettings& r) {
   e.expect_map({"enabled", "constraints", "intervals", "substeps", "margin", "starts", "geometric_starts", "rollout_starts",
-                "search_generations", "screen_intervals", "screen_limit", "finalists", "finalist_gap", "max_iterations",
+                "search_generations", "screen_intervals", "screen_limit", "screen_iterations", "finalists", "finalist_gap", "max_iterations",
                 "tolerance", "acceptable_tolerance", "acceptable_iterations", "max_seconds", "margin_rounds", "hard_fallback", "extremal",
                 "extremal_epsilon", "extremal_intervals", "extremal_substeps"});
   auto flag = [&](const char* key, bool& out) {
@@ -259,6 +259,7 @@ void read_refine(const Entry& e, RefineSettings& r) {
   e.optional("search_generations", r.search_generations);
   e.optional("screen_intervals", r.screen_intervals);
   e.optional("screen_limit", r.screen_limit);
+  e.optional("screen_iterations", r.screen_iterations);
   e.optional("finalists", r.finalists);
   e.optional("finalist_gap", r.finalist_gap);
   e.optional("max_iterations", r.max_iterations);
@@ -459,6 +460,7 @@ Problem read_problem(const YAML::Node& root, const std::string& source) {
   if (top["optimizer"].defined()) read_optimizer(top.required("optimizer"), p.optimizer);
   if (top["integrator"].defined()) read_integrator(top.required("integrator"), p.integrator);
   p.refine.search_generations = default_search_generations(p.group.robot_count());
+  p.refine.screen_limit = default_screen_limit(p.group.robot_count());
   if (top["refine"].defined()) read_refine(top.required("refine"), p.refine);
   if (top["islands"].defined()) read_islands(top.required("islands"), p.islands);
   top.optional("constraint_tolerance", p.constraint_tolerance);

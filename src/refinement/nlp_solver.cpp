@@ -42,6 +42,8 @@ bool RefineSettings::IsValid(std::string* why) const {
   if (screen_intervals == 1) err << "screen_intervals must not be 1 (a grid needs 2 intervals), got 1; ";
   if (rollout_starts < 0 || rollout_starts > 16) err << "rollout_starts must be in [0, 16], got " << rollout_starts << "; ";
   if (screen_limit < 0 || screen_limit > 1000) err << "screen_limit must be in [0, 1000] (0: all), got " << screen_limit << "; ";
+  if (screen_iterations < 0 || screen_iterations > 1000000)
+    err << "screen_iterations must be in [0, 1000000] (0: max_iterations), got " << screen_iterations << "; ";
   if (processes < 1 || processes > 256) err << "processes must be in [1, 256], got " << processes << "; ";
   if (finalists < 1 || finalists > 64) err << "finalists must be in [1, 64], got " << finalists << "; ";
   if (!(finalist_gap >= 0.0 && finalist_gap <= 10.0)) err << "finalist_gap must be in [0, 10], got " << finalist_gap << "; ";

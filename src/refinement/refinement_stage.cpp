@@ -271,6 +271,7 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
     const auto coarse_for = [&](int i) { return around(coarse, candidates[i].trajectory); };
     RefineSettings screening = settings;
     screening.tolerance = std::max(settings.tolerance, 1e-4);  // ranks basins; the full grid converges
+    if (settings.screen_iterations > 0) screening.max_iterations = std::min(settings.max_iterations, settings.screen_iterations);
     const int limit = settings.screen_limit > 0 ? std::min(settings.screen_limit, count) : count;
     say("screening " + std::to_string(limit) + " of " + std::to_string(count) + " starts on " +
         std::to_string(screen_intervals) + " intervals, best estimate first, in " + std::to_string(P) +
@@ -354,13 +355,20 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
   std::set<std::string> feasible_routes;  // route classes of the feasible finalists
   std::vector<double> feasible_screened;  // their screened values
   std::size_t pos = 0;
+  // Full-grid solves so far. Once one reached the targets, at most 2·finalists: when the soft
+  // penalties let the best finalists cut an obstacle beyond the tolerance, the next ones in the
+  // screening's order do too (field_08_1: 6 solves for 2 that kept the constraints, the winner the
+  // first), and the hard fallback (hard_refinement.hpp) is the way to a trajectory that keeps them.
+  int solved = 0;
   // Finalists go in batches chosen from the screening alone (so that which starts are converged
   // does not depend on how many processes converge them): the best screened start not yet tried,
   // with the next ones within the gap, up to the feasible finalists still wanted.
   // The stop is agreed on every pass, the last one too, so that every rank takes part in each
   // agreement whatever this pass would decide.
   while (!agreed_stop() && pos < order.size()) {
-    if (screen && any_reached && (feasible_count >= settings.finalists || !within_gap(report.starts[order[pos]].screen)))
+    if (screen && any_reached &&
+        (feasible_count >= settings.finalists || solved >= 2 * settings.finalists ||
+         !within_gap(report.starts[order[pos]].screen)))
       break;
     const int want = screen ? std::max(1, settings.finalists - feasible_count) : P;
     std::vector<int> batch;
@@ -384,6 +392,7 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
       batch_routes.push_back(route);
     }
     if (batch.empty()) break;
+    solved += static_cast<int>(batch.size());
     const auto task = [&](int t, bool forked) {
       const int i = batch[t];
       WorkerPool* use = forked ? nullptr : &pool;

@@ -71,7 +71,14 @@ struct RefineSettings {
   // `finalists` best whose screened value is within finalist_gap (relative) of the best are
   // solved on the full grid.
   int screen_intervals = 0;
-  int screen_limit = 8;         // screen at most this many starts, best estimate first (0: all)
+  // Screen at most this many starts, best estimate first (0: all). A problem file that does not
+  // set it gets default_screen_limit(robots).
+  int screen_limit = 8;
+  // IPOPT iterations of one screening solve (0: max_iterations). A screened solution only ranks its
+  // basin; one stopped here with its defects closed to 1e-3 still ranks by its J. On the benchmark
+  // set no start that took more than 134 screening iterations ever won (docs/performance.md), and
+  // the ones that did not stop took up to 1039 (IPOPT's time limit at 16 robots).
+  int screen_iterations = 150;
   int finalists = 2;
   double finalist_gap = 0.02;
   int max_iterations = 3000;    // IPOPT iterations per start
@@ -113,5 +120,10 @@ struct RefineSettings {
 // (docs/performance.md), and 16 generations gave the same J to 1e-10 on all four 8-robot layouts of
 // the benchmark set, the search's 3.5–5.9 s down to 1.0–2.9 s.
 inline int default_search_generations(int robots) { return robots >= 8 ? 16 : 48; }
+
+// The starts screened when the problem file does not say: 8, or 4 from 16 robots on, where one
+// screening solve costs 10-40 s and the winners ranked in the first 2 by their estimate
+// (docs/performance.md).
+inline int default_screen_limit(int robots) { return robots >= 16 ? 4 : 8; }
 
 }  // namespace ocp_group
