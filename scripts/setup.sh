@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(cmake ninja-build g++ libeigen3-dev libsundials-dev libyaml-cpp-dev catch2 libcli11-dev libfmt-dev
           python3 python3-dev python3-matplotlib python3-yaml python3-numpy python3-pytest python3-pil
-          pybind11-dev coinor-libipopt-dev pkg-config
+          pybind11-dev coinor-libipopt-dev pkg-config libopenblas0-pthread
           libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
