@@ -188,10 +188,13 @@ TEST_CASE("the search's generations before the refinement follow the group's siz
 }
 
 TEST_CASE("the starts screened follow the group's size unless the file says", "[problem]") {
-  CHECK(default_screen_limit(15) == 8);
+  CHECK(default_screen_limit(7) == 8);
+  CHECK(default_screen_limit(8) == 6);
+  CHECK(default_screen_limit(15) == 6);
   CHECK(default_screen_limit(16) == 4);
+  CHECK(load_problem(test::source_path("data/four_robot_swap.yaml")).refine.screen_limit == 8);
   const Problem eight = load_problem(test::source_path("data/eight_robot_circle.yaml"));
-  CHECK(eight.refine.screen_limit == 8);
+  CHECK(eight.refine.screen_limit == 6);
   CHECK(eight.refine.screen_iterations == 150);
   // Sixteen robots on a circle (the eight-robot file's robots, twice, on a wider circle).
   Problem sixteen = eight;

@@ -77,6 +77,18 @@ TEST_CASE("a worker process reports the task that forked it", "[process]") {
   CHECK(inline_results[1].bytes == "parent 1");
 }
 
+TEST_CASE("the process runner runs a single task on the calling thread, more in worker processes", "[process]") {
+  ProcessTaskRunner runner(2);
+  const auto where = [](int i, bool forked) { return std::string(forked ? "child " : "parent ") + std::to_string(i); };
+  const auto one = runner.run(1, where, {}, {});
+  REQUIRE(one.size() == 1);
+  CHECK(one[0].bytes == "parent 0");
+  const auto two = runner.run(2, where, {}, {});
+  REQUIRE(two.size() == 2);
+  CHECK(two[0].bytes == "child 0");
+  CHECK(two[1].bytes == "child 1");
+}
+
 TEST_CASE("a task that throws or a worker that dies is a failed result, not an exception", "[process]") {
   const auto task = [](int i, bool forked) -> std::string {
     if (i == 1) throw std::runtime_error("task one fails");

@@ -279,14 +279,16 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
     std::vector<int> failed;
     report.screening_stop = limit < count ? "the limit of " + std::to_string(limit) + " starts (refine.screen_limit)"
                                           : "every start screened";
-    for (int r0 = 0; r0 < count; r0 += kScreenRound) {
+    for (int r0 = 0, end = 0; r0 < count; r0 = end) {
       if (agreed_stop()) {
         report.screening_stop = "interrupted";
         break;
       }
       // Past the limit only while no screened start has converged: one basin at least.
       if (r0 >= limit && !order.empty()) break;
-      const std::vector<int> batch(ranked.begin() + r0, ranked.begin() + std::min(count, r0 + kScreenRound));
+      // A round ends at the limit, so that a limit between two rounds' ends is kept.
+      end = std::min({count, r0 + kScreenRound, r0 < limit ? limit : count});
+      const std::vector<int> batch(ranked.begin() + r0, ranked.begin() + end);
       const auto task = [&](int t, bool forked) {
         const int i = batch[t];
         ShootingTranscription tr(problem, coarse_for(i));

@@ -8,7 +8,7 @@ ProcessTaskRunner::ProcessTaskRunner(int processes) : processes_(std::max(1, pro
 
 std::vector<ProcessTaskResult> ProcessTaskRunner::run(int count, const Task& task, const std::function<bool()>& stop,
                                                       const TaskDone& done) {
-  return run_tasks(count, processes_, task, stop, done);
+  return run_tasks(count, count == 1 ? 1 : processes_, task, stop, done);
 }
 
 }  // namespace ocp_group

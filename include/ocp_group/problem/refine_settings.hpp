@@ -121,9 +121,9 @@ struct RefineSettings {
 // the benchmark set, the search's 3.5–5.9 s down to 1.0–2.9 s.
 inline int default_search_generations(int robots) { return robots >= 8 ? 16 : 48; }
 
-// The starts screened when the problem file does not say: 8, or 4 from 16 robots on, where one
-// screening solve costs 10-40 s and the winners ranked in the first 2 by their estimate
-// (docs/performance.md).
-inline int default_screen_limit(int robots) { return robots >= 16 ? 4 : 8; }
+// The starts screened when the problem file does not say: 8 below 8 robots; 6 from 8 on, where no
+// winner of the benchmark set ranked below 5th by its estimate (docs/performance.md); 4 from 16 on,
+// where one screening solve costs 10-40 s and the winners ranked in the first 2.
+inline int default_screen_limit(int robots) { return robots >= 16 ? 4 : robots >= 8 ? 6 : 8; }
 
 }  // namespace ocp_group

@@ -32,6 +32,9 @@ class TaskRunner {
 };
 
 // The tasks in at most `processes` forked worker processes (processes ≤ 1: on the calling thread).
+// A single task runs on the calling thread too: a child has none of the caller's threads, so a
+// lone solve in a child would leave all but one core idle (the transcription's worker pool runs
+// its intervals on every thread; same result bit for bit).
 class ProcessTaskRunner final : public TaskRunner {
  public:
   explicit ProcessTaskRunner(int processes);
