@@ -130,11 +130,17 @@ target_link_libraries(ocp_group_lib
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE SUNDIALS::cvode_static SUNDIALS::nvecserial_static yaml-cpp fmt::fmt PkgConfig::IPOPT)
 
-add_executable(ocp_group apps/ocp_group.cpp apps/progress.cpp apps/check.cpp)
+# The command's parts (apps/command.hpp: run_command), shared by the command and the tests' MPI fault
+# driver (tests/mpi_faults_main.cpp).
+add_library(ocp_group_app STATIC apps/command.cpp apps/command_line.cpp apps/settings.cpp apps/ranks.cpp
+            apps/signals.cpp apps/run.cpp apps/series.cpp apps/progress.cpp apps/check.cpp)
+target_compile_options(ocp_group_app PRIVATE ${OCP_WARNINGS})
+target_link_libraries(ocp_group_app PUBLIC ocp_group_lib PRIVATE CLI11::CLI11 fmt::fmt)
+target_compile_definitions(ocp_group_app PRIVATE OCP_GROUP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                OCP_GROUP_WITH_MPI=$<BOOL:${OCP_GROUP_MPI}>)
+add_executable(ocp_group apps/ocp_group.cpp)
 target_compile_options(ocp_group PRIVATE ${OCP_WARNINGS})
-target_link_libraries(ocp_group PRIVATE ocp_group_lib CLI11::CLI11 fmt::fmt)
-target_compile_definitions(ocp_group PRIVATE OCP_GROUP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                            OCP_GROUP_WITH_MPI=$<BOOL:${OCP_GROUP_MPI}>)
+target_link_libraries(ocp_group PRIVATE ocp_group_app)
 
 if(OCP_GROUP_BUILD_BENCH)
   foreach(b bench_evaluator bench_soma bench_fma_limit)

@@ -1,6 +1,6 @@
 #pragma once
 // The settings a run may override on top of a problem file: what the command's options
-// (apps/ocp_group.cpp) and the Python module's solve() keyword arguments (python/) both change, mapped
+// (apps/settings.cpp) and the Python module's solve() keyword arguments (python/) both change, mapped
 // onto Problem fields in one place.
 #include <cstdint>
 #include <optional>
