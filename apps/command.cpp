@@ -84,7 +84,7 @@ std::string joined(int argc, char** argv) {
 
 }  // namespace
 
-int run_command(int argc, char** argv) {
+int run_command(int argc, char** argv, const IslandFaults& faults) {
   Ranks ranks;
   if (const std::optional<int> refused = start_ranks(ranks, &argc, &argv)) return *refused;
   const bool root = ranks.root();
@@ -116,7 +116,7 @@ int run_command(int argc, char** argv) {
   const std::filesystem::path staging = root ? output->staging() : std::filesystem::path();
   const std::string command_line = joined(argc, argv);
   install_signal_handlers();
-  return run_work({ranks, line, settings, output.get(), staging, command_line});
+  return run_work({ranks, line, settings, output.get(), staging, command_line, faults});
 }
 
 }  // namespace ocp_group::app

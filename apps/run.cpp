@@ -28,7 +28,7 @@ std::unique_ptr<IslandSearch> make_islands(const Work& work, const Problem& prob
   if (work.ranks.session && islands)
     return std::make_unique<mpi::MpiIslands>(*work.ranks.session, problem.islands,
                                              make_evaluator(problem, work.settings.method)->search_space().dimension(),
-                                             work.line.mpi_refine == "spread");
+                                             work.line.mpi_refine == "spread", work.faults);
 #else
   (void)work, (void)problem, (void)islands;
 #endif

@@ -7,6 +7,7 @@
 #include "command_line.hpp"
 #include "ocp_group/output/output.hpp"
 #include "ocp_group/output/output_directory.hpp"
+#include "ocp_group/search/island_faults.hpp"
 #include "ranks.hpp"
 #include "settings.hpp"
 
@@ -20,6 +21,7 @@ struct Work {
   OutputDirectory* output;              // rank 0's; null on the others
   std::filesystem::path staging;        // rank 0's staging directory; empty on the others
   std::string command_line;             // as summary.yaml records it
+  const IslandFaults& faults;           // a test's faults for the MPI island model, or none
 };
 
 // One run of a series as its rank made it, for rank 0 to write (sent there under --mpi runs).

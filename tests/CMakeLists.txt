@@ -64,10 +64,17 @@ if(OCP_GROUP_MPI)
   if(OCP_GROUP_SANITIZE)
     list(APPEND OCP_MPI_TEST_ENV "OCP_GROUP_SANITIZED=1")
   endif()
+  # The fault scenarios run the command through a test-only driver that injects the fault through
+  # the library's hooks (mpi_faults_main.cpp); the command itself has none.
+  add_executable(ocp_group_mpi_faults mpi_faults_main.cpp)
+  target_compile_options(ocp_group_mpi_faults PRIVATE ${OCP_WARNINGS})
+  target_include_directories(ocp_group_mpi_faults PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+  target_link_libraries(ocp_group_mpi_faults PRIVATE ocp_group_app)
+  add_dependencies(ocp_group_tests ocp_group_mpi_faults)
   foreach(scenario reproducible one_rank rank_exits runs_spread sigterm refine_spread refine_sigterm refine_task_throws)
     add_test(NAME mpi_island_${scenario}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.sh $<TARGET_FILE:ocp_group> ${scenario}
-              ${CMAKE_CURRENT_BINARY_DIR}/mpi-check-${scenario})
+              ${CMAKE_CURRENT_BINARY_DIR}/mpi-check-${scenario} $<TARGET_FILE:ocp_group_mpi_faults>)
     set_tests_properties(mpi_island_${scenario} PROPERTIES TIMEOUT 180 ENVIRONMENT "${OCP_MPI_TEST_ENV}")
   endforeach()
 else()

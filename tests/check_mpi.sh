@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# The MPI island model through the command, on a small budget: check_mpi.sh EXE SCENARIO WORK_DIR.
+# The MPI island model through the command, on a small budget: check_mpi.sh EXE SCENARIO WORK_DIR
+# [FAULTS_EXE]. FAULTS_EXE (ocp_group_mpi_faults, tests/mpi_faults_main.cpp) is the command with a
+# fault injected, for rank_exits and refine_task_throws.
 #   reproducible  two runs of 2 islands give the same result
 #   one_rank      mpirun -np 1 gives exactly the result of a plain start
 #   rank_exits    rank 1 leaving at generation 2 ends every rank, naming the rank, without a hang
@@ -15,7 +17,7 @@
 #                 others go on, and the run ends with rank 0's tasks' result
 #   refused_without_mpi  a build without MPI refuses mpirun -np 2 (exit 1, the reason, nothing written)
 set -euo pipefail
-exe=$1 scenario=$2 work=$3
+exe=$1 scenario=$2 work=$3 faults=${4:-}
 rm -rf "$work" && mkdir -p "$work"
 mpi=(mpirun -np 2 --oversubscribe)
 [[ $(id -u) == 0 ]] && mpi+=(--allow-run-as-root)
@@ -66,8 +68,8 @@ case $scenario in
     ;;
   rank_exits)
     set +e
-    OCP_GROUP_TEST_EXIT_RANK=1:2 "${mpi[@]}" -x OCP_GROUP_TEST_EXIT_RANK "$exe" "${args[@]/24/100000}" \
-      --out "$work/out" 2>"$work/stderr"
+    [[ -n $faults ]] || fail "no fault driver given"
+    "${mpi[@]}" "$faults" exit-rank 1:2 "${args[@]/24/100000}" --out "$work/out" 2>"$work/stderr"
     rc=$?
     set -e
     cat "$work/stderr"
@@ -172,10 +174,10 @@ case $scenario in
     ;;
   refine_task_throws)
     rargs=(--method direct "$(dirname "$0")/../data/paper_two_robots.yaml" --generations 8 --threads 1 --seed 5)
-    OCP_GROUP_TEST_THROW_RANK=1 "${mpi[@]}" -x OCP_GROUP_TEST_THROW_RANK "$exe" "${rargs[@]}" --out "$work/out" \
-      </dev/null >"$work/stdout" 2>"$work/stderr"
+    [[ -n $faults ]] || fail "no fault driver given"
+    "${mpi[@]}" "$faults" throw-rank 1 "${rargs[@]}" --out "$work/out" </dev/null >"$work/stdout" 2>"$work/stderr"
     grep -v generation "$work/stderr"
-    grep -q 'failed (task 1 threw on rank 1 (OCP_GROUP_TEST_THROW_RANK))' "$work/stderr" || fail "no failed task said"
+    grep -q 'failed (task 1 threw on rank 1 (test fault))' "$work/stderr" || fail "no failed task said"
     grep -q 'screen_status: failed' "$work/out/summary.yaml" || fail "no failed screening in summary.yaml"
     grep -q 'screen_status: optimal' "$work/out/summary.yaml" || fail "rank 0's screenings are lost"
     in_block "$work/out" refinement '^  adopted: true' || fail "rank 0's finalist is not adopted"

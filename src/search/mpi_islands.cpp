@@ -3,8 +3,6 @@
 #include <mpi.h>
 
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 
 namespace ocp_group::mpi {
@@ -33,22 +31,14 @@ Eigen::VectorXd get_vector(ByteReader& r) {
 
 }  // namespace
 
-MpiIslands::MpiIslands(const Session& session, const IslandSettings& settings, int dimension, bool spread_refinement)
+MpiIslands::MpiIslands(const Session& session, const IslandSettings& settings, int dimension, bool spread_refinement,
+                       const IslandFaults& faults)
     : session_(session), settings_(settings), dimension_(dimension), spread_refinement_(spread_refinement),
-      tasks_(session) {
-  if (const char* exit = std::getenv("OCP_GROUP_TEST_EXIT_RANK"))
-    if (std::sscanf(exit, "%d:%d", &exit_rank_, &exit_generation_) != 2)
-      throw std::invalid_argument(std::string("OCP_GROUP_TEST_EXIT_RANK must be RANK:GENERATION, got '") + exit + "'");
-}
+      tasks_(session, faults.before_task), after_generation_(faults.after_generation) {}
 
 std::optional<SomaStop> MpiIslands::after_generation(int generation, std::optional<SomaStop> own,
                                                      IslandPopulation population) {
-  if (session_.rank() == exit_rank_ && generation == exit_generation_) {
-    std::fprintf(stderr, "ocp_group: rank %d of %d: leaving after generation %d without MPI_Finalize "
-                 "(OCP_GROUP_TEST_EXIT_RANK)\n", session_.rank(), session_.size(), generation);
-    std::fflush(stderr);
-    std::_Exit(3);
-  }
+  if (after_generation_) after_generation_(session_.rank(), session_.size(), generation);
   const auto start = std::chrono::steady_clock::now();
   // Every rank learns every rank's wish; the lowest rank that stops decides for all.
   int code = own ? static_cast<int>(*own) : -1;

@@ -1,19 +1,18 @@
 #include "ocp_group/search/mpi_tasks.hpp"
 
-#include <cstdio>
-#include <cstdlib>
 #include <exception>
-#include <stdexcept>
+#include <utility>
 
 namespace ocp_group::mpi {
 
 namespace {
 
-// One task on this rank: an exception is a failed result (every rank learns it), not an end of the
-// job, as a failed child is in the process pool.
-ProcessTaskResult run_one(const Task& task, int t) {
+// One task on this rank, after a test's fault (if any): an exception is a failed result (every rank
+// learns it), not an end of the job, as a failed child is in the process pool.
+ProcessTaskResult run_one(const Task& task, int t, int rank, const std::function<void(int, int)>& before_task) {
   ProcessTaskResult r;
   try {
+    if (before_task) before_task(t, rank);
     r.bytes = task(t, false);
     r.ok = true;
   } catch (const std::exception& e) {
@@ -24,19 +23,10 @@ ProcessTaskResult run_one(const Task& task, int t) {
   return r;
 }
 
-// What a task on OCP_GROUP_TEST_THROW_RANK's rank does instead of its work.
-std::string thrown_task(int t, int rank) {
-  throw std::runtime_error("task " + std::to_string(t) + " threw on rank " + std::to_string(rank) +
-                           " (OCP_GROUP_TEST_THROW_RANK)");
-}
-
 }  // namespace
 
-MpiTaskRunner::MpiTaskRunner(const Session& session) : session_(session) {
-  if (const char* rank = std::getenv("OCP_GROUP_TEST_THROW_RANK"))
-    if (std::sscanf(rank, "%d", &throw_rank_) != 1)
-      throw std::invalid_argument(std::string("OCP_GROUP_TEST_THROW_RANK must be a rank, got '") + rank + "'");
-}
+MpiTaskRunner::MpiTaskRunner(const Session& session, std::function<void(int task, int rank)> before_task)
+    : session_(session), before_task_(std::move(before_task)) {}
 
 std::vector<ProcessTaskResult> MpiTaskRunner::run(int count, const Task& task, const std::function<bool()>& stop,
                                                   const TaskDone& done) {
@@ -45,10 +35,8 @@ std::vector<ProcessTaskResult> MpiTaskRunner::run(int count, const Task& task, c
   for (int t = me; t < count; t += P) {
     ProcessTaskResult r;
     const bool ran = !(stop && stop());
-    if (ran && me == throw_rank_)
-      r = run_one([me](int task_number, bool) { return thrown_task(task_number, me); }, t);
-    else if (ran)
-      r = run_one(task, t);
+    if (ran)
+      r = run_one(task, t, me, before_task_);
     else
       r.error = "not run: stopped";  // as the process pool says it
     mine.put<int>(t).put<bool>(ran).put<bool>(r.ok).put_string(r.bytes).put_string(r.error);

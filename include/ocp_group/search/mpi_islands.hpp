@@ -5,10 +5,11 @@
 // islands' results reduced to rank 0 at the end; the refinement after it, with `spread_refinement`,
 // has its solves spread over the ranks (mpi_tasks.hpp). Built only when OCP_GROUP_MPI is on.
 //
-// For the tests, OCP_GROUP_TEST_EXIT_RANK="R:G" makes rank R leave at once (exit code 3, without
-// MPI_Finalize) after generation G, as a crashed rank would.
+// A test injects faults through `faults` (island_faults.hpp): a rank that leaves after a generation
+// as a crashed one would, a refinement task that throws.
 #include <string>
 
+#include "ocp_group/search/island_faults.hpp"
 #include "ocp_group/search/island_search.hpp"
 #include "ocp_group/optimizer/island_settings.hpp"
 #include "ocp_group/search/mpi_session.hpp"
@@ -19,7 +20,8 @@ namespace ocp_group::mpi {
 class MpiIslands final : public IslandSearch, private Migration {
  public:
   // `dimension`: the search space's, the same on every rank.
-  MpiIslands(const Session& session, const IslandSettings& settings, int dimension, bool spread_refinement);
+  MpiIslands(const Session& session, const IslandSettings& settings, int dimension, bool spread_refinement,
+             const IslandFaults& faults = {});
   Migration& migration() override { return *this; }
   bool gather(SomaResult& search, std::vector<RouteArchive::Entry>& candidates, IslandReport& report) override;
   TaskRunner* refinement_tasks() override { return spread_refinement_ ? &tasks_ : nullptr; }
@@ -36,7 +38,7 @@ class MpiIslands final : public IslandSearch, private Migration {
   int dimension_;
   bool spread_refinement_;
   MpiTaskRunner tasks_;
-  int exit_rank_ = -1, exit_generation_ = -1;  // OCP_GROUP_TEST_EXIT_RANK
+  std::function<void(int rank, int ranks, int generation)> after_generation_;  // a test's fault, or empty
   int migrations_ = 0;
   long long bytes_per_migration_ = 0;
   double communication_seconds_ = 0.0;

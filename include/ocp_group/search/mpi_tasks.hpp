@@ -12,8 +12,10 @@
 // decides through lead(): rank 0's view for all. A task that throws is a failed result on every
 // rank (its message as the error), as a failed child is in the process pool.
 //
-// For the tests, OCP_GROUP_TEST_THROW_RANK="R" makes every task on rank R throw instead of running.
+// A test's fault (`before_task`, island_faults.hpp) runs before each task on the task's rank; what
+// it throws fails the task as the task's own exception would.
 // Built only when OCP_GROUP_MPI is on.
+#include "ocp_group/search/island_faults.hpp"
 #include "ocp_group/search/mpi_session.hpp"
 #include "ocp_group/support/task_runner.hpp"
 
@@ -21,7 +23,7 @@ namespace ocp_group::mpi {
 
 class MpiTaskRunner final : public TaskRunner {
  public:
-  explicit MpiTaskRunner(const Session& session);
+  explicit MpiTaskRunner(const Session& session, std::function<void(int task, int rank)> before_task = {});
   std::vector<ProcessTaskResult> run(int count, const Task& task, const std::function<bool()>& stop,
                                      const TaskDone& done) override;
   bool agree_stop(bool local) override { return session_.maximum(local ? 1 : 0) != 0; }
@@ -31,7 +33,7 @@ class MpiTaskRunner final : public TaskRunner {
 
  private:
   const Session& session_;
-  int throw_rank_ = -1;  // OCP_GROUP_TEST_THROW_RANK
+  std::function<void(int task, int rank)> before_task_;  // a test's fault, or empty
 };
 
 }  // namespace ocp_group::mpi
