@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 #include <yaml-cpp/yaml.h>
 
+#include <atomic>
 #include <charconv>
 #include <chrono>
 #include <condition_variable>
@@ -182,29 +183,20 @@ py::object fetch_error() {
   return value ? py::reinterpret_steal<py::object>(value) : py::none();
 }
 
-// Runs the solve on a thread of its own while the calling (Python) thread, the GIL released, wakes
-// every kPollInterval to run Python's signal handlers (PyErr_CheckSignals: Ctrl-C) and to hand the
-// generations done so far to `progress`. A KeyboardInterrupt, an exception of `progress` or its False
-// sets the stop flag the library polls; the solve then ends cleanly with the best so far. Returns
-// (Result, the exception that stopped it or None).
-py::tuple solve_py(const Problem& base, const std::string& method_name, const py::dict& options,
-                   const py::object& progress) {
-  const Method method = parse_method(method_name);
-  Problem problem = base;
-  apply_overrides(problem, method, overrides_from(options), "solve()");
-  const bool has_progress = !progress.is_none();
-
+// One solve on a thread of its own, watched from the calling (Python) thread: what the two share.
+struct WatchedSolve {
   std::mutex mutex;
   std::condition_variable wake;
   bool done = false;
-  std::deque<GenerationRecord> records;
+  std::deque<GenerationRecord> records;  // the generations not yet handed to `progress`
   std::atomic<bool> stop{false};
   Solution solution;
   std::exception_ptr failure, poll_failure;
-  py::object error = py::none();
+  py::object error = py::none();  // the Python exception that stopped the solve
   bool interrupted_by_signal = false;
+
   // On the calling thread, the GIL held: Python's signal handlers, then the generations done so far.
-  auto poll = [&](const std::deque<GenerationRecord>& batch) {
+  void poll(const std::deque<GenerationRecord>& batch, const py::object& progress) {
     if (PyErr_CheckSignals() != 0) {  // a handler raised (KeyboardInterrupt): stop; a second is dropped
       py::object e = fetch_error();
       if (error.is_none()) {
@@ -229,60 +221,84 @@ py::tuple solve_py(const Problem& base, const std::string& method_name, const py
         stop = true;
       }
     }
-  };
-  {
-    py::gil_scoped_release release;
-    std::thread worker([&] {
-      try {
-        solution = solve(
-            problem, method,
-            [&](const GenerationRecord& r, const Eigen::VectorXd&) {
-              if (has_progress) {
-                std::lock_guard lock(mutex);
-                records.push_back(r);
-              }
-              return !stop.load();
-            },
-            [&] { return stop.load(); });
-      } catch (...) {
-        failure = std::current_exception();
-      }
-      std::lock_guard lock(mutex);
-      done = true;
-      wake.notify_all();
-    });
-    for (bool finished = false; !finished;) {
-      std::deque<GenerationRecord> batch;
-      {
-        std::unique_lock lock(mutex);
-        wake.wait_for(lock, kPollInterval, [&] { return done; });
-        finished = done;
-        batch.swap(records);
-      }
-      py::gil_scoped_acquire gil;
-      try {  // nothing may leave this loop while the worker runs
-        poll(batch);
-      } catch (...) {
-        if (!poll_failure) poll_failure = std::current_exception();
-        stop = true;
-      }
-    }
-    worker.join();
   }
-  if (failure) std::rethrow_exception(failure);
-  if (poll_failure) std::rethrow_exception(poll_failure);
+
+  // The worker thread's part: the solve, whose generations are queued for the calling thread.
+  void solve_on_worker(const Problem& problem, Method method, bool has_progress) {
+    try {
+      solution = solve(
+          problem, method,
+          [&](const GenerationRecord& r, const Eigen::VectorXd&) {
+            if (has_progress) {
+              std::lock_guard lock(mutex);
+              records.push_back(r);
+            }
+            return !stop.load();
+          },
+          [&] { return stop.load(); });
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    std::lock_guard lock(mutex);
+    done = true;
+    wake.notify_all();
+  }
+
+  // Runs the solve while the calling thread, the GIL released, wakes every kPollInterval to poll;
+  // rethrows the solve's exception, or the poll's.
+  void run(const Problem& problem, Method method, const py::object& progress) {
+    const bool has_progress = !progress.is_none();
+    {
+      py::gil_scoped_release release;
+      std::thread worker([&] { solve_on_worker(problem, method, has_progress); });
+      for (bool finished = false; !finished;) {
+        std::deque<GenerationRecord> batch;
+        {
+          std::unique_lock lock(mutex);
+          wake.wait_for(lock, kPollInterval, [&] { return done; });
+          finished = done;
+          batch.swap(records);
+        }
+        py::gil_scoped_acquire gil;
+        try {  // nothing may leave this loop while the worker runs
+          poll(batch, progress);
+        } catch (...) {
+          if (!poll_failure) poll_failure = std::current_exception();
+          stop = true;
+        }
+      }
+      worker.join();
+    }
+    if (failure) std::rethrow_exception(failure);
+    if (poll_failure) std::rethrow_exception(poll_failure);
+  }
+};
+
+// Runs the solve on a thread of its own while the calling (Python) thread, the GIL released, wakes
+// every kPollInterval to run Python's signal handlers (PyErr_CheckSignals: Ctrl-C) and to hand the
+// generations done so far to `progress`. A KeyboardInterrupt, an exception of `progress` or its False
+// sets the stop flag the library polls; the solve then ends cleanly with the best so far. Returns
+// (Result, the exception that stopped it or None).
+py::tuple solve_py(const Problem& base, const std::string& method_name, const py::dict& options,
+                   const py::object& progress) {
+  const Method method = parse_method(method_name);
+  Problem problem = base;
+  apply_overrides(problem, method, overrides_from(options), "solve()");
+  WatchedSolve watched;
+  watched.run(problem, method, progress);
+  Solution& solution = watched.solution;
   auto result = std::make_shared<Result>();
   result->info.seed = problem.optimizer.seed;
   result->info.threads = solution.search.threads;
   // The library stops the refinement and the extremal stage at the same flag: a solve stopped after
   // its search is interrupted too (its result the search's best, or the best refined so far).
-  if (interrupted_by_signal)
+  if (watched.interrupted_by_signal)
     result->info.signal = solution.interrupted ? "SIGINT stopped the " + solution.interrupted_stage
                                                : "SIGINT stopped the solve after the search (refinement cut short)";
-  if (stop.load()) solution.interrupted = solution.interrupted || solution.searched;
+  if (watched.stop.load()) solution.interrupted = solution.interrupted || solution.searched;
   result->problem = std::move(problem);
   result->solution = std::move(solution);
-  return py::make_tuple(result, error);
+  return py::make_tuple(result, watched.error);
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -55,6 +57,8 @@ struct CvodeWorkspace::Impl {
   }
 
   static void silent(int, const char*, const char*, char*, void*) {}
+
+  struct Run;
 };
 
 CvodeWorkspace::CvodeWorkspace(int size, int switch_roots, const IntegratorSettings& settings)
@@ -94,59 +98,93 @@ CvodeWorkspace::~CvodeWorkspace() {
   if (impl_->ctx) SUNContext_Free(&impl_->ctx);
 }
 
-IntegrationOutcome CvodeWorkspace::integrate(HybridSystem& system, std::vector<double>& z, double t_end,
-                                             Trajectory* trajectory) {
-  Impl& w = *impl_;
-  if (system.size() != w.n || system.switch_root_count() != w.switch_roots)
-    throw std::logic_error("CvodeWorkspace used with a system of another shape");
+// One integrate() call on a workspace: the state CVODE holds, the trajectory, the statistics and
+// the breakpoints passed so far.
+struct CvodeWorkspace::Impl::Run {
+  static constexpr double kTiny = 1e-12;
+  Impl& w;
+  HybridSystem& system;
+  std::vector<double>& z;
+  double t_end;
+  Trajectory* trajectory;
+  double* y;  // CVODE's state
+  std::span<const double> bps;
+  std::size_t bp = 0;  // the first breakpoint not passed
   IntegrationOutcome out;
-  w.system = &system;
-  w.rhs_non_finite = false;
-  double* y = N_VGetArrayPointer(w.y);
-  std::copy(z.begin(), z.end(), y);
 
-  auto record = [&](double t) {
+  Run(Impl& workspace, HybridSystem& s, std::vector<double>& state, double end, Trajectory* rows)
+      : w(workspace), system(s), z(state), t_end(end), trajectory(rows), y(N_VGetArrayPointer(workspace.y)),
+        bps(s.breakpoints()) {}
+
+  void record(double t) {
     if (!trajectory) return;
     std::vector<double> row;
     system.record(t, y, row);
     trajectory->rows.push_back(std::move(row));
-  };
-  auto harvest_stats = [&] {
+  }
+  void harvest_stats() {
     long int steps = 0, fevals = 0;
     CVodeGetNumSteps(w.mem, &steps);
     CVodeGetNumRhsEvals(w.mem, &fevals);
     out.stats.steps += steps;
     out.stats.rhs_evaluations += fevals;
-  };
-  auto finish = [&](EvaluationStatus status, double t, std::string message = {}) {
+  }
+  IntegrationOutcome finish(EvaluationStatus status, double t, std::string message = {}) {
     harvest_stats();
     out.status = status;
     out.t_final = t;
     out.message = std::move(message);
     std::copy(y, y + w.n, z.begin());
     return out;
-  };
-
-  system.set_modes_from_state(0.0, y);
-  record(0.0);
-  if (system.stop_function(y) < 0.0) return finish(EvaluationStatus::kEarlyStop, 0.0);
-
-  const std::span<const double> bps = system.breakpoints();
-  std::size_t bp = 0;
-  constexpr double kTiny = 1e-12;
-  auto next_stop = [&](double t) {
+  }
+  // The next time CVODE must stop at: the next breakpoint after t, or the end.
+  double next_stop(double t) {
     while (bp < bps.size() && bps[bp] <= t + kTiny) ++bp;
     return bp < bps.size() ? std::min(bps[bp], t_end) : t_end;
-  };
-  auto restart = [&](double t) {
+  }
+  int restart(double t) {
     harvest_stats();
     int flag = CVodeReInit(w.mem, t, w.y);
     if (flag >= 0) flag = CVodeSetStopTime(w.mem, next_stop(t));
     return flag;
-  };
-  if (int flag = CVodeReInit(w.mem, 0.0, w.y); flag < 0 || CVodeSetStopTime(w.mem, next_stop(0.0)) < 0)
-    return finish(EvaluationStatus::kSolverError, 0.0, "CVodeReInit failed");
+  }
+  IntegrationOutcome failure(int flag, double t) {
+    if (flag == CV_TOO_MUCH_WORK) return finish(EvaluationStatus::kTooMuchWork, t, "CVODE: too much work");
+    if (w.rhs_non_finite || flag == CV_RHSFUNC_FAIL)
+      return finish(EvaluationStatus::kNonFinite, t, "CVODE: non-finite right-hand side");
+    return finish(EvaluationStatus::kSolverError, t, "CVODE failed with flag " + std::to_string(flag));
+  }
+  // A root CVODE returned at t: the early stop ends the integration; a switch changes the modes and
+  // restarts the solver (nothing returned) unless the events are too many.
+  std::optional<IntegrationOutcome> at_root(double t) {
+    CVodeGetRootInfo(w.mem, w.roots_found.data());
+    if (w.roots_found[w.switch_roots] != 0) {
+      record(t);
+      return finish(EvaluationStatus::kEarlyStop, t);
+    }
+    system.on_switch(t, y, w.roots_found.data());
+    if (++out.stats.events > w.settings.max_events)
+      return finish(EvaluationStatus::kTooManyEvents, t, "more control switches than max_events");
+    record(t);
+    if (restart(t) < 0) return finish(EvaluationStatus::kSolverError, t, "CVodeReInit failed");
+    return std::nullopt;
+  }
+  // CVODE reached its stop time at t: the end, or a breakpoint, after which it restarts.
+  std::optional<IntegrationOutcome> at_stop_time(double t, double tstop) {
+    if (tstop >= t_end - kTiny) {
+      record(t);
+      return finish(EvaluationStatus::kTimeLimit, t_end);
+    }
+    // A breakpoint: the right-hand side has a kink here, so start afresh.
+    system.set_modes_from_state(t, y);
+    record(t);
+    if (restart(t) < 0) return finish(EvaluationStatus::kSolverError, t, "CVodeReInit failed");
+    return std::nullopt;
+  }
+  IntegrationOutcome march();
+};
 
+IntegrationOutcome CvodeWorkspace::Impl::Run::march() {
   double t = 0.0;
   double next_sample = trajectory ? w.settings.output_dt : t_end;
   // The early stop is tested at every multiple of stop_check_dt, as a fixed-step integrator would:
@@ -162,27 +200,13 @@ IntegrationOutcome CvodeWorkspace::integrate(HybridSystem& system, std::vector<d
     realtype tret = t;
     const int flag = CVode(w.mem, tout, w.y, &tret, CV_NORMAL);
     t = tret;
-    if (flag < 0) {
-      if (flag == CV_TOO_MUCH_WORK) return finish(EvaluationStatus::kTooMuchWork, t, "CVODE: too much work");
-      if (w.rhs_non_finite || flag == CV_RHSFUNC_FAIL)
-        return finish(EvaluationStatus::kNonFinite, t, "CVODE: non-finite right-hand side");
-      return finish(EvaluationStatus::kSolverError, t, "CVODE failed with flag " + std::to_string(flag));
-    }
+    if (flag < 0) return failure(flag, t);
     long int steps_now = 0;
     CVodeGetNumSteps(w.mem, &steps_now);
     if (out.stats.steps + steps_now > w.settings.max_steps)
       return finish(EvaluationStatus::kTooMuchWork, t, "CVODE: step budget per evaluation exhausted");
     if (flag == CV_ROOT_RETURN) {
-      CVodeGetRootInfo(w.mem, w.roots_found.data());
-      if (w.roots_found[w.switch_roots] != 0) {
-        record(t);
-        return finish(EvaluationStatus::kEarlyStop, t);
-      }
-      system.on_switch(t, y, w.roots_found.data());
-      if (++out.stats.events > w.settings.max_events)
-        return finish(EvaluationStatus::kTooManyEvents, t, "more control switches than max_events");
-      record(t);
-      if (restart(t) < 0) return finish(EvaluationStatus::kSolverError, t, "CVodeReInit failed");
+      if (std::optional<IntegrationOutcome> end = at_root(t)) return *end;
       continue;
     }
     if (grid > 0.0 && t >= next_check - kTiny) {
@@ -196,17 +220,26 @@ IntegrationOutcome CvodeWorkspace::integrate(HybridSystem& system, std::vector<d
       if (t < tstop - kTiny) record(t);
       next_sample += w.settings.output_dt;
     }
-    if (t >= tstop - kTiny) {
-      if (tstop >= t_end - kTiny) {
-        record(t);
-        return finish(EvaluationStatus::kTimeLimit, t_end);
-      }
-      // A breakpoint: the right-hand side has a kink here, so start afresh.
-      system.set_modes_from_state(t, y);
-      record(t);
-      if (restart(t) < 0) return finish(EvaluationStatus::kSolverError, t, "CVodeReInit failed");
-    }
+    if (t >= tstop - kTiny)
+      if (std::optional<IntegrationOutcome> end = at_stop_time(t, tstop)) return *end;
   }
+}
+
+IntegrationOutcome CvodeWorkspace::integrate(HybridSystem& system, std::vector<double>& z, double t_end,
+                                             Trajectory* trajectory) {
+  Impl& w = *impl_;
+  if (system.size() != w.n || system.switch_root_count() != w.switch_roots)
+    throw std::logic_error("CvodeWorkspace used with a system of another shape");
+  w.system = &system;
+  w.rhs_non_finite = false;
+  Impl::Run run(w, system, z, t_end, trajectory);
+  std::copy(z.begin(), z.end(), run.y);
+  system.set_modes_from_state(0.0, run.y);
+  run.record(0.0);
+  if (system.stop_function(run.y) < 0.0) return run.finish(EvaluationStatus::kEarlyStop, 0.0);
+  if (int flag = CVodeReInit(w.mem, 0.0, w.y); flag < 0 || CVodeSetStopTime(w.mem, run.next_stop(0.0)) < 0)
+    return run.finish(EvaluationStatus::kSolverError, 0.0, "CVodeReInit failed");
+  return run.march();
 }
 
 }  // namespace ocp_group

@@ -74,94 +74,119 @@ ProcessTaskResult collect(Child& c) {
   return r;
 }
 
+using TaskFn = std::function<std::string(int, bool)>;
+using DoneFn = std::function<void(int, const ProcessTaskResult&)>;
+
+// A task that never ran says so.
+void mark_not_run(std::vector<ProcessTaskResult>& results) {
+  for (ProcessTaskResult& r : results)
+    if (!r.ok && r.error.empty()) r.error = "not run: stopped";
+}
+
+// processes <= 1: every task in this process, one after another, until a stop.
+void run_here(int count, const TaskFn& task, const std::function<bool()>& stopped, const DoneFn& done,
+              std::vector<ProcessTaskResult>& results) {
+  for (int i = 0; i < count && !stopped(); ++i) {
+    try {
+      results[i].bytes = task(i, false);
+      results[i].ok = true;
+    } catch (const std::exception& e) {
+      results[i].error = e.what();
+    }
+    if (done) done(i, results[i]);
+  }
+}
+
+// Forks the worker process of task `i`; in the child, runs it and never returns.
+Child start_child(int i, const TaskFn& task, const std::vector<Child>& running) {
+  int fds[2], stop_fds[2];
+  if (::pipe(fds) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+  // A socket pair, so that telling a child that has already exited gives EPIPE, not SIGPIPE.
+  if (::socketpair(AF_UNIX, SOCK_STREAM, 0, stop_fds) != 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+  }
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    for (int f : {fds[0], fds[1], stop_fds[0], stop_fds[1]}) ::close(f);
+    throw std::runtime_error(std::string("cannot start a worker process: ") + std::strerror(errno));
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    ::close(stop_fds[1]);
+    for (const Child& c : running) {
+      ::close(c.fd);
+      ::close(c.stop_fd);
+    }
+    g_parent_stop_fd = stop_fds[0];
+    run_child(fds[1], i, task);
+  }
+  ::close(fds[1]);
+  ::close(stop_fds[0]);
+  return {pid, fds[0], stop_fds[1], i, {}, false};
+}
+
+// Waits up to 100 ms for the running children's messages; a child whose message has ended is
+// collected into its task's result (and reported) and leaves `running`.
+void receive(std::vector<Child>& running, std::vector<ProcessTaskResult>& results, const DoneFn& done) {
+  std::vector<pollfd> polls;
+  for (const Child& c : running) polls.push_back({c.fd, POLLIN, 0});
+  const int ready = ::poll(polls.data(), polls.size(), 100);
+  if (ready < 0 && errno != EINTR) throw std::runtime_error(std::string("poll failed: ") + std::strerror(errno));
+  for (std::size_t k = running.size(); k-- > 0;) {
+    if (!(polls[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+    char buffer[1 << 16];
+    const ssize_t n = ::read(running[k].fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n > 0) {
+      running[k].received.append(buffer, static_cast<std::size_t>(n));
+      continue;
+    }
+    ::close(running[k].fd);  // end of the child's message
+    ::close(running[k].stop_fd);
+    Child c = std::move(running[k]);
+    running.erase(running.begin() + static_cast<long>(k));
+    results[c.task] = collect(c);
+    if (done) done(c.task, results[c.task]);
+  }
+}
+
+// A parent told to stop passes it on through the child's stop pipe (worker_told_to_stop): a
+// child's own copy of the stop token does not see a signal sent to the parent alone, and a
+// signal would reach whatever handler the child inherited.
+void tell_to_stop(std::vector<Child>& running) {
+  for (Child& c : running)
+    if (!c.told_to_stop) {
+      const char byte = 1;
+      [[maybe_unused]] const ssize_t w = ::send(c.stop_fd, &byte, 1, MSG_NOSIGNAL);
+      c.told_to_stop = true;
+    }
+}
+
 }  // namespace
 
-std::vector<ProcessTaskResult> run_tasks(int count, int processes,
-                                         const std::function<std::string(int, bool)>& task,
-                                         const std::function<bool()>& stop,
-                                         const std::function<void(int, const ProcessTaskResult&)>& done) {
+std::vector<ProcessTaskResult> run_tasks(int count, int processes, const TaskFn& task,
+                                         const std::function<bool()>& stop, const DoneFn& done) {
   std::vector<ProcessTaskResult> results(count);
-  const auto stopped = [&] { return stop && stop(); };
+  const std::function<bool()> stopped = [&] { return stop && stop(); };
   if (processes <= 1) {
-    for (int i = 0; i < count && !stopped(); ++i) {
-      try {
-        results[i].bytes = task(i, false);
-        results[i].ok = true;
-      } catch (const std::exception& e) {
-        results[i].error = e.what();
-      }
-      if (done) done(i, results[i]);
-    }
-    for (ProcessTaskResult& r : results)
-      if (!r.ok && r.error.empty()) r.error = "not run: stopped";
+    run_here(count, task, stopped, done, results);
+    mark_not_run(results);
     return results;
   }
   std::vector<Child> running;
   int next = 0;
   while (next < count || !running.empty()) {
     while (next < count && static_cast<int>(running.size()) < processes && !stopped()) {
-      int fds[2], stop_fds[2];
-      if (::pipe(fds) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
-      // A socket pair, so that telling a child that has already exited gives EPIPE, not SIGPIPE.
-      if (::socketpair(AF_UNIX, SOCK_STREAM, 0, stop_fds) != 0) {
-        ::close(fds[0]);
-        ::close(fds[1]);
-        throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
-      }
-      const pid_t pid = ::fork();
-      if (pid < 0) {
-        for (int f : {fds[0], fds[1], stop_fds[0], stop_fds[1]}) ::close(f);
-        throw std::runtime_error(std::string("cannot start a worker process: ") + std::strerror(errno));
-      }
-      if (pid == 0) {
-        ::close(fds[0]);
-        ::close(stop_fds[1]);
-        for (const Child& c : running) {
-          ::close(c.fd);
-          ::close(c.stop_fd);
-        }
-        g_parent_stop_fd = stop_fds[0];
-        run_child(fds[1], next, task);
-      }
-      ::close(fds[1]);
-      ::close(stop_fds[0]);
-      running.push_back({pid, fds[0], stop_fds[1], next, {}, false});
+      running.push_back(start_child(next, task, running));
       ++next;
     }
     if (running.empty()) break;  // stopped before the rest started
-    std::vector<pollfd> polls;
-    for (const Child& c : running) polls.push_back({c.fd, POLLIN, 0});
-    const int ready = ::poll(polls.data(), polls.size(), 100);
-    if (ready < 0 && errno != EINTR) throw std::runtime_error(std::string("poll failed: ") + std::strerror(errno));
-    for (std::size_t k = running.size(); k-- > 0;) {
-      if (!(polls[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      char buffer[1 << 16];
-      const ssize_t n = ::read(running[k].fd, buffer, sizeof buffer);
-      if (n < 0 && errno == EINTR) continue;
-      if (n > 0) {
-        running[k].received.append(buffer, static_cast<std::size_t>(n));
-        continue;
-      }
-      ::close(running[k].fd);  // end of the child's message
-      ::close(running[k].stop_fd);
-      Child c = std::move(running[k]);
-      running.erase(running.begin() + static_cast<long>(k));
-      results[c.task] = collect(c);
-      if (done) done(c.task, results[c.task]);
-    }
-    // A parent told to stop passes it on through the child's stop pipe (worker_told_to_stop): a
-    // child's own copy of the stop token does not see a signal sent to the parent alone, and a
-    // signal would reach whatever handler the child inherited.
-    if (stopped())
-      for (Child& c : running)
-        if (!c.told_to_stop) {
-          const char byte = 1;
-          [[maybe_unused]] const ssize_t w = ::send(c.stop_fd, &byte, 1, MSG_NOSIGNAL);
-          c.told_to_stop = true;
-        }
+    receive(running, results, done);
+    if (stopped()) tell_to_stop(running);
   }
-  for (ProcessTaskResult& r : results)
-    if (!r.ok && r.error.empty()) r.error = "not run: stopped";
+  mark_not_run(results);
   return results;
 }
 
