@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "ocp_group/evaluation/rk4_step.hpp"
 #include "ocp_group/support/work_limits.hpp"
 
 namespace ocp_group {
@@ -56,7 +57,8 @@ IntegrationOutcome integrate_rk4(HybridSystem& system, std::vector<double>& z, d
                                  const IntegratorSettings& settings, Trajectory* trajectory) {
   IntegrationOutcome out;
   const int n = system.size();
-  std::vector<double> k1(n), k2(n), k3(n), k4(n), tmp(n), z0(n);
+  Rk4Buffers<std::vector<double>> b(n);
+  std::vector<double> z0(n);
   const std::span<const double> bps = system.breakpoints();
   std::size_t bp = 0;
   double t = 0.0;
@@ -67,10 +69,6 @@ IntegrationOutcome integrate_rk4(HybridSystem& system, std::vector<double>& z, d
     return out;
   }
   constexpr double kTiny = 1e-12;
-  auto stage = [&](double ts, const double* zs, double* dz) {
-    system.rhs(ts, zs, dz);
-    ++out.stats.rhs_evaluations;
-  };
   while (t < t_end - kTiny) {
     while (bp < bps.size() && bps[bp] <= t + kTiny) ++bp;
     double h = std::min(settings.rk4_dt, t_end - t);
@@ -83,14 +81,12 @@ IntegrationOutcome integrate_rk4(HybridSystem& system, std::vector<double>& z, d
     // Sample and hold: the modes are chosen at the start of the step and kept over it, as a digital
     // controller would, so each step integrates a smooth right-hand side.
     system.set_modes_from_state(t, z.data());
-    stage(t, z.data(), k1.data());
-    for (int i = 0; i < n; ++i) tmp[i] = z[i] + 0.5 * h * k1[i];
-    stage(t + 0.5 * h, tmp.data(), k2.data());
-    for (int i = 0; i < n; ++i) tmp[i] = z[i] + 0.5 * h * k2[i];
-    stage(t + 0.5 * h, tmp.data(), k3.data());
-    for (int i = 0; i < n; ++i) tmp[i] = z[i] + h * k3[i];
-    stage(t + h, tmp.data(), k4.data());
-    for (int i = 0; i < n; ++i) z[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    rk4_step(
+        [&](int stage, const double* zs, double* dz) {
+          system.rhs(stage == 0 ? t : stage == 3 ? t + h : t + 0.5 * h, zs, dz);
+          ++out.stats.rhs_evaluations;
+        },
+        z, b, 0.5 * h, h, h / 6.0);
     ++out.stats.steps;
     if (!all_finite(z)) {
       out.status = EvaluationStatus::kNonFinite;

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "ocp_group/evaluation/rk4_step.hpp"
+
 namespace ocp_group {
 
 MultipleShooting::MultipleShooting(const SmoothedHamiltonian& hamiltonian, int intervals, int substeps)
@@ -34,26 +36,20 @@ std::vector<Eigen::VectorXd> MultipleShooting::unpack(const Eigen::VectorXd& w) 
 void MultipleShooting::integrate_arc(Eigen::VectorXd& z, double final_time, ArcSamples* samples) const {
   const double h = 1.0 / (intervals_ * substeps_);
   const int d = 2 * n_;
-  Eigen::VectorXd k1(d), k2(d), k3(d), k4(d), tmp(d);
+  Rk4Buffers<Eigen::VectorXd> b(d);
   double obstacle[4], collision[4];
   if (samples) {
     samples->z.assign(1, z);
     samples->obstacle_integral = samples->collision_integral = 0.0;
   }
   for (int step = 0; step < substeps_; ++step) {
-    h_->flow(z.data(), k1.data());
-    if (samples) h_->penalty_integrands(z.data(), &obstacle[0], &collision[0]);
-    tmp = z + 0.5 * h * final_time * k1;
-    h_->flow(tmp.data(), k2.data());
-    if (samples) h_->penalty_integrands(tmp.data(), &obstacle[1], &collision[1]);
-    tmp = z + 0.5 * h * final_time * k2;
-    h_->flow(tmp.data(), k3.data());
-    if (samples) h_->penalty_integrands(tmp.data(), &obstacle[2], &collision[2]);
-    tmp = z + h * final_time * k3;
-    h_->flow(tmp.data(), k4.data());
-    z += (h * final_time / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    rk4_step(
+        [&](int stage, const double* zs, double* dz) {
+          h_->flow(zs, dz);
+          if (samples) h_->penalty_integrands(zs, &obstacle[stage], &collision[stage]);
+        },
+        z, b, 0.5 * h * final_time, h * final_time, h * final_time / 6.0);
     if (samples) {
-      h_->penalty_integrands(tmp.data(), &obstacle[3], &collision[3]);
       const double w = h * final_time / 6.0;
       samples->obstacle_integral += w * (obstacle[0] + 2.0 * obstacle[1] + 2.0 * obstacle[2] + obstacle[3]);
       samples->collision_integral += w * (collision[0] + 2.0 * collision[1] + 2.0 * collision[2] + collision[3]);
