@@ -37,10 +37,20 @@ Eigen::VectorXd active_point(const ShootingTranscription& tr, unsigned seed) {
   return z;
 }
 
-Problem paper_with(ConstraintMode mode, int intervals, bool check_points = false) {
+// Shares of a non-uniform grid: from 0.5 to 1.5 times the uniform one, summing to 1.
+std::vector<double> uneven_fractions(int intervals) {
+  std::vector<double> w(intervals);
+  double sum = 0.0;
+  for (int k = 0; k < intervals; ++k) sum += (w[k] = 1.0 + 0.5 * std::sin(1.7 * k + 0.3));
+  for (double& x : w) x /= sum;
+  return w;
+}
+
+Problem paper_with(ConstraintMode mode, int intervals, bool check_points = false, bool uneven = false) {
   Problem p = paper_problem();
   p.refine.transcription.mode = mode;
   p.refine.transcription.intervals = intervals;
+  if (uneven) p.refine.transcription.interval_fractions = uneven_fractions(intervals);
   p.refine.transcription.margin = mode == ConstraintMode::kHard ? 0.05 : 0.0;
   if (check_points) {
     // Extra rows: two constraints sharing one fraction (one integration), an obstacle and the pair
@@ -52,14 +62,18 @@ Problem paper_with(ConstraintMode mode, int intervals, bool check_points = false
 }
 
 // The variants every derivative test runs: soft, hard, hard with extra check points.
+// Each also on a non-uniform grid (TranscriptionSettings::interval_fractions).
 struct Variant {
   const char* name;
   ConstraintMode mode;
   bool check_points;
+  bool uneven = false;
 };
 constexpr Variant kVariants[] = {{"soft", ConstraintMode::kSoft, false},
                                  {"hard", ConstraintMode::kHard, false},
-                                 {"hard with check points", ConstraintMode::kHard, true}};
+                                 {"hard with check points", ConstraintMode::kHard, true},
+                                 {"soft, non-uniform grid", ConstraintMode::kSoft, false, true},
+                                 {"hard with check points, non-uniform grid", ConstraintMode::kHard, true, true}};
 
 // Single differential-drive robot, no obstacles: the minimum time is (D + |Δ1| + |Δ2|)/u_max with
 // the turns to and from the line of travel (forward or backward, whichever turns less): with
@@ -80,7 +94,7 @@ double rotate_drive_rotate(double x, double y, double theta0, double theta1, dou
 TEST_CASE("transcription gradient and Jacobian match central differences", "[refine]") {
   for (const Variant& variant : kVariants) {
     DYNAMIC_SECTION(variant.name) {
-      const Problem p = paper_with(variant.mode, 12, variant.check_points);
+      const Problem p = paper_with(variant.mode, 12, variant.check_points, variant.uneven);
       const ShootingTranscription tr(p, p.refine.transcription);
       const Eigen::VectorXd z = active_point(tr, 3);
       double f = 0.0;
@@ -119,10 +133,10 @@ TEST_CASE("transcription gradient and Jacobian match central differences", "[ref
 TEST_CASE("transcription Hessian matches differences of the Lagrangian gradient", "[refine]") {
   for (int robots : {2, 5})
   for (const Variant& variant : kVariants) {
-  if (robots == 5 && variant.check_points) continue;
+  if (robots == 5 && (variant.check_points || variant.uneven)) continue;
   DYNAMIC_SECTION(robots << " robots, " << variant.name) {
   const ConstraintMode mode = variant.mode;
-  Problem p = robots == 2 ? paper_with(mode, 6, variant.check_points) : circle_swap_problem(robots);
+  Problem p = robots == 2 ? paper_with(mode, 6, variant.check_points, variant.uneven) : circle_swap_problem(robots);
   if (robots != 2) {
     p.refine.transcription.mode = mode;
     p.refine.transcription.intervals = 8;
@@ -180,6 +194,82 @@ TEST_CASE("transcription Hessian matches differences of the Lagrangian gradient"
   CHECK(scale > 1.0);  // the point is one where the terms are active
   }
   }
+}
+
+TEST_CASE("a uniform grid given as its interval fractions is the uniform grid, bit for bit", "[refine]") {
+  for (const Variant& variant : kVariants) {
+    if (variant.uneven) continue;
+    DYNAMIC_SECTION(variant.name) {
+      const Problem p = paper_with(variant.mode, 12, variant.check_points);
+      TranscriptionSettings given = p.refine.transcription;
+      given.interval_fractions.assign(12, 1.0 / 12);
+      const ShootingTranscription a(p, p.refine.transcription), b(p, given);
+      CHECK(b.uniform());
+      const Eigen::VectorXd z = active_point(a, 3);
+      double fa = 0.0, fb = 0.0;
+      Eigen::VectorXd ga, gb, ca, cb;
+      std::vector<double> ja, jb, ha, hb;
+      REQUIRE(a.evaluate(z, &fa, &ga, &ca, &ja));
+      REQUIRE(b.evaluate(z, &fb, &gb, &cb, &jb));
+      CHECK(fa == fb);
+      CHECK(ga == gb);
+      CHECK(ca == cb);
+      CHECK(ja == jb);
+      const Eigen::VectorXd lambda = Eigen::VectorXd::Random(a.constraint_count());
+      a.hessian(z, 0.7, lambda.data(), ha);
+      b.hessian(z, 0.7, lambda.data(), hb);
+      CHECK(ha == hb);
+      CHECK(trajectory_of(a, z).rows == trajectory_of(b, z).rows);
+    }
+  }
+}
+
+TEST_CASE("a non-uniform grid's intervals last t_f times their fractions", "[refine]") {
+  const Problem p = paper_with(ConstraintMode::kSoft, 12, false, true);
+  const ShootingTranscription tr(p, p.refine.transcription);
+  CHECK_FALSE(tr.uniform());
+  const Eigen::VectorXd z = active_point(tr, 3);
+  const Trajectory t = trajectory_of(tr, z);
+  const std::vector<double> w = uneven_fractions(12);
+  double at = 0.0;
+  for (int k = 0; k < 12; ++k) {
+    CHECK(t.rows[k][0] == Approx(at * z[tr.time_index()]).margin(1e-14));
+    at += w[k];
+  }
+  CHECK(t.rows.back()[0] == z[tr.time_index()]);
+  // A grid whose nodes include the coarse one's: the prolonged point closes every defect the coarse
+  // point closed, up to the two grids' integration difference.
+  TranscriptionSettings halves = p.refine.transcription;
+  halves.intervals = 24;
+  halves.interval_fractions.clear();
+  for (double x : w) halves.interval_fractions.insert(halves.interval_fractions.end(), {0.5 * x, 0.5 * x});
+  const ShootingTranscription fine(p, halves);
+  const Eigen::VectorXd zf = prolong(tr, z, fine);
+  for (int k = 0; k <= 12; ++k)
+    CHECK(zf.segment(fine.state_index(2 * k), p.group.state_size()) == z.segment(tr.state_index(k), p.group.state_size()));
+  for (int k = 0; k < 24; ++k)
+    CHECK(zf.segment(fine.control_index(k), p.group.control_size()) == z.segment(tr.control_index(k / 2), p.group.control_size()));
+  Eigen::VectorXd gf;
+  fine.evaluate(zf, nullptr, nullptr, &gf, nullptr);
+  const int n = p.group.state_size();
+  for (int k = 0; k < 24; k += 2) CHECK(gf.segment(k * n, n).cwiseAbs().maxCoeff() < 1e-12);  // the new nodes
+}
+
+TEST_CASE("interval fractions are validated", "[refine][validation]") {
+  TranscriptionSettings ts;
+  ts.intervals = 4;
+  std::string why;
+  ts.interval_fractions = {0.25, 0.25, 0.5};
+  CHECK_FALSE(ts.IsValid(&why));
+  CHECK(why.find("one per interval") != std::string::npos);
+  ts.interval_fractions = {0.5, 0.5, -0.25, 0.25};
+  CHECK_FALSE(ts.IsValid(&why));
+  CHECK(why.find("> 0") != std::string::npos);
+  ts.interval_fractions = {0.25, 0.25, 0.25, 0.3};
+  CHECK_FALSE(ts.IsValid(&why));
+  CHECK(why.find("sum to 1") != std::string::npos);
+  ts.interval_fractions = {0.1, 0.2, 0.3, 0.4};
+  CHECK(ts.IsValid(&why));
 }
 
 TEST_CASE("single robot in free space refines to the rotate-drive-rotate minimum time", "[refine]") {

@@ -118,7 +118,7 @@ Eigen::VectorXd guess_from_trajectory(const ShootingTranscription& tr, const Tra
   // (a chattering sliding mode of the PMP search becomes its average, which is what it effects).
   std::size_t r = 0;
   for (int k = 0; k <= N; ++k) {
-    const double t = t_f * k / N;
+    const double t = tr.node_time(t_f, k);
     while (r + 1 < rows.size() && rows[r + 1][0] <= t) ++r;
     const auto& a = rows[r];
     const auto& b = rows[std::min(r + 1, rows.size() - 1)];
@@ -130,7 +130,7 @@ Eigen::VectorXd guess_from_trajectory(const ShootingTranscription& tr, const Tra
   const Eigen::VectorXd ul = p.group.control_lower(), uu = p.group.control_upper();
   std::size_t first = 0;
   for (int k = 0; k < N; ++k) {
-    const double t0 = t_f * k / N, t1 = t_f * (k + 1) / N;
+    const double t0 = tr.node_time(t_f, k), t1 = tr.node_time(t_f, k + 1);
     Eigen::VectorXd sum = Eigen::VectorXd::Zero(m);
     int count = 0;
     while (first < rows.size() && rows[first][0] < t0) ++first;
@@ -149,6 +149,7 @@ Eigen::VectorXd guess_from_trajectory(const ShootingTranscription& tr, const Tra
 Eigen::VectorXd prolong(const ShootingTranscription& coarse, const Eigen::VectorXd& zc,
                         const ShootingTranscription& fine) {
   const int Nc = coarse.intervals(), Nf = fine.intervals();
+  if (!coarse.uniform() || !fine.uniform()) return prolong_split(coarse, zc, fine);
   if (Nf % Nc != 0) return guess_from_trajectory(fine, trajectory_of(coarse, zc));
   const int r = Nf / Nc, n = coarse.problem().group.state_size(), m = coarse.problem().group.control_size();
   Eigen::VectorXd z = Eigen::VectorXd::Zero(fine.variable_count());
@@ -168,6 +169,44 @@ Eigen::VectorXd prolong(const ShootingTranscription& coarse, const Eigen::Vector
   return z;
 }
 
+Eigen::VectorXd prolong_split(const ShootingTranscription& coarse, const Eigen::VectorXd& zc,
+                              const ShootingTranscription& fine) {
+  const int Nc = coarse.intervals(), Nf = fine.intervals();
+  const int n = coarse.problem().group.state_size(), m = coarse.problem().group.control_size();
+  // parent[k]: the coarse interval fine interval k lies in, when every coarse node is a fine node.
+  std::vector<int> parent(Nf, -1), first(Nc + 1, -1);
+  {
+    int kc = 0;
+    first[0] = 0;
+    for (int k = 0; k < Nf; ++k) {
+      const double t0 = fine.node_time(1.0, k);
+      while (kc < Nc && std::abs(coarse.node_time(1.0, kc + 1) - t0) <= 1e-12) first[++kc] = k;
+      if (kc >= Nc) break;
+      parent[k] = kc;
+    }
+    if (kc < Nc && std::abs(coarse.node_time(1.0, kc + 1) - 1.0) <= 1e-12) first[++kc] = Nf;
+    if (kc != Nc || std::find(parent.begin(), parent.end(), -1) != parent.end())
+      return guess_from_trajectory(fine, trajectory_of(coarse, zc));
+  }
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(fine.variable_count());
+  z[fine.time_index()] = std::clamp(zc[coarse.time_index()], fine.settings().t_f_lower, fine.settings().t_f_upper);
+  for (int k = 0; k < Nf; ++k) z.segment(fine.control_index(k), m) = zc.segment(coarse.control_index(parent[k]), m);
+  for (int k = 0; k <= Nc; ++k) z.segment(fine.state_index(first[k]), n) = zc.segment(coarse.state_index(k), n);
+  // Pass p fills the p-th fine node inside every coarse interval from the one before it (as prolong).
+  int most = 0;
+  for (int k = 0; k < Nc; ++k) most = std::max(most, first[k + 1] - first[k]);
+  Eigen::VectorXd g;
+  for (int p = 1; p < most; ++p) {
+    fine.evaluate(z, nullptr, nullptr, &g, nullptr);
+    for (int k = 0; k < Nc; ++k) {
+      const int node = first[k] + p;
+      if (node >= first[k + 1]) continue;
+      z.segment(fine.state_index(node), n) -= g.segment((node - 1) * n, n);
+    }
+  }
+  return z;
+}
+
 Trajectory trajectory_of(const ShootingTranscription& tr, const Eigen::VectorXd& z) {
   const Problem& p = tr.problem();
   const int n = p.group.state_size(), m = p.group.control_size(), N = tr.intervals();
@@ -177,7 +216,7 @@ Trajectory trajectory_of(const ShootingTranscription& tr, const Eigen::VectorXd&
   const double t_f = z[tr.time_index()];
   for (int k = 0; k <= N; ++k) {
     std::vector<double> row(1 + n + m);
-    row[0] = t_f * k / N;
+    row[0] = tr.node_time(t_f, k);
     for (int i = 0; i < n; ++i) row[1 + i] = z[tr.state_index(k) + i];
     const int uk = std::min(k, N - 1);
     for (int c = 0; c < m; ++c) row[1 + n + c] = z[tr.control_index(uk) + c];

@@ -30,6 +30,20 @@ bool TranscriptionSettings::IsValid(std::string* why) const {
       break;
     }
   }
+  if (!interval_fractions.empty()) {
+    double sum = 0.0;
+    bool positive = true;
+    for (double w : interval_fractions) {
+      positive = positive && w > 0.0 && std::isfinite(w);
+      sum += w;
+    }
+    if (static_cast<int>(interval_fractions.size()) != intervals)
+      err << "interval fractions must be one per interval (" << intervals << "), got " << interval_fractions.size() << "; ";
+    else if (!positive)
+      err << "interval fractions must be finite and > 0; ";
+    else if (!(std::abs(sum - 1.0) <= 1e-9))
+      err << "interval fractions must sum to 1, got " << sum << "; ";
+  }
   const std::string s = err.str();
   if (why) *why = s.empty() ? "" : s.substr(0, s.size() - 2);
   return s.empty();
@@ -58,6 +72,18 @@ ShootingTranscription::ShootingTranscription(const Problem& problem, const Trans
   std::string why;
   if (!settings_.IsValid(&why)) throw std::invalid_argument("invalid transcription settings: " + why);
   N_ = settings_.intervals;
+  // A grid given as N equal shares 1/N is the uniform one, computed as such (bit for bit).
+  if (std::all_of(settings_.interval_fractions.begin(), settings_.interval_fractions.end(),
+                  [&](double w) { return w == 1.0 / N_; }))
+    settings_.interval_fractions.clear();
+  if (!settings_.interval_fractions.empty()) {
+    // Node times as shares of t_f: partial sums, scaled so that the last node is 1 exactly.
+    node_share_.assign(N_ + 1, 0.0);
+    for (int k = 0; k < N_; ++k) node_share_[k + 1] = node_share_[k] + settings_.interval_fractions[k];
+    const double total = node_share_[N_];
+    for (double& t : node_share_) t /= total;
+    node_share_[N_] = 1.0;
+  }
   n_ = problem_.group.state_size();
   m_ = problem_.group.control_size();
   const Group& g = problem_.group;
@@ -111,7 +137,7 @@ void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, 
   const Group& g = problem_.group;
   const int R = g.robot_count(), S = settings_.substeps;
   const double t_f = z[time_index()];
-  const double dh = 1.0 / (N_ * S);  // ∂h/∂t_f
+  const double dh = step_share(k);  // ∂h/∂t_f
   const double h = t_f * dh;
   const double a = problem_.cost.a, b = problem_.cost.b;
   const double stage_c[4] = {0.0, 0.5, 0.5, 1.0};
@@ -206,7 +232,7 @@ void ShootingTranscription::probe(const Eigen::VectorXd& z, int k, double theta,
                                   std::vector<RobotSensitivity>& out, int ja, int jb) const {
   const Group& g = problem_.group;
   const int R = g.robot_count(), S = settings_.substeps;
-  const double dh = theta / (N_ * S);  // ∂h/∂t_f
+  const double dh = uniform() ? theta / (N_ * S) : theta * settings_.interval_fractions[k] / S;  // ∂h/∂t_f
   const double h = z[time_index()] * dh;
   const double stage_c[4] = {0.0, 0.5, 0.5, 1.0};
   const double stage_w[4] = {1.0, 2.0, 2.0, 1.0};
@@ -413,6 +439,15 @@ void ShootingTranscription::penalty_integrals(const Eigen::VectorXd& z, double* 
   }
   if (p_phi) *p_phi = problem_.cost.a * phi;
   if (p_chi) *p_chi = problem_.cost.b * chi;
+}
+
+double ShootingTranscription::step_share(int k) const {
+  const int S = settings_.substeps;
+  return uniform() ? 1.0 / (N_ * S) : settings_.interval_fractions[k] / S;
+}
+
+double ShootingTranscription::node_time(double t_f, int k) const {
+  return uniform() ? t_f * k / N_ : t_f * node_share_[k];
 }
 
 void ShootingTranscription::for_each_interval(const std::function<void(int, int)>& task) const {

@@ -91,7 +91,7 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
   const Group& g = problem_.group;
   const int R = g.robot_count(), S = settings_.substeps;
   const bool soft = settings_.mode == ConstraintMode::kSoft;
-  const double dh = 1.0 / (N_ * S), h = z[time_index()] * dh;
+  const double dh = step_share(k), h = z[time_index()] * dh;
   const double a = problem_.cost.a, bw = problem_.cost.b;
   static constexpr double c[4] = {0.0, 0.5, 0.5, 1.0};
   static constexpr double w[4] = {1.0, 2.0, 2.0, 1.0};

@@ -41,6 +41,10 @@ struct TranscriptionSettings {
   // Hard mode: extra check points, sorted, where the continuous trajectory dips between the nodes
   // and midpoints (hard_refinement.hpp adds them); empty by default.
   std::vector<CheckPoint> check_points;
+  // The intervals' shares w_k of [0, t_f] (interval k lasts t_f·w_k, its RK4 steps t_f·w_k/substeps):
+  // empty for the uniform grid (w_k = 1/N); else N positive shares summing to 1 (to 1e-9). The hard
+  // mode's mesh refinement (hard_refinement.hpp) splits intervals where they need it.
+  std::vector<double> interval_fractions;
 
   bool IsValid(std::string* why) const;
 };

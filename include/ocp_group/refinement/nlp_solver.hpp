@@ -22,6 +22,13 @@ Eigen::VectorXd guess_from_trajectory(const ShootingTranscription& transcription
 // back to guess_from_trajectory.
 Eigen::VectorXd prolong(const ShootingTranscription& coarse, const Eigen::VectorXd& zc, const ShootingTranscription& fine);
 
+// A coarse solution zc on a grid whose nodes include every node of the coarse one (intervals split,
+// uniform or not, the mesh refinement's): the same controls in each part of a coarse interval, the
+// coarse nodes kept, the new nodes by integrating the controls. Other grids fall back to
+// guess_from_trajectory.
+Eigen::VectorXd prolong_split(const ShootingTranscription& coarse, const Eigen::VectorXd& zc,
+                              const ShootingTranscription& fine);
+
 struct NlpSolution {
   std::string route;          // the route class of the start (route_class.hpp)
   double search_value = 0.0;  // the search's objective for this start

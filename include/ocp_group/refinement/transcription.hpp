@@ -2,7 +2,7 @@
 // The group problem as a smooth NLP by multiple shooting (the refinement stage's transcription).
 //
 // Variables z = [X_0 … X_N (n each), U_0 … U_{N−1} (m each), t_f]: node states, one control per
-// interval held constant over it, and the final time (time scaling: every interval lasts t_f/N).
+// interval held constant over it, and the final time (time scaling: interval k lasts t_f·w_k, w_k = 1/N on the uniform grid).
 // Each interval is integrated by `substeps` RK4 steps, with forward sensitivities to (X_k, U_k, t_f)
 // computed from the models' Jacobians, so all first derivatives are exact for the discretisation.
 //
@@ -58,6 +58,13 @@ class ShootingTranscription {
   const Problem& problem() const { return problem_; }
   const TranscriptionSettings& settings() const { return settings_; }
   int intervals() const { return N_; }
+  // The grid: uniform (settings' interval_fractions empty or all 1/N), or interval k lasting t_f·w_k.
+  bool uniform() const { return settings_.interval_fractions.empty(); }
+  double interval_share(int k) const { return uniform() ? 1.0 / N_ : settings_.interval_fractions[k]; }
+  // ∂h/∂t_f of interval k's RK4 steps: w_k/substeps (uniform: 1/(N·substeps)).
+  double step_share(int k) const;
+  // The time of node k (0 … N) for final time t_f (uniform: t_f·k/N; the last node t_f exactly).
+  double node_time(double t_f, int k) const;
   int variable_count() const { return (N_ + 1) * n_ + N_ * m_ + 1; }
   int constraint_count() const { return rows_.count; }
   // hard mode: (2N − 1)·(robots·obstacles + pairs) + the extra check points; soft: 0
@@ -102,7 +109,7 @@ class ShootingTranscription {
   // results do not depend on the pool: every interval is computed alone and sums run in order.
   void use_pool(WorkerPool* pool) { pool_ = pool; }
 
-  // The group state at fraction θ of interval k: `substeps` RK4 steps of θ·t_f/(N·substeps) from
+  // The group state at fraction θ of interval k: `substeps` RK4 steps of θ·t_f·w_k/substeps from
   // X_k under U_k (the state at the check point θ), into x (n).
   void state_at(const Eigen::VectorXd& z, int k, double theta, Eigen::VectorXd& x) const;
 
@@ -126,7 +133,7 @@ class ShootingTranscription {
   void build_hessian_structure();
   std::vector<int> local_owners() const;  // the robot of each local variable (−1: t_f)
   // The robots' states at fraction θ of interval k with their sensitivities to the interval's
-  // parameters (as propagate's; no penalties), by `substeps` RK4 steps of θ·t_f/(N·substeps).
+  // parameters (as propagate's; no penalties), by `substeps` RK4 steps of θ·t_f·w_k/substeps.
   // Without penalties the robots do not couple: only robot ja and robot jb (if ≥ 0) are integrated
   // (both −1: every robot); the other entries of `out` are left as they were.
   void probe(const Eigen::VectorXd& z, int k, double theta, StageBuffers& b, bool sensitivities,
@@ -143,6 +150,7 @@ class ShootingTranscription {
   TranscriptionSettings settings_;
   int N_, n_, m_;
   ConstraintRows rows_;
+  std::vector<double> node_share_;  // non-uniform grid: node k's time / t_f
   std::vector<std::vector<int>> checks_of_;  // per interval: its check points' indices
   std::vector<JacobianEntry> structure_;
   std::vector<JacobianEntry> hessian_structure_;
