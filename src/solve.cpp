@@ -125,7 +125,7 @@ void adopt_refined(const Problem& problem, Solution& s) {
   s.trajectory_columns = state_control_columns(problem.group);
   const bool hard = w.transcription.mode == ConstraintMode::kHard;  // the hard fallback's winner too
   std::ostringstream what;
-  what << "refined by the NLP (" << to_string(w.transcription.mode) << " constraints, " << s.refinement.intervals
+  what << "refined by the NLP (" << to_string(w.transcription.mode) << " constraints, " << w.transcription.intervals
        << " intervals, route " << w.nlp.route << "): " << w.nlp.message;
   if (s.refinement.hard_fallback) {
     const StartResult& soft = s.refinement.starts[s.refinement.soft_winner];

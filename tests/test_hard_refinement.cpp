@@ -52,6 +52,12 @@ TEST_CASE("interval_dips finds a constraint's minimum inside its interval", "[ha
   // A margin raises the bound, a threshold above the dip hides it.
   CHECK(interval_dips(p, replay, 10, 1.0, 0.005, 1e-6)[0].violation == Approx(0.015).margin(1e-7));
   CHECK(interval_dips(p, replay, 10, 1.0, 0.0, 0.02).empty());
+  // On a non-uniform grid (a refined mesh) the dip lies in the interval whose span holds it.
+  const std::vector<IntervalDip> uneven = interval_dips(p, replay, 3, 1.0, 0.0, 1e-6, {0.5, 0.1, 0.4});
+  REQUIRE(uneven.size() == 1);
+  CHECK(uneven[0].interval == 1);
+  CHECK(uneven[0].fraction == Approx(0.5).margin(1e-5));
+  CHECK(uneven[0].violation == Approx(0.01).margin(1e-7));
 }
 
 TEST_CASE("densified checks a dipping constraint at finer uniform fractions near its interval", "[hard]") {
@@ -115,13 +121,35 @@ TEST_CASE("the paper's problem: hard constraints kept in continuous time at the 
   INFO(s.FullReport());
   REQUIRE(s.status == SolutionStatus::kLocallyOptimal);
   // The reference: IPOPT with the constraints at the nodes and 3 points an interval on N = 400,
-  // 1.7790. This grid (N = 80, piecewise-constant controls) with check points where the replay
-  // dips: 1.78179 (seed 1); with a margin instead of check points it was 1.78937.
-  CHECK(s.verification.t_f <= 1.7825);
+  // 1.7790. The uniform N = 80 grid with check points where the replay dips gave 1.78179 (seed 1;
+  // with a blanket margin instead 1.78937); its mesh refined at the contacts and switches (the
+  // intervals there in quarters), 1.7794, as N = 320 uniform (1.77929) does.
+  CHECK(s.verification.t_f <= 1.7808);
   CHECK(s.verification.t_f >= 1.7770);
   CHECK(s.verification.min_obstacle_clearance >= -kHardClearanceTolerance);
   CHECK(s.verification.min_robot_distance >= p.group.min_distance() - kHardClearanceTolerance);
   const StartResult& w = s.refinement.starts[s.refinement.winner];
-  CHECK(w.transcription.margin == 0.0);  // no blanket margin
+  CHECK(w.mesh_rounds >= 1);
+  CHECK(w.transcription.intervals > p.refine.transcription.intervals);
+  CHECK(w.transcription.margin < 1e-4);  // the refined mesh's dips only, no blanket margin
+}
+
+TEST_CASE("without mesh refinement the paper's hard problem keeps its uniform grid and check points", "[hard][paper]") {
+  Problem p = paper_problem();
+  p.optimizer.threads = 2;
+  p.refine.transcription.mode = ConstraintMode::kHard;
+  p.refine.mesh_rounds = 0;
+  if (test::sanitized()) p.refine.search_generations = 16;
+  const Solution s = solve(p, Method::kDirect);
+  INFO(s.FullReport());
+  REQUIRE(s.status == SolutionStatus::kLocallyOptimal);
+  CHECK(s.verification.t_f <= 1.7825);  // 1.78179 (seed 1)
+  CHECK(s.verification.min_obstacle_clearance >= -kHardClearanceTolerance);
+  CHECK(s.verification.min_robot_distance >= p.group.min_distance() - kHardClearanceTolerance);
+  const StartResult& w = s.refinement.starts[s.refinement.winner];
+  CHECK(w.mesh_rounds == 0);
+  CHECK(w.transcription.intervals == p.refine.transcription.intervals);
+  CHECK(w.transcription.interval_fractions.empty());
+  CHECK(w.transcription.margin == 0.0);
   CHECK(w.check_points > 0);
 }

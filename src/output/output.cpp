@@ -215,6 +215,7 @@ void emit_refine(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "acceptable_iterations" << YAML::Value << r.acceptable_iterations;
   e << YAML::Key << "max_seconds" << YAML::Value << r.max_seconds;
   e << YAML::Key << "margin_rounds" << YAML::Value << r.margin_rounds;
+  e << YAML::Key << "mesh_rounds" << YAML::Value << r.mesh_rounds;
   e << YAML::Key << "hard_fallback" << YAML::Value << r.hard_fallback;
   e << YAML::Key << "extremal" << YAML::Value << to_string(r.extremal);
   e << YAML::Key << "extremal_epsilon" << YAML::Value << r.extremal_epsilon;
@@ -290,6 +291,12 @@ void emit_refinement(YAML::Emitter& e, const Solution& s) {
     }
     e << YAML::Key << "hard_seconds" << YAML::Value << hard_seconds;
     e << YAML::Key << "restoration_failures" << YAML::Value << failures;
+    if (r.winner >= 0 && r.starts[r.winner].transcription.mode == ConstraintMode::kHard) {
+      // The winner's grid after the mesh refinement (refine.mesh_rounds), and its rounds.
+      const StartResult& w = r.starts[r.winner];
+      e << YAML::Key << "final_intervals" << YAML::Value << w.transcription.intervals;
+      e << YAML::Key << "mesh_rounds" << YAML::Value << w.mesh_rounds;
+    }
   }
   e << YAML::Key << "starts" << YAML::Value << YAML::BeginSeq;
   for (const StartResult& st : r.starts) {
@@ -324,6 +331,9 @@ void emit_refinement(YAML::Emitter& e, const Solution& s) {
         e << YAML::Key << "margin" << YAML::Value << st.nlp.margin;
         e << YAML::Key << "check_points" << YAML::Value << st.check_points;
         e << YAML::Key << "hard_rounds" << YAML::Value << st.hard_rounds;
+        e << YAML::Key << "intervals" << YAML::Value << st.transcription.intervals;
+        e << YAML::Key << "mesh_rounds" << YAML::Value << st.mesh_rounds;
+        e << YAML::Key << "mesh_seconds" << YAML::Value << st.mesh_seconds;
         e << YAML::Key << "hard_seconds" << YAML::Value << st.hard_seconds;
         e << YAML::Key << "restoration_failures" << YAML::Value << st.restoration_failures;
       }

@@ -230,8 +230,8 @@ void fail_if_invalid(const Entry& section, const Settings& settings) {
 void read_refine(const Entry& e, RefineSettings& r) {
   e.expect_map({"enabled", "constraints", "intervals", "substeps", "margin", "starts", "geometric_starts", "rollout_starts",
                 "search_generations", "screen_intervals", "screen_limit", "finalists", "finalist_gap", "max_iterations",
-                "tolerance", "acceptable_tolerance", "acceptable_iterations", "max_seconds", "margin_rounds", "hard_fallback", "extremal",
-                "extremal_epsilon", "extremal_intervals", "extremal_substeps"});
+                "tolerance", "acceptable_tolerance", "acceptable_iterations", "max_seconds", "margin_rounds", "mesh_rounds",
+                "hard_fallback", "extremal", "extremal_epsilon", "extremal_intervals", "extremal_substeps"});
   auto flag = [&](const char* key, bool& out) {
     if (!e[key].defined()) return;
     const Entry f = e.required(key);
@@ -267,6 +267,7 @@ void read_refine(const Entry& e, RefineSettings& r) {
   e.optional("acceptable_iterations", r.acceptable_iterations);
   e.optional("max_seconds", r.max_seconds);
   e.optional("margin_rounds", r.margin_rounds);
+  e.optional("mesh_rounds", r.mesh_rounds);
   flag("hard_fallback", r.hard_fallback);
   fail_if_invalid(e, r);
 }

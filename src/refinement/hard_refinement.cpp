@@ -9,6 +9,13 @@ namespace ocp_group {
 
 namespace {
 
+// The mesh refinement stops when a round moves t_f by less than this (relative), and never grows
+// the grid beyond kMeshGrowth times the full grid's intervals.
+constexpr double kMeshTolerance = 1e-4;
+constexpr int kMeshGrowth = 4;
+constexpr int kMeshParts = 4;  // a marked interval becomes this many
+int limits_of_mesh(int intervals) { return kMeshGrowth * intervals; }
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -34,7 +41,103 @@ StartResult solve_hard(const Problem& p, const StartGuess& candidate, const Tran
   return out;
 }
 
+// Mesh refinement: which intervals of a hard solution z to split. A constraint row (node,
+// midpoint or check point) within kContact of its bound, relative to the required distance
+// squared (g = ‖Δp‖² − r², so the distance is within ~kContact/2 of r), marks its interval (a node
+// both intervals beside it): on a contact arc the piecewise-constant control traces chords whose
+// checks push the path out by their sagitta, ∝ the interval's length². A control component that
+// jumps by more than kSwitch of its range between two intervals marks both: the switch is held
+// to a node of the grid.
+constexpr double kContact = 1e-4;
+constexpr double kSwitch = 0.1;
+
+std::vector<char> intervals_to_split(const ShootingTranscription& tr, const Eigen::VectorXd& z) {
+  const Group& g = tr.problem().group;
+  const int N = tr.intervals(), m = g.control_size();
+  const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
+  std::vector<char> split(N, 0);
+  Eigen::VectorXd gv;
+  tr.evaluate(z, nullptr, nullptr, &gv, nullptr);
+  const ConstraintRows& rows = tr.rows();
+  const double margin = tr.settings().margin;
+  const auto required = [&](int c) {
+    const double r = (c < R * O ? g.obstacles()[c % O].radius : g.min_distance()) + margin;
+    return r * r;
+  };
+  const auto near = [&](int row, int c) { return gv.size() > row && gv[row] <= kContact * required(c); };
+  for (int c = 0; c < rows.per_point; ++c) {
+    for (int k = 1; k < N; ++k)
+      if (near(rows.node_row(k) + c, c)) split[k - 1] = split[k] = 1;
+    for (int k = 0; k < N; ++k)
+      if (near(rows.midpoint_row(k) + c, c)) split[k] = 1;
+  }
+  const std::vector<CheckPoint>& points = tr.settings().check_points;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (near(rows.extra_row(static_cast<int>(i)), points[i].constraint)) split[points[i].interval] = 1;
+  const Eigen::VectorXd range = (g.control_upper() - g.control_lower()).cwiseMax(1e-12);
+  for (int k = 0; k + 1 < N; ++k) {
+    const Eigen::VectorXd jump = z.segment(tr.control_index(k + 1), m) - z.segment(tr.control_index(k), m);
+    if ((jump.cwiseAbs().array() > kSwitch * range.array()).any()) split[k] = split[k + 1] = 1;
+  }
+  return split;
+}
+
+// `ts` with the intervals marked in `split` split into `parts` equal parts: their shares, and the
+// check points moved to the part they lie in (one on a new node is dropped: a node checks every
+// constraint).
+TranscriptionSettings split_grid(const ShootingTranscription& tr, const std::vector<char>& split, int parts) {
+  TranscriptionSettings ts = tr.settings();
+  const int N = tr.intervals();
+  std::vector<int> first(N);  // the new index of each old interval's first part
+  ts.interval_fractions.clear();
+  for (int k = 0; k < N; ++k) {
+    first[k] = static_cast<int>(ts.interval_fractions.size());
+    const double w = tr.interval_share(k);
+    const int q = split[k] ? parts : 1;
+    for (int i = 0; i < q; ++i) ts.interval_fractions.push_back(w / q);
+  }
+  ts.intervals = static_cast<int>(ts.interval_fractions.size());
+  std::vector<CheckPoint> moved;
+  for (const CheckPoint& c : ts.check_points) {
+    const int q = split[c.interval] ? parts : 1;
+    const double at = c.fraction * q;
+    const int part = std::min(q - 1, static_cast<int>(at));
+    const double fraction = at - part;
+    if (fraction > 1e-12 && fraction < 1.0 - 1e-12) moved.push_back({first[c.interval] + part, fraction, c.constraint});
+  }
+  std::sort(moved.begin(), moved.end());
+  ts.check_points = std::move(moved);
+  return ts;
+}
+
 }  // namespace
+
+StartResult refine_mesh(const Problem& p, const StartGuess& candidate, StartResult out, const RefineSettings& settings,
+                        WorkerPool* pool, const StopRequest& stop, int* restoration_failures) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int cap = std::min(limits_of_mesh(out.transcription.intervals), 5000);
+  for (int round = 0; round < settings.mesh_rounds && !(stop && stop()); ++round) {
+    if (!(out.reached && out.nlp.converged)) break;
+    const ShootingTranscription tr(p, out.transcription);
+    const std::vector<char> split = intervals_to_split(tr, out.nlp.z);
+    const int added = static_cast<int>(std::count(split.begin(), split.end(), 1)) * (kMeshParts - 1);
+    if (added == 0 || tr.intervals() + added > cap) break;
+    const TranscriptionSettings ts = split_grid(tr, split, kMeshParts);
+    ShootingTranscription fine(p, ts);
+    fine.use_pool(pool);
+    const Eigen::VectorXd z0 = prolong_split(tr, out.nlp.z, fine);
+    StartResult next = solve_hard(p, candidate, ts, z0, settings, pool, stop, StartKind::kHot);
+    ++out.mesh_rounds;
+    if (restoration_failures) *restoration_failures += next.nlp.status == "restoration_failure";
+    if (!next.reached) break;  // keep the last grid that reached the targets
+    const double change = std::abs(next.nlp.t_f - out.nlp.t_f) / std::max(out.nlp.t_f, 1e-12);
+    next.mesh_rounds = out.mesh_rounds;
+    out = std::move(next);
+    if (change < kMeshTolerance) break;
+  }
+  out.mesh_seconds += seconds_since(t0);
+  return out;
+}
 
 double hard_violation(const Problem& p, const Verification& v) {
   double worst = 0.0;
@@ -44,7 +147,7 @@ double hard_violation(const Problem& p, const Verification& v) {
 }
 
 std::vector<IntervalDip> interval_dips(const Problem& p, const Trajectory& replay, int N, double t_f, double margin,
-                                       double threshold) {
+                                       double threshold, const std::vector<double>& fractions) {
   const Group& g = p.group;
   const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
   const int P = R * O + static_cast<int>(g.pairs().size());
@@ -75,10 +178,20 @@ std::vector<IntervalDip> interval_dips(const Problem& p, const Trajectory& repla
   std::vector<std::vector<double>> v(rows);
   for (int i = 0; i < rows; ++i) violations(i, v[i]);
   const double dt = t_f / N;
+  const bool uniform = fractions.empty() || static_cast<int>(fractions.size()) != N;
+  std::vector<double> node(N + 1, t_f);  // a non-uniform grid's node times
+  if (!uniform) {
+    node[0] = 0.0;
+    for (int k = 0; k < N; ++k) node[k + 1] = node[k] + t_f * fractions[k];
+  }
+  const auto interval_of = [&](double t) {
+    if (uniform) return std::clamp(static_cast<int>(t / dt), 0, N - 1);
+    return std::clamp(static_cast<int>(std::upper_bound(node.begin(), node.end(), t) - node.begin()) - 1, 0, N - 1);
+  };
   // Per (interval, constraint): the sample of the largest violation.
   std::vector<int> best(static_cast<std::size_t>(N) * P, -1);
   for (int i = 0; i < rows; ++i) {
-    const int k = std::clamp(static_cast<int>(replay.rows[i][0] / dt), 0, N - 1);
+    const int k = interval_of(replay.rows[i][0]);
     for (int c = 0; c < P; ++c) {
       int& b = best[static_cast<std::size_t>(k) * P + c];
       if (v[i][c] > threshold && (b < 0 || v[i][c] > v[b][c])) b = i;
@@ -108,7 +221,8 @@ std::vector<IntervalDip> interval_dips(const Problem& p, const Trajectory& repla
           }
         }
       }
-      d.fraction = std::clamp(d.t / dt - k, 0.0, 1.0);
+      d.fraction = uniform ? std::clamp(d.t / dt - k, 0.0, 1.0)
+                           : std::clamp((d.t - node[k]) / (node[k + 1] - node[k]), 0.0, 1.0);
       out.push_back(d);
     }
   return out;
@@ -156,6 +270,8 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
   const double first_seconds = out.nlp.seconds;
   int rounds = 0, solves = 0, failures = out.restoration_failures + (out.nlp.status == "restoration_failure");
   const double hard_before = out.hard_seconds;
+  // First the grid: intervals split where constraints are active or the control switches.
+  out = refine_mesh(p, candidate, std::move(out), settings, pool, stop, &failures);
   out.feasible = out.reached && hard_violation(p, out.verification) <= kHardClearanceTolerance;
   // Round 1 checks every constraint that comes near its bound at 4 times the density (the sagitta,
   // ∝ spacing², falls 16-fold), round 2 the ones still dipping at 16 times; a dip left after them
@@ -164,19 +280,26 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
   constexpr int kDensities[] = {4, 16};
   constexpr int kCheckRounds = 2;
   int margin_rounds = 0;
+  // On a refined mesh the contact arcs' intervals are a quarter as long, their dips 16 times
+  // smaller (paper's problem: 7.7e-4 → 4.6e-5): a margin of 1.1× the dip costs t_f 2e-4 there, where
+  // check points at 4 and 16 times the density cost the Hessian a probe per point and column
+  // (hundreds of points: 4.5 s of the paper's run against 2.1 s for the margin's solve).
+  if (!out.transcription.interval_fractions.empty() && settings.margin_rounds > 0) rounds = kCheckRounds;
   while (!(stop && stop())) {
     const Verification& v = out.verification;
     if (!(v.simulated && v.terminal_error < p.cost.epsilon && out.nlp.converged)) break;
     TranscriptionSettings ts = out.transcription;
     const std::vector<IntervalDip> dips =
-        interval_dips(p, v.trajectory, ts.intervals, v.t_f, ts.margin, 0.5 * kHardClearanceTolerance);
+        interval_dips(p, v.trajectory, ts.intervals, v.t_f, ts.margin, 0.5 * kHardClearanceTolerance,
+                      ts.interval_fractions);
     if (dips.empty()) break;
     double worst = 0.0;
     for (const IntervalDip& d : dips) worst = std::max(worst, d.violation);
     if (rounds < kCheckRounds) {
       // Near its bound: within twice the worst dip (the contact arcs, where the next dips appear).
       const std::vector<IntervalDip> near =
-          rounds == 0 ? interval_dips(p, v.trajectory, ts.intervals, v.t_f, ts.margin, -2.0 * worst) : dips;
+          rounds == 0 ? interval_dips(p, v.trajectory, ts.intervals, v.t_f, ts.margin, -2.0 * worst, ts.interval_fractions)
+                      : dips;
       ts.check_points = densified(ts.check_points, near, kDensities[rounds], ts.intervals);
     } else {
       if (out.feasible || margin_rounds >= settings.margin_rounds) break;
@@ -189,6 +312,8 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
     StartResult next = solve_hard(p, candidate, ts, last, settings, pool, stop);
     failures += next.nlp.status == "restoration_failure";
     if (!next.reached && out.reached) break;  // keep the last that reached the targets
+    next.mesh_rounds = out.mesh_rounds;
+    next.mesh_seconds = out.mesh_seconds;
     out = std::move(next);
   }
   out.hard_rounds = solves;

@@ -46,6 +46,7 @@ bool RefineSettings::IsValid(std::string* why) const {
   if (finalists < 1 || finalists > 64) err << "finalists must be in [1, 64], got " << finalists << "; ";
   if (!(finalist_gap >= 0.0 && finalist_gap <= 10.0)) err << "finalist_gap must be in [0, 10], got " << finalist_gap << "; ";
   if (margin_rounds < 0 || margin_rounds > 10) err << "margin_rounds must be in [0, 10], got " << margin_rounds << "; ";
+  if (mesh_rounds < 0 || mesh_rounds > 6) err << "mesh_rounds must be in [0, 6], got " << mesh_rounds << "; ";
   const std::string s = err.str();
   if (why) *why = s.empty() ? "" : s.substr(0, s.size() - 2);
   return s.empty();

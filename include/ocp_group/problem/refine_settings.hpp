@@ -91,6 +91,11 @@ struct RefineSettings {
   // Hard mode: when the verified clearance is negative, the margin grows by the violation (plus the
   // current margin) and the start is solved again, at most this many times.
   int margin_rounds = 3;
+  // Hard mode: after the verified full-grid solve, at most this many mesh-refinement rounds, each
+  // splitting the intervals where a constraint is active or the control switches into quarters and
+  // solving the split grid again hot, until t_f moves less than 1e-4 (relative); 0: the uniform
+  // grid alone (and check points where its replay dips, as before).
+  int mesh_rounds = 1;
   // Soft mode: when the soft winner breaks the constraint tolerance, go on to the hard problem from
   // it and adopt that if it keeps the constraints (hard_refinement.hpp). An explicit
   // `--constraints soft` (or `constraints: soft` in the file) turns it off: the paper's soft J alone.

@@ -27,8 +27,9 @@ struct IntervalDip {
 // Every (interval, constraint) whose minimum over the replay's samples (rows [t, x, …]) on the grid
 // of `intervals` intervals over [0, t_f] lies more than `threshold` below its bound (radius or d,
 // plus `margin`), its minimum refined by a parabola through the neighbouring samples.
+// `fractions`: the grid's interval shares (TranscriptionSettings::interval_fractions; empty: uniform).
 std::vector<IntervalDip> interval_dips(const Problem& problem, const Trajectory& replay, int intervals, double t_f,
-                                       double margin, double threshold);
+                                       double margin, double threshold, const std::vector<double>& fractions = {});
 
 // The largest violation of the problem's constraints (margin 0) in a verification: 0 when kept.
 double hard_violation(const Problem& problem, const Verification& v);
@@ -45,7 +46,20 @@ Eigen::VectorXd hard_coarse_start(const Problem& problem, const ShootingTranscri
                                   const RefineSettings& settings, WorkerPool* pool, const StopRequest& stop,
                                   double* seconds = nullptr, int* restoration_failures = nullptr);
 
-// A verified full-grid hard solve `out` made to keep the constraints in continuous time: while its
+// Mesh refinement of a verified hard solve `out`: at most settings.mesh_rounds rounds, each
+// splitting into quarters the intervals where a constraint row is within 1e-4·r² of its bound (a
+// node marks both intervals beside it) or a control component jumps by more than a tenth of its
+// range (both intervals), the solution prolonged onto the split grid (the same controls in every
+// part, the new nodes integrated) and solved again hot; until a round moves t_f by less than 1e-4
+// (relative), no interval is marked, the grid would pass 4× the full grid's intervals, or a solve
+// does not reach the targets (the last one that did is kept). out.mesh_rounds counts the solves;
+// `restoration_failures` (may be null) the ones that ended in IPOPT's restoration failure.
+StartResult refine_mesh(const Problem& problem, const StartGuess& candidate, StartResult out,
+                        const RefineSettings& settings, WorkerPool* pool, const StopRequest& stop,
+                        int* restoration_failures = nullptr);
+
+// A verified full-grid hard solve `out`, its mesh refined first (refine_mesh; on a refined mesh a
+// dip becomes a margin at once, without check-point rounds, while margin_rounds > 0), made to keep the constraints in continuous time: while its
 // replay dips, check points are added where it dips and the start is solved again from where it
 // ended: first every constraint near its bound at 4 times the density, then the ones still
 // dipping at 16 times; a dip left after them becomes a margin of 1.1× the dip (at most

@@ -31,6 +31,10 @@ struct StartResult {
   int check_points = 0;         // extra check points of the final solve
   int restoration_failures = 0; // hard solves that ended in IPOPT's restoration failure
   double hard_seconds = 0.0;    // the hard solves' time (coarse and full grid)
+  // Hard mode's mesh refinement (hard_refinement.hpp): the solves on split grids, and the final grid's
+  // intervals (transcription.intervals; the full grid's when no interval was split).
+  int mesh_rounds = 0;
+  double mesh_seconds = 0.0;
 };
 
 struct RefinementReport {
