@@ -198,6 +198,9 @@ bool usable(const NlpSolution& s) {
 // are screened does not depend on how many processes screen them.
 constexpr int kScreenRound = 4;
 
+// Screened values this close (relative) are taken for mirror images of one optimum.
+constexpr double kMirrorTie = 1e-3;
+
 std::string seconds_text(double s) {
   std::ostringstream o;
   o.precision(s < 10 ? 2 : 3);
@@ -381,10 +384,11 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
       if (screen && !batch.empty() && !within_gap(sc)) break;
       ++pos;
       // Two starts that screened into one route class converge to one local optimum, and two whose
-      // screened values tie to the screening's tolerance (1e-4) are, in practice, mirror images of
-      // one optimum (the paper's layout is point-symmetric): one is enough.
+      // screened values tie to 0.1 % are, in practice, mirror images of one optimum (the paper's
+      // layout is point-symmetric; the 16-robot circle's keep-left and keep-right screened 3e-4
+      // apart and converged 8e-6 apart, 230 full-grid iterations each): one is enough.
       const std::string route = usable(sc) ? route_class(problem.group, from[i].trajectory) : std::string();
-      const auto tie = [&](double v) { return std::abs(v - sc.J) <= 1e-4 * std::abs(v); };
+      const auto tie = [&](double v) { return std::abs(v - sc.J) <= kMirrorTie * std::abs(v); };
       if (usable(sc) && (feasible_routes.count(route) || std::count(batch_routes.begin(), batch_routes.end(), route)))
         continue;
       bool tied = std::any_of(feasible_screened.begin(), feasible_screened.end(), tie);

@@ -83,7 +83,9 @@ struct RefineSettings {
   // set no start that took more than 134 screening iterations ever won (docs/performance.md), and
   // the ones that did not stop took up to 1039 (IPOPT's time limit at 16 robots).
   int screen_iterations = 150;
-  int finalists = 2;
+  // 1: in 37 runs on 16 layouts of 2-32 robots with 2 finalists, the winner was the best-screened
+  // finalist every time (docs/performance.md); the second cost a full-grid solve (16 robots: 56 s).
+  int finalists = 1;
   double finalist_gap = 0.02;
   int max_iterations = 3000;    // IPOPT iterations per start
   double tolerance = 1e-7;      // IPOPT's tol (scaled KKT error)
