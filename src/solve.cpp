@@ -317,7 +317,7 @@ Solution solve_here(const Problem& problem, Method method, const SomaProgress& p
     s.refinement.routes_seen = routes_seen;
     if (stopped()) cut("refinement");
     // The default run keeps the constraints: a soft winner beyond the tolerance goes on to the hard problem.
-    if (!s.interrupted) hard_from_soft(problem, s.refinement, stop);
+    if (!s.interrupted) hard_from_soft(problem, s.refinement, stop, refine_progress);
     if (stopped()) cut("refinement");
     if (s.refinement.winner >= 0) adopt_refined(problem, s);
     if (s.refined && s.status == SolutionStatus::kLocallyOptimal && !s.refinement.hard_fallback &&

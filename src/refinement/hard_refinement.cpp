@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <string>
 
 namespace ocp_group {
 
@@ -18,6 +20,27 @@ int limits_of_mesh(int intervals) { return kMeshGrowth * intervals; }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string number_text(double v) {
+  std::ostringstream o;
+  o.precision(3);
+  o << v;
+  return o.str();
+}
+
+// One solve of the hard stages, as a progress line: what it was, then its outcome.
+void say_solve(const RefineProgress& progress, const std::string& what, const StartResult& r) {
+  if (!progress) return;
+  std::ostringstream o;
+  o.precision(6);
+  o << what << ": t_f = " << r.nlp.t_f << " (" << r.nlp.status << ", " << r.nlp.iterations << " iterations, ";
+  o.precision(r.nlp.seconds < 10 ? 2 : 3);
+  o << r.nlp.seconds << " s), clearance ";
+  o.precision(3);
+  o << r.verification.min_obstacle_clearance << ", robot distance " << r.verification.min_robot_distance;
+  if (!r.reached) o << ", targets missed";
+  progress(o.str());
 }
 
 // The verified full-grid solve of `ts` from z0 (warm), as the refinement stage's own.
@@ -113,7 +136,8 @@ TranscriptionSettings split_grid(const ShootingTranscription& tr, const std::vec
 }  // namespace
 
 StartResult refine_mesh(const Problem& p, const StartGuess& candidate, StartResult out, const RefineSettings& settings,
-                        WorkerPool* pool, const StopRequest& stop, int* restoration_failures) {
+                        WorkerPool* pool, const StopRequest& stop, int* restoration_failures,
+                        const RefineProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   const int cap = std::min(limits_of_mesh(out.transcription.intervals), 5000);
   for (int round = 0; round < settings.mesh_rounds && !(stop && stop()); ++round) {
@@ -128,6 +152,7 @@ StartResult refine_mesh(const Problem& p, const StartGuess& candidate, StartResu
     const Eigen::VectorXd z0 = prolong_split(tr, out.nlp.z, fine);
     StartResult next = solve_hard(p, candidate, ts, z0, settings, pool, stop, StartKind::kHot);
     ++out.mesh_rounds;
+    say_solve(progress, "mesh round " + std::to_string(round + 1) + " on " + std::to_string(ts.intervals) + " intervals", next);
     if (restoration_failures) *restoration_failures += next.nlp.status == "restoration_failure";
     if (!next.reached) break;  // keep the last grid that reached the targets
     const double change = std::abs(next.nlp.t_f - out.nlp.t_f) / std::max(out.nlp.t_f, 1e-12);
@@ -265,13 +290,13 @@ Eigen::VectorXd hard_coarse_start(const Problem& problem, const ShootingTranscri
 }
 
 StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartResult out, const RefineSettings& settings,
-                         WorkerPool* pool, const StopRequest& stop) {
+                         WorkerPool* pool, const StopRequest& stop, const RefineProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   const double first_seconds = out.nlp.seconds;
   int rounds = 0, solves = 0, failures = out.restoration_failures + (out.nlp.status == "restoration_failure");
   const double hard_before = out.hard_seconds;
   // First the grid: intervals split where constraints are active or the control switches.
-  out = refine_mesh(p, candidate, std::move(out), settings, pool, stop, &failures);
+  out = refine_mesh(p, candidate, std::move(out), settings, pool, stop, &failures, progress);
   out.feasible = out.reached && hard_violation(p, out.verification) <= kHardClearanceTolerance;
   // Round 1 checks every constraint that comes near its bound at 4 times the density (the sagitta,
   // ∝ spacing², falls 16-fold), round 2 the ones still dipping at 16 times; a dip left after them
@@ -311,6 +336,11 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
     const Eigen::VectorXd last = out.nlp.z;
     StartResult next = solve_hard(p, candidate, ts, last, settings, pool, stop);
     failures += next.nlp.status == "restoration_failure";
+    say_solve(progress,
+              rounds <= kCheckRounds ? "check-point round " + std::to_string(rounds) + " (" +
+                                           std::to_string(ts.check_points.size()) + " points)"
+                                     : "margin " + number_text(ts.margin),
+              next);
     if (!next.reached && out.reached) break;  // keep the last that reached the targets
     next.mesh_rounds = out.mesh_rounds;
     next.mesh_seconds = out.mesh_seconds;
@@ -327,7 +357,8 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
 
 namespace ocp_group {
 
-bool hard_from_soft(const Problem& p, RefinementReport& report, const StopRequest& stop) {
+bool hard_from_soft(const Problem& p, RefinementReport& report, const StopRequest& stop,
+                    const RefineProgress& progress) {
   if (!p.refine.hard_fallback || report.mode != ConstraintMode::kSoft || report.winner < 0) return false;
   const StartResult& soft = report.starts[report.winner];
   if (!soft.verification.simulated || !soft.verification.constraints.violated() || soft.nlp.z.size() == 0) return false;
@@ -343,9 +374,13 @@ bool hard_from_soft(const Problem& p, RefinementReport& report, const StopReques
   // which costs a solve on a grid about twice as fine (the paper's problem: 80 -> 161 intervals).
   RefineSettings settings = p.refine;
   settings.mesh_rounds = 0;
+  if (progress)
+    progress("the soft optimum breaks the constraint tolerance: solving the hard problem from it on " +
+             std::to_string(ts.intervals) + " intervals");
   StartResult r = solve_hard(p, candidate, ts, soft.nlp.z, settings, &pool, stop, StartKind::kWarm);
+  say_solve(progress, "hard solve from the soft optimum", r);
   r.hard_seconds = 0.0;
-  r = tighten_hard(p, candidate, std::move(r), settings, &pool, stop);
+  r = tighten_hard(p, candidate, std::move(r), settings, &pool, stop, progress);
   r.hard_seconds = seconds_since(t0);
   r.finalist = true;
   r.screen.status = "not_run";

@@ -451,7 +451,7 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
         // Check points where the replay dips, solved again warm (hard_refinement.hpp).
         r.hard_seconds = hard_seconds;
         r.restoration_failures = restoration_failures;
-        r = tighten_hard(problem, from[i], std::move(r), settings, &pool, stop);
+        r = tighten_hard(problem, from[i], std::move(r), settings, &pool, stop, progress);
       }
       r.screen = std::move(report.starts[i].screen);
       r.estimate = report.starts[i].estimate;

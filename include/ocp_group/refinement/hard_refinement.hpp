@@ -56,7 +56,7 @@ Eigen::VectorXd hard_coarse_start(const Problem& problem, const ShootingTranscri
 // `restoration_failures` (may be null) the ones that ended in IPOPT's restoration failure.
 StartResult refine_mesh(const Problem& problem, const StartGuess& candidate, StartResult out,
                         const RefineSettings& settings, WorkerPool* pool, const StopRequest& stop,
-                        int* restoration_failures = nullptr);
+                        int* restoration_failures = nullptr, const RefineProgress& progress = {});
 
 // A verified full-grid hard solve `out`, its mesh refined first (refine_mesh; on a refined mesh a
 // dip becomes a margin at once, without check-point rounds, while margin_rounds > 0), made to keep the constraints in continuous time: while its
@@ -65,7 +65,8 @@ StartResult refine_mesh(const Problem& problem, const StartGuess& candidate, Sta
 // dipping at 16 times; a dip left after them becomes a margin of 1.1× the dip (at most
 // `margin_rounds` more solves). `feasible` then means every verified clearance ≥ −1e-5.
 StartResult tighten_hard(const Problem& problem, const StartGuess& candidate, StartResult out,
-                         const RefineSettings& settings, WorkerPool* pool, const StopRequest& stop);
+                         const RefineSettings& settings, WorkerPool* pool, const StopRequest& stop,
+                         const RefineProgress& progress = {});
 
 }  // namespace ocp_group
 
@@ -75,7 +76,9 @@ namespace ocp_group {
 // `report` breaks the problem's constraint tolerance (and RefineSettings::hard_fallback is on), the
 // hard problem is solved on its grid from its solution, made to keep the constraints in continuous
 // time (tighten_hard), and appended to report.starts; when it keeps them it becomes the winner
-// (report.hard_fallback, report.soft_winner). Returns whether the hard problem was tried.
-bool hard_from_soft(const Problem& problem, RefinementReport& report, const StopRequest& stop = {});
+// (report.hard_fallback, report.soft_winner). Returns whether the hard problem was tried. Each solve
+// is a line of `progress`.
+bool hard_from_soft(const Problem& problem, RefinementReport& report, const StopRequest& stop = {},
+                    const RefineProgress& progress = {});
 
 }  // namespace ocp_group
