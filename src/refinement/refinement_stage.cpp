@@ -208,46 +208,55 @@ std::string seconds_text(double s) {
   return o.str();
 }
 
-}  // namespace
 
-RefinementReport refine_candidates(const Problem& problem, const std::vector<StartGuess>& candidates,
-                                   const RefineSettings& settings, const StopRequest& stop,
-                                   const RefineProgress& progress, TaskRunner* tasks) {
-  ProcessTaskRunner processes(settings.processes);
-  TaskRunner& runner = tasks ? *tasks : processes;
-  const auto start = std::chrono::steady_clock::now();
-  const auto since = [](std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-  };
-  const bool hard = settings.transcription.mode == ConstraintMode::kHard;
-  const int screen_intervals = screening_intervals(problem, settings);
-  const bool screen = screen_intervals < settings.transcription.intervals;
-  RefinementReport report;
-  report.ran = true;
-  report.mode = settings.transcription.mode;
-  report.intervals = settings.transcription.intervals;
-  report.screen_intervals = screen ? screen_intervals : 0;
-  report.processes = runner.workers() / runner.ranks();  // on each rank
-  report.ranks = runner.ranks();
-  const int P = runner.workers();
-  WorkerPool pool(std::max(1, problem.optimizer.resolved_threads()));
-  const auto stopped = [&] { return stop && stop(); };
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// What every step of the stage shares: its inputs, the runner and the thread pool its solves use,
+// the stop and progress hooks, and the report it fills.
+struct StageContext {
+  const Problem& problem;
+  const std::vector<StartGuess>& candidates;
+  const RefineSettings& settings;
+  const StopRequest& stop;
+  const RefineProgress& progress;
+  TaskRunner& runner;
+  WorkerPool& pool;
+  RefinementReport& report;
+  bool hard;            // the full grid's mode is the hard one
+  bool screen;          // the starts are screened on a coarser grid first
+  int count;            // candidates
+  // What a task in a worker process polls: the run's stop, or its parent telling it.
+  StopRequest task_stop = [this] { return stopped() || worker_told_to_stop(); };
+
+  StageContext(const Problem& p, const std::vector<StartGuess>& c, const RefineSettings& s, const StopRequest& st,
+               const RefineProgress& pr, TaskRunner& tr, WorkerPool& wp, RefinementReport& r, bool screened)
+      : problem(p), candidates(c), settings(s), stop(st), progress(pr), runner(tr), pool(wp), report(r),
+        hard(s.transcription.mode == ConstraintMode::kHard), screen(screened), count(static_cast<int>(c.size())) {}
+  StageContext(const StageContext&) = delete;  // task_stop points at this one
+  StageContext& operator=(const StageContext&) = delete;
+
+  bool stopped() const { return stop && stop(); }
   // Every decision of the stage on a stop is the runner's agreement, so that every rank that runs
   // the stage alike (mpi_tasks.hpp) takes it at the same point; a task polls its own stop only.
-  const auto agreed_stop = [&] { return runner.agree_stop(stopped()); };
-  // What a task in a worker process polls: the run's stop, or its parent telling it.
-  const StopRequest task_stop = [&] { return stopped() || worker_told_to_stop(); };
-  const auto say = [&](const std::string& message) {
+  bool agreed_stop() const { return runner.agree_stop(stopped()); }
+  void say(const std::string& message) const {
     if (progress) progress(message);
-  };
-  const int count = static_cast<int>(candidates.size());
+  }
+};
+
+// Every start's entry in the report before any solve, and the order in which they are tried.
+std::vector<int> rank_starts(StageContext& ctx) {
+  RefinementReport& report = ctx.report;
+  const int count = ctx.count;
   report.starts.resize(count);
   for (int i = 0; i < count; ++i) {
     StartResult& r = report.starts[i];
     r.screen.status = r.nlp.status = "not_run";
-    r.screen.route = r.nlp.route = candidates[i].route;
-    r.screen.search_value = r.nlp.search_value = candidates[i].search_value;
-    r.estimate = start_estimate(problem, candidates[i].trajectory);
+    r.screen.route = r.nlp.route = ctx.candidates[i].route;
+    r.screen.search_value = r.nlp.search_value = ctx.candidates[i].search_value;
+    r.estimate = start_estimate(ctx.problem, ctx.candidates[i].trajectory);
   }
   // The most promising first: by each guess's duration and terminal miss (ties keep the
   // candidates' order).
@@ -258,101 +267,130 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
     return std::isnan(eb) ? !std::isnan(ea) : ea < eb;
   });
   for (int r = 0; r < count; ++r) report.starts[ranked[r]].rank = r;
+  return ranked;
+}
 
-  // What the full grid starts from: the screened solution where there is one.
-  std::vector<StartGuess> from = candidates;
+// What the full grid starts from: the screened solution where there is one.
+struct Shortlist {
+  std::vector<StartGuess> from;
   std::vector<int> order;  // the full grid's order of candidates
-  std::vector<std::unique_ptr<ShootingTranscription>> screened_on(count);  // each start's coarse grid
-  if (screen) {
-    const auto screen_start = std::chrono::steady_clock::now();
-    // The soft objective ranks the basins in either mode: its solves are smooth and short, where the
-    // hard mode's active sets cost several times the iterations (measured: 35 against 80 per start).
-    TranscriptionSettings coarse = settings.transcription;
-    coarse.intervals = screen_intervals;
-    coarse.mode = ConstraintMode::kSoft;
-    coarse.margin = 0.0;
-    const auto coarse_for = [&](int i) { return around(coarse, candidates[i].trajectory); };
-    RefineSettings screening = settings;
-    screening.tolerance = std::max(settings.tolerance, 1e-4);  // ranks basins; the full grid converges
-    if (settings.screen_iterations > 0) screening.max_iterations = std::min(settings.max_iterations, settings.screen_iterations);
-    const int limit = settings.screen_limit > 0 ? std::min(settings.screen_limit, count) : count;
-    say("screening " + std::to_string(limit) + " of " + std::to_string(count) + " starts on " +
-        std::to_string(screen_intervals) + " intervals, best estimate first, in " + std::to_string(P) +
-        (runner.ranks() > 1 ? " ranks" : P == 1 ? " process" : " processes"));
-    std::vector<int> failed;
-    report.screening_stop = limit < count ? "the limit of " + std::to_string(limit) + " starts (refine.screen_limit)"
-                                          : "every start screened";
-    for (int r0 = 0, end = 0; r0 < count; r0 = end) {
-      if (agreed_stop()) {
-        report.screening_stop = "interrupted";
-        break;
-      }
-      // Past the limit only while no screened start has converged: one basin at least.
-      if (r0 >= limit && !order.empty()) break;
-      // A round ends at the limit, so that a limit between two rounds' ends is kept.
-      end = std::min({count, r0 + kScreenRound, r0 < limit ? limit : count});
-      const std::vector<int> batch(ranked.begin() + r0, ranked.begin() + end);
-      const auto task = [&](int t, bool forked) {
-        const int i = batch[t];
-        ShootingTranscription tr(problem, coarse_for(i));
-        tr.use_pool(forked ? nullptr : &pool);  // a child has none of the parent's threads
-        const Eigen::VectorXd guess = guess_from_trajectory(tr, candidates[i].trajectory);
-        couple_near(tr, guess);
-        return to_bytes(solve_transcription(tr, guess, screening, task_stop));
-      };
-      const auto done = [&](int t, const ProcessTaskResult& res) {
-        const int i = batch[t];
-        std::ostringstream o;
-        o << "screened " << report.screened + t + 1 << "/" << limit << " " << candidates[i].route << ": ";
-        if (!res.ok) {
-          o << "failed (" << res.error << ")";
-        } else {
-          const NlpSolution s = nlp_solution_from_bytes(res.bytes);
-          o << "J = " << s.J << " (" << s.status << ", " << s.iterations << " iterations, " << seconds_text(s.seconds) << ")";
-        }
-        say(o.str());
-      };
-      const std::vector<ProcessTaskResult> results = runner.run(static_cast<int>(batch.size()), task, stop, done);
-      const bool cut = agreed_stop();  // a failed task is one that was not run when the stage was stopped
-      for (std::size_t t = 0; t < batch.size(); ++t) {
-        const int i = batch[t];
-        NlpSolution& r = report.starts[i].screen;
-        if (results[t].ok) {
-          r = nlp_solution_from_bytes(results[t].bytes);
-        } else {
-          r.status = cut ? "not_run" : "failed";
-          r.message = results[t].error;
-        }
-        r.route = candidates[i].route;
-        r.search_value = candidates[i].search_value;
-        if (r.status == "not_run") continue;
-        ++report.screened;
-        screened_on[i] = std::make_unique<ShootingTranscription>(problem, coarse_for(i));
-        if (usable(r) && r.z.size() == screened_on[i]->variable_count()) {
-          from[i].trajectory = trajectory_of(*screened_on[i], r.z);
-          order.push_back(i);
-        } else {
-          failed.push_back(i);
-        }
-      }
-    }
-    const auto key = [&](int i) { return report.starts[i].screen.J; };
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
-    order.insert(order.end(), failed.begin(), failed.end());  // from their own guesses, as a last resort
-    report.screen_seconds = since(screen_start);
-    say("screening done: " + std::to_string(report.screened) + " of " + std::to_string(count) + " starts (" +
-        report.screening_stop + ") in " + seconds_text(report.screen_seconds));
-  } else {
-    order = ranked;
-  }
+  std::vector<std::unique_ptr<ShootingTranscription>> screened_on;  // each start's coarse grid
+};
 
-  const auto converge_start = std::chrono::steady_clock::now();
-  const double best_screened = screen && !order.empty() && usable(report.starts[order[0]].screen)
-                                   ? report.starts[order[0]].screen.J
-                                   : std::numeric_limits<double>::infinity();
-  const auto within_gap = [&](const NlpSolution& sc) {
-    return usable(sc) && sc.J <= best_screened * (1.0 + settings.finalist_gap);
+// The screening's solves: their grid, their solver settings and how many starts they take.
+struct Screening {
+  TranscriptionSettings coarse;
+  RefineSettings settings;
+  int limit = 0;
+  TranscriptionSettings coarse_for(const StageContext& ctx, int i) const {
+    return around(coarse, ctx.candidates[i].trajectory);
+  }
+};
+
+Screening screening_of(const StageContext& ctx, int screen_intervals) {
+  const RefineSettings& settings = ctx.settings;
+  Screening sc;
+  // The soft objective ranks the basins in either mode: its solves are smooth and short, where the
+  // hard mode's active sets cost several times the iterations (measured: 35 against 80 per start).
+  sc.coarse = settings.transcription;
+  sc.coarse.intervals = screen_intervals;
+  sc.coarse.mode = ConstraintMode::kSoft;
+  sc.coarse.margin = 0.0;
+  sc.settings = settings;
+  sc.settings.tolerance = std::max(settings.tolerance, 1e-4);  // ranks basins; the full grid converges
+  if (settings.screen_iterations > 0) sc.settings.max_iterations = std::min(settings.max_iterations, settings.screen_iterations);
+  sc.limit = settings.screen_limit > 0 ? std::min(settings.screen_limit, ctx.count) : ctx.count;
+  return sc;
+}
+
+// One round of the screening: the starts of `batch` solved on the coarse grid and recorded; the
+// usable ones join the full grid's order, the others `failed`.
+void screen_round(StageContext& ctx, const Screening& sc, const std::vector<int>& batch, Shortlist& list,
+                  std::vector<int>& failed) {
+  RefinementReport& report = ctx.report;
+  const auto task = [&](int t, bool forked) {
+    const int i = batch[t];
+    ShootingTranscription tr(ctx.problem, sc.coarse_for(ctx, i));
+    tr.use_pool(forked ? nullptr : &ctx.pool);  // a child has none of the parent's threads
+    const Eigen::VectorXd guess = guess_from_trajectory(tr, ctx.candidates[i].trajectory);
+    couple_near(tr, guess);
+    return to_bytes(solve_transcription(tr, guess, sc.settings, ctx.task_stop));
   };
+  const auto done = [&](int t, const ProcessTaskResult& res) {
+    const int i = batch[t];
+    std::ostringstream o;
+    o << "screened " << report.screened + t + 1 << "/" << sc.limit << " " << ctx.candidates[i].route << ": ";
+    if (!res.ok) {
+      o << "failed (" << res.error << ")";
+    } else {
+      const NlpSolution s = nlp_solution_from_bytes(res.bytes);
+      o << "J = " << s.J << " (" << s.status << ", " << s.iterations << " iterations, " << seconds_text(s.seconds) << ")";
+    }
+    ctx.say(o.str());
+  };
+  const std::vector<ProcessTaskResult> results = ctx.runner.run(static_cast<int>(batch.size()), task, ctx.stop, done);
+  const bool cut = ctx.agreed_stop();  // a failed task is one that was not run when the stage was stopped
+  for (std::size_t t = 0; t < batch.size(); ++t) {
+    const int i = batch[t];
+    NlpSolution& r = report.starts[i].screen;
+    if (results[t].ok) {
+      r = nlp_solution_from_bytes(results[t].bytes);
+    } else {
+      r.status = cut ? "not_run" : "failed";
+      r.message = results[t].error;
+    }
+    r.route = ctx.candidates[i].route;
+    r.search_value = ctx.candidates[i].search_value;
+    if (r.status == "not_run") continue;
+    ++report.screened;
+    list.screened_on[i] = std::make_unique<ShootingTranscription>(ctx.problem, sc.coarse_for(ctx, i));
+    if (usable(r) && r.z.size() == list.screened_on[i]->variable_count()) {
+      list.from[i].trajectory = trajectory_of(*list.screened_on[i], r.z);
+      list.order.push_back(i);
+    } else {
+      failed.push_back(i);
+    }
+  }
+}
+
+// The screening: the starts in `ranked` order on the coarse grid, a round at a time, up to the
+// limit; the full grid's order becomes the usable ones by screened J, then the failed ones.
+void screen_starts(StageContext& ctx, const std::vector<int>& ranked, int screen_intervals, Shortlist& list) {
+  RefinementReport& report = ctx.report;
+  const int count = ctx.count, P = ctx.runner.workers();
+  const auto screen_start = std::chrono::steady_clock::now();
+  const Screening sc = screening_of(ctx, screen_intervals);
+  const int limit = sc.limit;
+  ctx.say("screening " + std::to_string(limit) + " of " + std::to_string(count) + " starts on " +
+          std::to_string(screen_intervals) + " intervals, best estimate first, in " + std::to_string(P) +
+          (ctx.runner.ranks() > 1 ? " ranks" : P == 1 ? " process" : " processes"));
+  std::vector<int> failed;
+  report.screening_stop = limit < count ? "the limit of " + std::to_string(limit) + " starts (refine.screen_limit)"
+                                        : "every start screened";
+  for (int r0 = 0, end = 0; r0 < count; r0 = end) {
+    if (ctx.agreed_stop()) {
+      report.screening_stop = "interrupted";
+      break;
+    }
+    // Past the limit only while no screened start has converged: one basin at least.
+    if (r0 >= limit && !list.order.empty()) break;
+    // A round ends at the limit, so that a limit between two rounds' ends is kept.
+    end = std::min({count, r0 + kScreenRound, r0 < limit ? limit : count});
+    screen_round(ctx, sc, std::vector<int>(ranked.begin() + r0, ranked.begin() + end), list, failed);
+  }
+  const auto key = [&](int i) { return report.starts[i].screen.J; };
+  std::stable_sort(list.order.begin(), list.order.end(), [&](int a, int b) { return key(a) < key(b); });
+  list.order.insert(list.order.end(), failed.begin(), failed.end());  // from their own guesses, as a last resort
+  report.screen_seconds = seconds_since(screen_start);
+  ctx.say("screening done: " + std::to_string(report.screened) + " of " + std::to_string(count) + " starts (" +
+          report.screening_stop + ") in " + seconds_text(report.screen_seconds));
+}
+
+// What the full-grid solves so far showed, as the lead caller saw it, and where they stand in the
+// full grid's order.
+struct Finalists {
+  double best_screened = std::numeric_limits<double>::infinity();
+  double gap = 0.0;  // RefineSettings::finalist_gap
   int feasible_count = 0;
   // A converged start that reaches the targets is a local optimum of the problem asked for, even
   // when (soft) its penalties cut a corner beyond the tolerance.
@@ -365,130 +403,212 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
   // screening's order do too (field_08_1: 6 solves for 2 that kept the constraints, the winner the
   // first), and the hard fallback (hard_refinement.hpp) is the way to a trajectory that keeps them.
   int solved = 0;
+  bool within_gap(const NlpSolution& sc) const { return usable(sc) && sc.J <= best_screened * (1.0 + gap); }
+};
+
+// Starts converged together, and their route classes (empty: not screened usably).
+struct Batch {
+  std::vector<int> starts;
+  std::vector<std::string> routes;
+};
+
+// The next batch: the best screened start not yet tried, with the next ones within the gap, up to
+// `want` of them.
+Batch choose_batch(const StageContext& ctx, const Shortlist& list, Finalists& f, int want) {
+  Batch batch;
+  while (f.pos < list.order.size() && static_cast<int>(batch.starts.size()) < want) {
+    const int i = list.order[f.pos];
+    const NlpSolution& sc = ctx.report.starts[i].screen;
+    if (ctx.screen && !batch.starts.empty() && !f.within_gap(sc)) break;
+    ++f.pos;
+    // Two starts that screened into one route class converge to one local optimum, and two whose
+    // screened values tie to 0.1 % are, in practice, mirror images of one optimum (the paper's
+    // layout is point-symmetric; the 16-robot circle's keep-left and keep-right screened 3e-4
+    // apart and converged 8e-6 apart, 230 full-grid iterations each): one is enough.
+    const std::string route = usable(sc) ? route_class(ctx.problem.group, list.from[i].trajectory) : std::string();
+    const auto tie = [&](double v) { return std::abs(v - sc.J) <= kMirrorTie * std::abs(v); };
+    if (usable(sc) && (f.feasible_routes.count(route) || std::count(batch.routes.begin(), batch.routes.end(), route)))
+      continue;
+    bool tied = std::any_of(f.feasible_screened.begin(), f.feasible_screened.end(), tie);
+    for (int b : batch.starts) tied = tied || tie(ctx.report.starts[b].screen.J);
+    if (usable(sc) && tied) continue;
+    batch.starts.push_back(i);
+    batch.routes.push_back(route);
+  }
+  return batch;
+}
+
+// A finalist's full-grid solve: warm from its screened solution (in hard mode first solved hard on
+// the coarse grid), else cold from its own guess. Its bytes: the solution, then the hard coarse
+// solve's cost.
+std::string converge_task(const StageContext& ctx, const Shortlist& list, int i, bool forked) {
+  const RefineSettings& settings = ctx.settings;
+  WorkerPool* use = forked ? nullptr : &ctx.pool;
+  const NlpSolution& screened = ctx.report.starts[i].screen;
+  TranscriptionSettings ts = around(settings.transcription, list.from[i].trajectory);
+  WarmStart warm;  // empty: cold, from the candidate's trajectory
+  double hard_seconds = 0.0;
+  int restoration_failures = 0;
+  if (usable(screened)) {
+    const ShootingTranscription& coarse = *list.screened_on[i];
+    Eigen::VectorXd zc = screened.z;
+    if (ctx.hard) zc = hard_coarse_start(ctx.problem, coarse, zc, settings, use, ctx.task_stop, &hard_seconds, &restoration_failures);
+    warm = [&coarse, zc](const ShootingTranscription& fine) { return prolong(coarse, zc, fine); };
+  }
+  ByteWriter w;  // the full grid's solution, then the hard coarse solve's cost
+  w.put(to_bytes(solve_nlp(ctx.problem, list.from[i], ts, warm, settings, use, ctx.task_stop)));
+  w.put(hard_seconds).put(static_cast<long long>(restoration_failures));
+  return w.take();
+}
+
+// Start i's entry from its full-grid solve (converge_task's bytes): replayed, and in hard mode
+// tightened where the replay dips.
+void record_finalist(StageContext& ctx, const Shortlist& list, int i, const std::string& bytes) {
+  RefinementReport& report = ctx.report;
+  ByteReader in(bytes);
+  NlpSolution nlp = nlp_solution_from_bytes(in.text());
+  const double hard_seconds = in.real();
+  const int restoration_failures = static_cast<int>(in.integer());
+  TranscriptionSettings ts = around(ctx.settings.transcription, list.from[i].trajectory);
+  ts.margin = nlp.margin;
+  StartResult r = verified(ctx.problem, ts, std::move(nlp));
+  if (ctx.hard) {
+    // Check points where the replay dips, solved again warm (hard_refinement.hpp).
+    r.hard_seconds = hard_seconds;
+    r.restoration_failures = restoration_failures;
+    r = tighten_hard(ctx.problem, list.from[i], std::move(r), ctx.settings, &ctx.pool, ctx.stop);
+  }
+  r.screen = std::move(report.starts[i].screen);
+  r.estimate = report.starts[i].estimate;
+  r.rank = report.starts[i].rank;
+  r.finalist = true;
+  report.starts[i] = std::move(r);
+}
+
+// The batch's starts converged on the full grid, verified and recorded.
+void converge_batch(StageContext& ctx, const Shortlist& list, const std::vector<int>& batch) {
+  const auto task = [&](int t, bool forked) { return converge_task(ctx, list, batch[t], forked); };
+  const auto done = [&](int t, const ProcessTaskResult& res) {
+    std::ostringstream o;
+    o << "converged " << ctx.candidates[batch[t]].route << " on " << ctx.settings.transcription.intervals << " intervals: ";
+    if (!res.ok) {
+      o << "failed (" << res.error << ")";
+    } else {
+      ByteReader in(res.bytes);
+      const NlpSolution s = nlp_solution_from_bytes(in.text());
+      o << "J = " << s.J << ", t_f = " << s.t_f << " (" << s.status << ", " << s.iterations << " iterations, "
+        << seconds_text(s.seconds) << ")";
+    }
+    ctx.say(o.str());
+  };
+  const std::vector<ProcessTaskResult> results = ctx.runner.run(static_cast<int>(batch.size()), task, ctx.stop, done);
+  const bool cut = ctx.agreed_stop();
+  for (std::size_t t = 0; t < batch.size(); ++t) {
+    const int i = batch[t];
+    if (!results[t].ok) {
+      ctx.report.starts[i].nlp.status = cut ? "not_run" : "failed";
+      ctx.report.starts[i].nlp.message = results[t].error;
+      continue;
+    }
+    record_finalist(ctx, list, i, results[t].bytes);
+  }
+}
+
+// What comes next follows the lead caller's finalists: a replay or a hard follow-up solve may
+// end otherwise on another rank (IPOPT's time limit met on one rank only).
+void follow_lead(StageContext& ctx, const Batch& batch, Finalists& f) {
+  ByteWriter mine;
+  for (int i : batch.starts)
+    mine.put(static_cast<long long>(ctx.report.starts[i].reached)).put(static_cast<long long>(ctx.report.starts[i].feasible));
+  const std::string lead = ctx.runner.lead(mine.take());
+  ByteReader lead_in(lead);
+  for (std::size_t t = 0; t < batch.starts.size(); ++t) {
+    const bool reached = lead_in.integer() != 0, feasible = lead_in.integer() != 0;
+    f.any_reached = f.any_reached || reached;
+    f.feasible_count += feasible;
+    if (feasible && !batch.routes[t].empty()) {
+      f.feasible_routes.insert(batch.routes[t]);
+      f.feasible_screened.push_back(ctx.report.starts[batch.starts[t]].screen.J);
+    }
+  }
+}
+
+// The full grid: the shortlist's starts converged batch by batch until enough are feasible.
+void converge_finalists(StageContext& ctx, const Shortlist& list) {
+  const RefineSettings& settings = ctx.settings;
+  RefinementReport& report = ctx.report;
+  const auto converge_start = std::chrono::steady_clock::now();
+  Finalists f;
+  f.best_screened = ctx.screen && !list.order.empty() && usable(report.starts[list.order[0]].screen)
+                        ? report.starts[list.order[0]].screen.J
+                        : std::numeric_limits<double>::infinity();
+  f.gap = settings.finalist_gap;
   // Finalists go in batches chosen from the screening alone (so that which starts are converged
   // does not depend on how many processes converge them): the best screened start not yet tried,
   // with the next ones within the gap, up to the feasible finalists still wanted.
   // The stop is agreed on every pass, the last one too, so that every rank takes part in each
   // agreement whatever this pass would decide.
-  while (!agreed_stop() && pos < order.size()) {
-    if (screen && any_reached &&
-        (feasible_count >= settings.finalists || solved >= 2 * settings.finalists ||
-         !within_gap(report.starts[order[pos]].screen)))
+  while (!ctx.agreed_stop() && f.pos < list.order.size()) {
+    if (ctx.screen && f.any_reached &&
+        (f.feasible_count >= settings.finalists || f.solved >= 2 * settings.finalists ||
+         !f.within_gap(report.starts[list.order[f.pos]].screen)))
       break;
-    const int want = screen ? std::max(1, settings.finalists - feasible_count) : P;
-    std::vector<int> batch;
-    std::vector<std::string> batch_routes;
-    while (pos < order.size() && static_cast<int>(batch.size()) < want) {
-      const int i = order[pos];
-      const NlpSolution& sc = report.starts[i].screen;
-      if (screen && !batch.empty() && !within_gap(sc)) break;
-      ++pos;
-      // Two starts that screened into one route class converge to one local optimum, and two whose
-      // screened values tie to 0.1 % are, in practice, mirror images of one optimum (the paper's
-      // layout is point-symmetric; the 16-robot circle's keep-left and keep-right screened 3e-4
-      // apart and converged 8e-6 apart, 230 full-grid iterations each): one is enough.
-      const std::string route = usable(sc) ? route_class(problem.group, from[i].trajectory) : std::string();
-      const auto tie = [&](double v) { return std::abs(v - sc.J) <= kMirrorTie * std::abs(v); };
-      if (usable(sc) && (feasible_routes.count(route) || std::count(batch_routes.begin(), batch_routes.end(), route)))
-        continue;
-      bool tied = std::any_of(feasible_screened.begin(), feasible_screened.end(), tie);
-      for (int b : batch) tied = tied || tie(report.starts[b].screen.J);
-      if (usable(sc) && tied) continue;
-      batch.push_back(i);
-      batch_routes.push_back(route);
-    }
-    if (batch.empty()) break;
-    solved += static_cast<int>(batch.size());
-    const auto task = [&](int t, bool forked) {
-      const int i = batch[t];
-      WorkerPool* use = forked ? nullptr : &pool;
-      const NlpSolution& screened = report.starts[i].screen;
-      TranscriptionSettings ts = around(settings.transcription, from[i].trajectory);
-      WarmStart warm;  // empty: cold, from the candidate's trajectory
-      double hard_seconds = 0.0;
-      int restoration_failures = 0;
-      if (usable(screened)) {
-        const ShootingTranscription& coarse = *screened_on[i];
-        Eigen::VectorXd zc = screened.z;
-        if (hard) zc = hard_coarse_start(problem, coarse, zc, settings, use, task_stop, &hard_seconds, &restoration_failures);
-        warm = [&coarse, zc](const ShootingTranscription& fine) { return prolong(coarse, zc, fine); };
-      }
-      ByteWriter w;  // the full grid's solution, then the hard coarse solve's cost
-      w.put(to_bytes(solve_nlp(problem, from[i], ts, warm, settings, use, task_stop)));
-      w.put(hard_seconds).put(static_cast<long long>(restoration_failures));
-      return w.take();
-    };
-    const auto done = [&](int t, const ProcessTaskResult& res) {
-      std::ostringstream o;
-      o << "converged " << candidates[batch[t]].route << " on " << settings.transcription.intervals << " intervals: ";
-      if (!res.ok) {
-        o << "failed (" << res.error << ")";
-      } else {
-        ByteReader in(res.bytes);
-        const NlpSolution s = nlp_solution_from_bytes(in.text());
-        o << "J = " << s.J << ", t_f = " << s.t_f << " (" << s.status << ", " << s.iterations << " iterations, "
-          << seconds_text(s.seconds) << ")";
-      }
-      say(o.str());
-    };
-    const std::vector<ProcessTaskResult> results = runner.run(static_cast<int>(batch.size()), task, stop, done);
-    const bool cut = agreed_stop();
-    for (std::size_t t = 0; t < batch.size(); ++t) {
-      const int i = batch[t];
-      if (!results[t].ok) {
-        report.starts[i].nlp.status = cut ? "not_run" : "failed";
-        report.starts[i].nlp.message = results[t].error;
-        continue;
-      }
-      ByteReader in(results[t].bytes);
-      NlpSolution nlp = nlp_solution_from_bytes(in.text());
-      const double hard_seconds = in.real();
-      const int restoration_failures = static_cast<int>(in.integer());
-      TranscriptionSettings ts = around(settings.transcription, from[i].trajectory);
-      ts.margin = nlp.margin;
-      StartResult r = verified(problem, ts, std::move(nlp));
-      if (hard) {
-        // Check points where the replay dips, solved again warm (hard_refinement.hpp).
-        r.hard_seconds = hard_seconds;
-        r.restoration_failures = restoration_failures;
-        r = tighten_hard(problem, from[i], std::move(r), settings, &pool, stop);
-      }
-      r.screen = std::move(report.starts[i].screen);
-      r.estimate = report.starts[i].estimate;
-      r.rank = report.starts[i].rank;
-      r.finalist = true;
-      report.starts[i] = std::move(r);
-    }
-    // What comes next follows the lead caller's finalists: a replay or a hard follow-up solve may
-    // end otherwise on another rank (IPOPT's time limit met on one rank only).
-    ByteWriter mine;
-    for (int i : batch)
-      mine.put(static_cast<long long>(report.starts[i].reached)).put(static_cast<long long>(report.starts[i].feasible));
-    const std::string lead = runner.lead(mine.take());
-    ByteReader lead_in(lead);
-    for (std::size_t t = 0; t < batch.size(); ++t) {
-      const bool reached = lead_in.integer() != 0, feasible = lead_in.integer() != 0;
-      any_reached = any_reached || reached;
-      feasible_count += feasible;
-      if (feasible && !batch_routes[t].empty()) {
-        feasible_routes.insert(batch_routes[t]);
-        feasible_screened.push_back(report.starts[batch[t]].screen.J);
-      }
-    }
+    const int want = ctx.screen ? std::max(1, settings.finalists - f.feasible_count) : ctx.runner.workers();
+    const Batch batch = choose_batch(ctx, list, f, want);
+    if (batch.starts.empty()) break;
+    f.solved += static_cast<int>(batch.starts.size());
+    converge_batch(ctx, list, batch.starts);
+    follow_lead(ctx, batch, f);
   }
-  report.converge_seconds = since(converge_start);
-  // The best feasible finalist; failing that, the best that reached the targets (its status will
-  // say which constraint it violates): both are better answers than the search's.
-  const auto verified_key = [&](const StartResult& r) { return hard ? r.verification.t_f : r.verification.J; };
+  report.converge_seconds = seconds_since(converge_start);
+}
+
+// The best feasible finalist; failing that, the best that reached the targets (its status will
+// say which constraint it violates): both are better answers than the search's.
+int pick_winner(const StageContext& ctx) {
+  const RefinementReport& report = ctx.report;
+  const auto verified_key = [&](const StartResult& r) { return ctx.hard ? r.verification.t_f : r.verification.J; };
+  int winner = -1;
   for (bool need_feasible : {true, false}) {
-    for (int i = 0; i < count; ++i) {
+    for (int i = 0; i < ctx.count; ++i) {
       const StartResult& s = report.starts[i];
       if (!s.finalist || !(need_feasible ? s.feasible : s.reached)) continue;
-      if (report.winner < 0 || verified_key(s) < verified_key(report.starts[report.winner])) report.winner = i;
+      if (winner < 0 || verified_key(s) < verified_key(report.starts[winner])) winner = i;
     }
-    if (report.winner >= 0) break;
+    if (winner >= 0) break;
   }
-  report.seconds = since(start);
+  return winner;
+}
+
+}  // namespace
+
+RefinementReport refine_candidates(const Problem& problem, const std::vector<StartGuess>& candidates,
+                                   const RefineSettings& settings, const StopRequest& stop,
+                                   const RefineProgress& progress, TaskRunner* tasks) {
+  ProcessTaskRunner processes(settings.processes);
+  TaskRunner& runner = tasks ? *tasks : processes;
+  const auto start = std::chrono::steady_clock::now();
+  const int screen_intervals = screening_intervals(problem, settings);
+  const bool screen = screen_intervals < settings.transcription.intervals;
+  RefinementReport report;
+  report.ran = true;
+  report.mode = settings.transcription.mode;
+  report.intervals = settings.transcription.intervals;
+  report.screen_intervals = screen ? screen_intervals : 0;
+  report.processes = runner.workers() / runner.ranks();  // on each rank
+  report.ranks = runner.ranks();
+  WorkerPool pool(std::max(1, problem.optimizer.resolved_threads()));
+  StageContext ctx(problem, candidates, settings, stop, progress, runner, pool, report, screen);
+  const std::vector<int> ranked = rank_starts(ctx);
+  // What the full grid starts from: the screened solution where there is one.
+  Shortlist list{candidates, {}, std::vector<std::unique_ptr<ShootingTranscription>>(ctx.count)};
+  if (screen)
+    screen_starts(ctx, ranked, screen_intervals, list);
+  else
+    list.order = ranked;
+  converge_finalists(ctx, list);
+  report.winner = pick_winner(ctx);
+  report.seconds = seconds_since(start);
   return report;
 }
 
