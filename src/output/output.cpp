@@ -255,6 +255,76 @@ void emit_evaluation_fields(YAML::Emitter& e, double t_f, double J, double F, do
   e << YAML::Key << "P_chi" << YAML::Value << p_chi;
 }
 
+// The hard mode's refinement keys (also a soft run's that fell back to the hard problem): the
+// fallback, the hard solves' cost and the winner's final grid.
+void emit_refinement_hard(YAML::Emitter& e, const RefinementReport& r) {
+  if (r.hard_fallback) {
+    // The default run went on from the soft winner, which broke the tolerance, to the hard problem.
+    e << YAML::Key << "hard_fallback" << YAML::Value << true;
+    e << YAML::Key << "soft_winner" << YAML::Value << r.soft_winner;
+  }
+  // The hard stage's cost: the hard solves of every finalist (coarse, full grid, check-point rounds).
+  double hard_seconds = 0.0;
+  int failures = 0;
+  for (const StartResult& st : r.starts) {
+    hard_seconds += st.hard_seconds;
+    failures += st.restoration_failures;
+  }
+  e << YAML::Key << "hard_seconds" << YAML::Value << hard_seconds;
+  e << YAML::Key << "restoration_failures" << YAML::Value << failures;
+  if (r.winner >= 0 && r.starts[r.winner].transcription.mode == ConstraintMode::kHard) {
+    // The winner's grid after the mesh refinement (refine.mesh_rounds), and its rounds.
+    const StartResult& w = r.starts[r.winner];
+    e << YAML::Key << "final_intervals" << YAML::Value << w.transcription.intervals;
+    e << YAML::Key << "mesh_rounds" << YAML::Value << w.mesh_rounds;
+  }
+}
+
+// One start's entry of the refinement block: its route and rank, its screening, and as a finalist
+// its full-grid solve and replay.
+void emit_refinement_start(YAML::Emitter& e, const RefinementReport& r, const StartResult& st) {
+  e << YAML::Flow << YAML::BeginMap;
+  e << YAML::Key << "route" << YAML::Value << st.nlp.route;
+  e << YAML::Key << "J_before" << YAML::Value << st.nlp.search_value;
+  e << YAML::Key << "estimate" << YAML::Value;
+  number(e, st.estimate);
+  e << YAML::Key << "rank" << YAML::Value << st.rank;
+  if (r.screen_intervals > 0) {
+    e << YAML::Key << "screen_status" << YAML::Value << st.screen.status;
+    e << YAML::Key << "screen_iterations" << YAML::Value << st.screen.iterations;
+    e << YAML::Key << "screen_seconds" << YAML::Value << st.screen.seconds;
+    e << YAML::Key << "screen_J" << YAML::Value << st.screen.J;
+    e << YAML::Key << "screen_t_f" << YAML::Value << st.screen.t_f;
+    e << YAML::Key << "finalist" << YAML::Value << st.finalist;
+  }
+  if (st.finalist) {
+    e << YAML::Key << "status" << YAML::Value << st.nlp.status;
+    e << YAML::Key << "iterations" << YAML::Value << st.nlp.iterations;
+    e << YAML::Key << "seconds" << YAML::Value << st.nlp.seconds;
+    e << YAML::Key << "J" << YAML::Value << st.nlp.J;
+    e << YAML::Key << "t_f" << YAML::Value << st.nlp.t_f;
+    e << YAML::Key << "verified_J" << YAML::Value << st.verification.J;
+    e << YAML::Key << "verified_t_f" << YAML::Value << st.verification.t_f;
+    e << YAML::Key << "verified_terminal_error" << YAML::Value << st.verification.terminal_error;
+    e << YAML::Key << "min_obstacle_clearance" << YAML::Value;
+    number(e, st.verification.min_obstacle_clearance);
+    e << YAML::Key << "min_robot_distance" << YAML::Value;
+    number(e, st.verification.min_robot_distance);
+    if (st.transcription.mode == ConstraintMode::kHard) {
+      e << YAML::Key << "margin" << YAML::Value << st.nlp.margin;
+      e << YAML::Key << "check_points" << YAML::Value << st.check_points;
+      e << YAML::Key << "hard_rounds" << YAML::Value << st.hard_rounds;
+      e << YAML::Key << "intervals" << YAML::Value << st.transcription.intervals;
+      e << YAML::Key << "mesh_rounds" << YAML::Value << st.mesh_rounds;
+      e << YAML::Key << "mesh_seconds" << YAML::Value << st.mesh_seconds;
+      e << YAML::Key << "hard_seconds" << YAML::Value << st.hard_seconds;
+      e << YAML::Key << "restoration_failures" << YAML::Value << st.restoration_failures;
+    }
+    e << YAML::Key << "feasible" << YAML::Value << st.feasible;
+  }
+  e << YAML::EndMap;
+}
+
 // The refinement block: what each start did, before and after, and which one won.
 void emit_refinement(YAML::Emitter& e, const Solution& s) {
   const RefinementReport& r = s.refinement;
@@ -277,71 +347,9 @@ void emit_refinement(YAML::Emitter& e, const Solution& s) {
     e << YAML::Key << "screen_seconds" << YAML::Value << r.screen_seconds;
   }
   e << YAML::Key << "converge_seconds" << YAML::Value << r.converge_seconds;
-  if (r.mode == ConstraintMode::kHard || r.hard_fallback) {
-    if (r.hard_fallback) {
-      // The default run went on from the soft winner, which broke the tolerance, to the hard problem.
-      e << YAML::Key << "hard_fallback" << YAML::Value << true;
-      e << YAML::Key << "soft_winner" << YAML::Value << r.soft_winner;
-    }
-    // The hard stage's cost: the hard solves of every finalist (coarse, full grid, check-point rounds).
-    double hard_seconds = 0.0;
-    int failures = 0;
-    for (const StartResult& st : r.starts) {
-      hard_seconds += st.hard_seconds;
-      failures += st.restoration_failures;
-    }
-    e << YAML::Key << "hard_seconds" << YAML::Value << hard_seconds;
-    e << YAML::Key << "restoration_failures" << YAML::Value << failures;
-    if (r.winner >= 0 && r.starts[r.winner].transcription.mode == ConstraintMode::kHard) {
-      // The winner's grid after the mesh refinement (refine.mesh_rounds), and its rounds.
-      const StartResult& w = r.starts[r.winner];
-      e << YAML::Key << "final_intervals" << YAML::Value << w.transcription.intervals;
-      e << YAML::Key << "mesh_rounds" << YAML::Value << w.mesh_rounds;
-    }
-  }
+  if (r.mode == ConstraintMode::kHard || r.hard_fallback) emit_refinement_hard(e, r);
   e << YAML::Key << "starts" << YAML::Value << YAML::BeginSeq;
-  for (const StartResult& st : r.starts) {
-    e << YAML::Flow << YAML::BeginMap;
-    e << YAML::Key << "route" << YAML::Value << st.nlp.route;
-    e << YAML::Key << "J_before" << YAML::Value << st.nlp.search_value;
-    e << YAML::Key << "estimate" << YAML::Value;
-    number(e, st.estimate);
-    e << YAML::Key << "rank" << YAML::Value << st.rank;
-    if (r.screen_intervals > 0) {
-      e << YAML::Key << "screen_status" << YAML::Value << st.screen.status;
-      e << YAML::Key << "screen_iterations" << YAML::Value << st.screen.iterations;
-      e << YAML::Key << "screen_seconds" << YAML::Value << st.screen.seconds;
-      e << YAML::Key << "screen_J" << YAML::Value << st.screen.J;
-      e << YAML::Key << "screen_t_f" << YAML::Value << st.screen.t_f;
-      e << YAML::Key << "finalist" << YAML::Value << st.finalist;
-    }
-    if (st.finalist) {
-      e << YAML::Key << "status" << YAML::Value << st.nlp.status;
-      e << YAML::Key << "iterations" << YAML::Value << st.nlp.iterations;
-      e << YAML::Key << "seconds" << YAML::Value << st.nlp.seconds;
-      e << YAML::Key << "J" << YAML::Value << st.nlp.J;
-      e << YAML::Key << "t_f" << YAML::Value << st.nlp.t_f;
-      e << YAML::Key << "verified_J" << YAML::Value << st.verification.J;
-      e << YAML::Key << "verified_t_f" << YAML::Value << st.verification.t_f;
-      e << YAML::Key << "verified_terminal_error" << YAML::Value << st.verification.terminal_error;
-      e << YAML::Key << "min_obstacle_clearance" << YAML::Value;
-      number(e, st.verification.min_obstacle_clearance);
-      e << YAML::Key << "min_robot_distance" << YAML::Value;
-      number(e, st.verification.min_robot_distance);
-      if (st.transcription.mode == ConstraintMode::kHard) {
-        e << YAML::Key << "margin" << YAML::Value << st.nlp.margin;
-        e << YAML::Key << "check_points" << YAML::Value << st.check_points;
-        e << YAML::Key << "hard_rounds" << YAML::Value << st.hard_rounds;
-        e << YAML::Key << "intervals" << YAML::Value << st.transcription.intervals;
-        e << YAML::Key << "mesh_rounds" << YAML::Value << st.mesh_rounds;
-        e << YAML::Key << "mesh_seconds" << YAML::Value << st.mesh_seconds;
-        e << YAML::Key << "hard_seconds" << YAML::Value << st.hard_seconds;
-        e << YAML::Key << "restoration_failures" << YAML::Value << st.restoration_failures;
-      }
-      e << YAML::Key << "feasible" << YAML::Value << st.feasible;
-    }
-    e << YAML::EndMap;
-  }
+  for (const StartResult& st : r.starts) emit_refinement_start(e, r, st);
   e << YAML::EndSeq;
   e << YAML::EndMap;
 }
