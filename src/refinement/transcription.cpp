@@ -133,6 +133,47 @@ void ShootingTranscription::bounds(Eigen::VectorXd& zl, Eigen::VectorXd& zu, Eig
   gu.tail(inequality_count()).setConstant(inf);
 }
 
+namespace {
+
+// Stage s's states ξ_s = x + c_s·h·k_{s−1} of every robot (and their sensitivities), gathered into
+// the group state the stage's penalty is evaluated at.
+void stage_states(const Group& g, StageBuffers& buf, int s, double c, double h, double dh, bool sens) {
+  for (int j = 0; j < g.robot_count(); ++j) {
+    RobotSensitivity& st = buf.stage[j];
+    st.x = buf.cur[j].x;
+    if (sens) st.D = buf.cur[j].D;
+    if (s > 0) {
+      st.x += c * h * buf.k_prev[j];
+      if (sens) {
+        st.D += c * h * buf.dk_prev[j];
+        st.D.col(st.D.cols() - 1) += c * dh * buf.k_prev[j];
+      }
+    }
+    buf.group_state.segment(g.state_offset(j), st.x.size()) = st.x;
+  }
+}
+
+// Stage derivatives k_s = f(ξ_s, u) and their sensitivities A dξ + B du, robot by robot, added to
+// the substep's sums with RK4's weight w; u_k: the interval's controls U_k.
+void stage_derivatives(const Group& g, const double* u_k, StageBuffers& buf, double w, bool sens) {
+  for (int j = 0; j < g.robot_count(); ++j) {
+    const RobotModel& model = *g.robot(j).model;
+    const int nj = model.state_size(), mj = model.control_size();
+    const double* u = u_k + g.control_offset(j);
+    buf.k_prev[j].resize(nj);
+    model.dynamics(buf.stage[j].x.data(), u, buf.k_prev[j].data());
+    if (sens) {
+      model.jacobians(buf.stage[j].x.data(), u, buf.A, buf.B);
+      buf.dk_prev[j].noalias() = buf.A * buf.stage[j].D;
+      buf.dk_prev[j].middleCols(nj, mj) += buf.B;
+    }
+    buf.k_sum[j] += w * buf.k_prev[j];
+    if (sens) buf.dk_sum[j] += w * buf.dk_prev[j];
+  }
+}
+
+}  // namespace
+
 void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, StageBuffers& buf, bool sens) const {
   const Group& g = problem_.group;
   const int R = g.robot_count(), S = settings_.substeps;
@@ -159,19 +200,7 @@ void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, 
     }
     for (int s = 0; s < 4; ++s) {
       // Stage states of every robot, then the penalty at the stage (it couples the robots).
-      for (int j = 0; j < R; ++j) {
-        RobotSensitivity& st = buf.stage[j];
-        st.x = buf.cur[j].x;
-        if (sens) st.D = buf.cur[j].D;
-        if (s > 0) {
-          st.x += stage_c[s] * h * buf.k_prev[j];
-          if (sens) {
-            st.D += stage_c[s] * h * buf.dk_prev[j];
-            st.D.col(st.D.cols() - 1) += stage_c[s] * dh * buf.k_prev[j];
-          }
-        }
-        buf.group_state.segment(g.state_offset(j), st.x.size()) = st.x;
-      }
+      stage_states(g, buf, s, stage_c[s], h, dh, sens);
       double obs = 0.0, col = 0.0;
       buf.penalty_grad.setZero(n_);
       g.penalties(buf.group_state.data(), a, b, sens ? buf.penalty_grad.data() : nullptr, &obs, &col);
@@ -191,20 +220,7 @@ void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, 
         }
       }
       // Stage derivatives k_s = f(ξ_s, u) and their sensitivities A dξ + B du.
-      for (int j = 0; j < R; ++j) {
-        const RobotModel& model = *g.robot(j).model;
-        const int nj = model.state_size(), mj = model.control_size();
-        const double* u = z.data() + control_index(k) + g.control_offset(j);
-        buf.k_prev[j].resize(nj);
-        model.dynamics(buf.stage[j].x.data(), u, buf.k_prev[j].data());
-        if (sens) {
-          model.jacobians(buf.stage[j].x.data(), u, buf.A, buf.B);
-          buf.dk_prev[j].noalias() = buf.A * buf.stage[j].D;
-          buf.dk_prev[j].middleCols(nj, mj) += buf.B;
-        }
-        buf.k_sum[j] += stage_w[s] * buf.k_prev[j];
-        if (sens) buf.dk_sum[j] += stage_w[s] * buf.dk_prev[j];
-      }
+      stage_derivatives(g, z.data() + control_index(k), buf, stage_w[s], sens);
     }
     for (int j = 0; j < R; ++j) {
       buf.cur[j].x += (h / 6.0) * buf.k_sum[j];
@@ -292,6 +308,132 @@ void ShootingTranscription::state_at(const Eigen::VectorXd& z, int k, double the
   for (int j = 0; j < g.robot_count(); ++j) x.segment(g.state_offset(j), states[j].x.size()) = states[j].x;
 }
 
+namespace {
+
+// The constraint rows g and their Jacobian entries as evaluate() writes them, row by row, in one
+// fixed order for structure and values; any output may be null.
+struct RowWriter {
+  const ShootingTranscription& tr;
+  const Eigen::VectorXd& z;
+  Eigen::VectorXd* gvec;
+  std::vector<double>* jac;
+  std::vector<JacobianEntry>* structure;  // non-null: the structure is being built
+  std::size_t at = 0;                     // the next Jacobian entry
+  int row = 0;                            // the next row
+
+  void entry(int r, int col, double value) {
+    if (structure) structure->push_back({r, col});
+    if (jac) (*jac)[at] = value;
+    ++at;
+  }
+  // Robot j's interval parameters [X_k^j, U_k^j, t_f] with sensitivity row `row_values` (scaled by s).
+  void robot_params(int r, int k, int j, const Eigen::RowVectorXd& d) {
+    const Group& g = tr.problem().group;
+    const int nj = g.robot(j).model->state_size(), mj = g.robot(j).model->control_size();
+    for (int c = 0; c < nj; ++c) entry(r, tr.state_index(k) + g.state_offset(j) + c, d[c]);
+    for (int c = 0; c < mj; ++c) entry(r, tr.control_index(k) + g.control_offset(j) + c, d[nj + c]);
+  }
+};
+
+// The defect rows X_{k+1} − x_k(end) of every interval, then the terminal rows X_N.
+void defect_rows(RowWriter& out, const std::vector<std::vector<RobotSensitivity>>& end) {
+  const ShootingTranscription& tr = out.tr;
+  const Group& g = tr.problem().group;
+  const int N = tr.intervals(), R = g.robot_count(), n = g.state_size();
+  for (int k = 0; k < N; ++k)
+    for (int j = 0; j < R; ++j) {
+      const int nj = g.robot(j).model->state_size();
+      const RobotSensitivity& e = end[k][j];
+      for (int r = 0; r < nj; ++r, ++out.row) {
+        const int next = tr.state_index(k + 1) + g.state_offset(j) + r;
+        if (out.gvec) (*out.gvec)[out.row] = out.z[next] - e.x[r];
+        out.robot_params(out.row, k, j, -e.D.row(r));
+        out.entry(out.row, tr.time_index(), -e.D(r, e.D.cols() - 1));
+        out.entry(out.row, next, 1.0);
+      }
+    }
+  for (int i = 0; i < n; ++i, ++out.row) {
+    if (out.gvec) (*out.gvec)[out.row] = out.z[tr.state_index(N) + i];
+    out.entry(out.row, tr.state_index(N) + i, 1.0);
+  }
+}
+
+// Robot j's position in `s`, and (if asked) its rows of sensitivities.
+Eigen::Vector2d robot_position(const Group& g, const RobotSensitivity& s, int j, Eigen::RowVectorXd* dx, Eigen::RowVectorXd* dy) {
+  const RobotModel& model = *g.robot(j).model;
+  if (dx) *dx = s.D.row(model.position_x_index());
+  if (dy) *dy = s.D.row(model.position_y_index());
+  return Eigen::Vector2d(s.x[model.position_x_index()], s.x[model.position_y_index()]);
+}
+
+// Node k's states (no sensitivities but the identity).
+std::vector<RobotSensitivity> node_states(const ShootingTranscription& tr, const Eigen::VectorXd& z, int k) {
+  const Group& g = tr.problem().group;
+  const int R = g.robot_count();
+  std::vector<RobotSensitivity> node(R);
+  for (int j = 0; j < R; ++j) {
+    const RobotModel& model = *g.robot(j).model;
+    const int nj = model.state_size(), mj = model.control_size();
+    node[j].x = z.segment(tr.state_index(k) + g.state_offset(j), nj);
+    node[j].D.setZero(nj, nj + mj + 1);
+    node[j].D.leftCols(nj).setIdentity();
+  }
+  return node;
+}
+
+// Constraint c (robot j's obstacle o at j·O + o, then the pairs) of interval k's parameters at
+// `states`; `inside`: a point inside the interval (it depends on t_f too).
+void constraint_row(RowWriter& out, int k, const std::vector<RobotSensitivity>& states, int c, bool inside) {
+  const ShootingTranscription& tr = out.tr;
+  const Group& g = tr.problem().group;
+  const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
+  const double margin = tr.settings().margin;
+  const int row = out.row;
+  if (c < R * O) {
+    const int j = c / O;
+    const CircularObstacle& o = g.obstacles()[c % O];
+    Eigen::RowVectorXd dx, dy;
+    const Eigen::Vector2d p = robot_position(g, states[j], j, &dx, &dy);
+    const double ex = p.x() - o.x, ey = p.y() - o.y, r = o.radius + margin;
+    if (out.gvec) (*out.gvec)[row] = ex * ex + ey * ey - r * r;
+    const Eigen::RowVectorXd d = 2.0 * ex * dx + 2.0 * ey * dy;
+    out.robot_params(row, k, j, d);
+    if (inside) out.entry(row, tr.time_index(), d[d.size() - 1]);
+  } else {
+    const auto [j, l] = g.pairs()[c - R * O];
+    Eigen::RowVectorXd djx, djy, dlx, dly;
+    const Eigen::Vector2d pj = robot_position(g, states[j], j, &djx, &djy), pl = robot_position(g, states[l], l, &dlx, &dly);
+    const double ex = pj.x() - pl.x(), ey = pj.y() - pl.y(), r = g.min_distance() + margin;
+    if (out.gvec) (*out.gvec)[row] = ex * ex + ey * ey - r * r;
+    const Eigen::RowVectorXd dj = 2.0 * ex * djx + 2.0 * ey * djy;
+    const Eigen::RowVectorXd dl = -2.0 * ex * dlx - 2.0 * ey * dly;
+    out.robot_params(row, k, j, dj);
+    out.robot_params(row, k, l, dl);
+    if (inside) out.entry(row, tr.time_index(), dj[dj.size() - 1] + dl[dl.size() - 1]);
+  }
+  ++out.row;
+}
+
+// The hard rows: every constraint at the interior nodes, at the midpoints, then at the extra check
+// points.
+void hard_rows(RowWriter& out, const std::vector<std::vector<RobotSensitivity>>& mid,
+               const std::vector<std::vector<RobotSensitivity>>& extra) {
+  const ShootingTranscription& tr = out.tr;
+  const int N = tr.intervals(), per_point = tr.rows().per_point;
+  for (int k = 1; k < N; ++k) {
+    const std::vector<RobotSensitivity> node = node_states(tr, out.z, k);
+    for (int c = 0; c < per_point; ++c) constraint_row(out, k, node, c, false);
+  }
+  for (int k = 0; k < N; ++k)
+    for (int c = 0; c < per_point; ++c) constraint_row(out, k, mid[k], c, true);
+  for (std::size_t i = 0; i < tr.settings().check_points.size(); ++i) {
+    const CheckPoint& cp = tr.settings().check_points[i];
+    constraint_row(out, cp.interval, extra[i], cp.constraint, true);
+  }
+}
+
+}  // namespace
+
 bool ShootingTranscription::evaluate(const Eigen::VectorXd& z, double* objective, Eigen::VectorXd* gradient,
                                      Eigen::VectorXd* gvec, std::vector<double>* jac) const {
   const Group& g = problem_.group;
@@ -334,97 +476,11 @@ bool ShootingTranscription::evaluate(const Eigen::VectorXd& z, double* objective
 
   // Constraint rows and Jacobian entries, in one fixed order for structure and values.
   std::vector<JacobianEntry>* structure = build_structure ? const_cast<std::vector<JacobianEntry>*>(&structure_) : nullptr;
-  std::size_t at = 0;
-  auto entry = [&](int row, int col, double value) {
-    if (structure) structure->push_back({row, col});
-    if (jac) (*jac)[at] = value;
-    ++at;
-  };
   if (jac) jac->assign(structure_.empty() ? 0 : structure_.size(), 0.0);
   if (gvec) gvec->setZero(constraint_count());
-  // Robot j's interval parameters [X_k^j, U_k^j, t_f] with sensitivity row `row_values` (scaled by s).
-  auto robot_params = [&](int row, int k, int j, const Eigen::RowVectorXd& d) {
-    const int nj = g.robot(j).model->state_size(), mj = g.robot(j).model->control_size();
-    for (int c = 0; c < nj; ++c) entry(row, state_index(k) + g.state_offset(j) + c, d[c]);
-    for (int c = 0; c < mj; ++c) entry(row, control_index(k) + g.control_offset(j) + c, d[nj + c]);
-  };
-
-  int row = 0;
-  for (int k = 0; k < N_; ++k)
-    for (int j = 0; j < R; ++j) {
-      const int nj = g.robot(j).model->state_size();
-      const RobotSensitivity& e = w.end[k][j];
-      for (int r = 0; r < nj; ++r, ++row) {
-        const int next = state_index(k + 1) + g.state_offset(j) + r;
-        if (gvec) (*gvec)[row] = z[next] - e.x[r];
-        robot_params(row, k, j, -e.D.row(r));
-        entry(row, time_index(), -e.D(r, e.D.cols() - 1));
-        entry(row, next, 1.0);
-      }
-    }
-  for (int i = 0; i < n_; ++i, ++row) {
-    if (gvec) (*gvec)[row] = z[state_index(N_) + i];
-    entry(row, state_index(N_) + i, 1.0);
-  }
-  if (!soft) {
-    const double margin = settings_.margin;
-    auto pos = [&](const RobotSensitivity& s, int j, Eigen::RowVectorXd* dx, Eigen::RowVectorXd* dy) {
-      const RobotModel& model = *g.robot(j).model;
-      if (dx) *dx = s.D.row(model.position_x_index());
-      if (dy) *dy = s.D.row(model.position_y_index());
-      return Eigen::Vector2d(s.x[model.position_x_index()], s.x[model.position_y_index()]);
-    };
-    // Node k's states (no sensitivities but the identity).
-    auto node_states = [&](int k) {
-      std::vector<RobotSensitivity> node(R);
-      for (int j = 0; j < R; ++j) {
-        const RobotModel& model = *g.robot(j).model;
-        const int nj = model.state_size(), mj = model.control_size();
-        node[j].x = z.segment(state_index(k) + g.state_offset(j), nj);
-        node[j].D.setZero(nj, nj + mj + 1);
-        node[j].D.leftCols(nj).setIdentity();
-      }
-      return node;
-    };
-    const int O = static_cast<int>(g.obstacles().size());
-    // Constraint c (robot j's obstacle o at j·O + o, then the pairs) of interval k's parameters at
-    // `states`; `inside`: a point inside the interval (it depends on t_f too).
-    auto constraint_row = [&](int k, const std::vector<RobotSensitivity>& states, int c, bool inside) {
-      if (c < R * O) {
-        const int j = c / O;
-        const CircularObstacle& o = g.obstacles()[c % O];
-        Eigen::RowVectorXd dx, dy;
-        const Eigen::Vector2d p = pos(states[j], j, &dx, &dy);
-        const double ex = p.x() - o.x, ey = p.y() - o.y, r = o.radius + margin;
-        if (gvec) (*gvec)[row] = ex * ex + ey * ey - r * r;
-        const Eigen::RowVectorXd d = 2.0 * ex * dx + 2.0 * ey * dy;
-        robot_params(row, k, j, d);
-        if (inside) entry(row, time_index(), d[d.size() - 1]);
-      } else {
-        const auto [j, l] = g.pairs()[c - R * O];
-        Eigen::RowVectorXd djx, djy, dlx, dly;
-        const Eigen::Vector2d pj = pos(states[j], j, &djx, &djy), pl = pos(states[l], l, &dlx, &dly);
-        const double ex = pj.x() - pl.x(), ey = pj.y() - pl.y(), r = g.min_distance() + margin;
-        if (gvec) (*gvec)[row] = ex * ex + ey * ey - r * r;
-        const Eigen::RowVectorXd dj = 2.0 * ex * djx + 2.0 * ey * djy;
-        const Eigen::RowVectorXd dl = -2.0 * ex * dlx - 2.0 * ey * dly;
-        robot_params(row, k, j, dj);
-        robot_params(row, k, l, dl);
-        if (inside) entry(row, time_index(), dj[dj.size() - 1] + dl[dl.size() - 1]);
-      }
-      ++row;
-    };
-    for (int k = 1; k < N_; ++k) {
-      const std::vector<RobotSensitivity> node = node_states(k);
-      for (int c = 0; c < rows_.per_point; ++c) constraint_row(k, node, c, false);
-    }
-    for (int k = 0; k < N_; ++k)
-      for (int c = 0; c < rows_.per_point; ++c) constraint_row(k, w.mid[k], c, true);
-    for (std::size_t i = 0; i < settings_.check_points.size(); ++i) {
-      const CheckPoint& cp = settings_.check_points[i];
-      constraint_row(cp.interval, w.extra[i], cp.constraint, true);
-    }
-  }
+  RowWriter out{*this, z, gvec, jac, structure};
+  defect_rows(out, w.end);
+  if (!soft) hard_rows(out, w.mid, w.extra);
   if (gvec && !gvec->allFinite()) finite = false;
   return finite;
 }
