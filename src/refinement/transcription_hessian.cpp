@@ -85,114 +85,156 @@ int ShootingTranscription::local_to_global(int k, int c) const {
   return time_index();
 }
 
-void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, int k, double sigma,
-                                                      const double* lambda, AdjointBuffers& b,
-                                                      Eigen::VectorXd& out, const TapeUse& tape) const {
-  const Group& g = problem_.group;
-  const int R = g.robot_count(), S = settings_.substeps;
-  const bool soft = settings_.mode == ConstraintMode::kSoft;
-  const double dh = step_share(k), h = z[time_index()] * dh;
-  const double a = problem_.cost.a, bw = problem_.cost.b;
-  static constexpr double c[4] = {0.0, 0.5, 0.5, 1.0};
-  static constexpr double w[4] = {1.0, 2.0, 2.0, 1.0};
-  const double* u = z.data() + control_index(k);
+namespace {
 
-  // Forward: the interval's substeps, taped.
-  b.x[0] = z.segment(state_index(k), n_);
-  for (int i = 0; i < S; ++i) {
+// RK4's stage nodes c_s and weights w_s.
+constexpr double kStageC[4] = {0.0, 0.5, 0.5, 1.0};
+constexpr double kStageW[4] = {1.0, 2.0, 2.0, 1.0};
+
+// What one interval's forward and reverse sweeps share.
+struct IntervalSweep {
+  const Group& g;
+  int R, S;           // robots, substeps
+  bool soft;
+  double dh, h;       // ∂h/∂t_f and the RK4 step
+  double a, bw;       // the penalty weights
+  const double* u;    // U_k
+  const TapeUse& tape;
+};
+
+// Forward: the interval's substeps from b.x[0], taped.
+void forward_sweep(const IntervalSweep& p, AdjointBuffers& b) {
+  const Group& g = p.g;
+  const double h = p.h;
+  for (int i = 0; i < p.S; ++i) {
     b.x[i + 1] = b.x[i];
     for (int s = 0; s < 4; ++s) {
       const int t = 4 * i + s;
       b.xi[t] = b.x[i];
-      if (s > 0) b.xi[t] += c[s] * h * b.k[t - 1];
-      for (int j = 0; j < R; ++j) {
+      if (s > 0) b.xi[t] += kStageC[s] * h * b.k[t - 1];
+      for (int j = 0; j < p.R; ++j) {
         const RobotModel& model = *g.robot(j).model;
-        const int off = g.state_offset(j), nj = model.state_size(), slot = t * R + j;
-        if (tape.computes(j)) {
-          model.dynamics(b.xi[t].data() + off, u + g.control_offset(j), b.k[t].data() + off);
-          if (tape.mode == TapeUse::kRecord) b.k_tape[slot] = b.k[t].segment(off, nj);
+        const int off = g.state_offset(j), nj = model.state_size(), slot = t * p.R + j;
+        if (p.tape.computes(j)) {
+          model.dynamics(b.xi[t].data() + off, p.u + g.control_offset(j), b.k[t].data() + off);
+          if (p.tape.mode == TapeUse::kRecord) b.k_tape[slot] = b.k[t].segment(off, nj);
         } else {
           b.k[t].segment(off, nj) = b.k_tape[slot];
         }
       }
-      if (soft) {
+      if (p.soft) {
         double obs = 0.0, col = 0.0;
         b.grad[t].setZero();
-        if (tape.active)
-          g.robot_penalties(tape.robot, *tape.active, b.xi[t].data(), a, bw, b.grad[t].data(), &obs, &col);
+        if (p.tape.active)
+          g.robot_penalties(p.tape.robot, *p.tape.active, b.xi[t].data(), p.a, p.bw, b.grad[t].data(), &obs, &col);
         else
-          g.penalties(b.xi[t].data(), a, bw, b.grad[t].data(), &obs, &col);
-        b.P[t] = a * obs + bw * col;
+          g.penalties(b.xi[t].data(), p.a, p.bw, b.grad[t].data(), &obs, &col);
+        b.P[t] = p.a * obs + p.bw * col;
       }
-      b.x[i + 1] += (h / 6.0) * w[s] * b.k[t];
+      b.x[i + 1] += (h / 6.0) * kStageW[s] * b.k[t];
     }
   }
+}
 
-  // Reverse. x̄ starts as ∂/∂x^S of −λ_kᵀ x^S.
-  for (int i = 0; i < n_; ++i) b.x_bar[i] = -lambda[k * n_ + i];
+// x·y over the state blocks of `robots` only (all of them when the sweep runs for every robot).
+double robots_dot(const IntervalSweep& p, const std::vector<int>& robots, const Eigen::VectorXd& x,
+                  const Eigen::VectorXd& y) {
+  if (!p.tape.active) return x.dot(y);
+  double sum = 0.0;
+  for (int j : robots) {
+    const int off = p.g.state_offset(j), nj = p.g.robot(j).model->state_size();
+    sum += x.segment(off, nj).dot(y.segment(off, nj));
+  }
+  return sum;
+}
+
+// Stage t = 4i + s's dynamics k_s = f(ξ_s, u) in reverse: ξ̄ += Aᵀk̄, ū += Bᵀk̄, robot by robot.
+void reverse_dynamics(const IntervalSweep& p, const std::vector<int>& robots, int t, int s, AdjointBuffers& b) {
+  const Group& g = p.g;
+  for (int j : robots) {
+    const RobotModel& model = *g.robot(j).model;
+    const int off = g.state_offset(j), nj = model.state_size(), cu = g.control_offset(j), mj = model.control_size();
+    const int slot = t * p.R + j;
+    if (p.tape.computes(j)) {
+      model.jacobians(b.xi[t].data() + off, p.u + cu, b.A, b.B);
+      if (p.tape.mode == TapeUse::kRecord) {
+        b.A_tape[slot] = b.A;
+        b.B_tape[slot] = b.B;
+      }
+    }
+    const Eigen::MatrixXd& A = p.tape.computes(j) ? b.A : b.A_tape[slot];
+    const Eigen::MatrixXd& B = p.tape.computes(j) ? b.B : b.B_tape[slot];
+    b.xi_bar.segment(off, nj).noalias() += A.transpose() * b.k_bar[s].segment(off, nj);
+    b.u_bar.segment(cu, mj).noalias() += B.transpose() * b.k_bar[s].segment(off, nj);
+  }
+}
+
+// Reverse, from x̄ = ∂/∂x^S in b.x_bar back to x̄ = ∂/∂X_k, with ū in b.u_bar; returns h̄.
+// midpoint_lambda: the multipliers of the interval's midpoint rows (hard mode).
+double reverse_sweep(const IntervalSweep& p, double sigma, const double* midpoint_lambda, AdjointBuffers& b) {
+  const Group& g = p.g;
+  const int S = p.S;
+  const double h = p.h;
   b.u_bar.setZero();
   double h_bar = 0.0;
   // The robots the reverse sweep runs for, and x̄·k over their state blocks only.
   std::vector<int> all_robots;
-  if (!tape.active) {
-    all_robots.resize(R);
-    for (int j = 0; j < R; ++j) all_robots[j] = j;
+  if (!p.tape.active) {
+    all_robots.resize(p.R);
+    for (int j = 0; j < p.R; ++j) all_robots[j] = j;
   }
-  const std::vector<int>& robots = tape.active ? *tape.active : all_robots;
-  const auto dot = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
-    if (!tape.active) return x.dot(y);
-    double sum = 0.0;
-    for (int j : robots) {
-      const int off = g.state_offset(j), nj = g.robot(j).model->state_size();
-      sum += x.segment(off, nj).dot(y.segment(off, nj));
-    }
-    return sum;
-  };
+  const std::vector<int>& robots = p.tape.active ? *p.tape.active : all_robots;
   for (int i = S - 1; i >= 0; --i) {
-    if (!soft && i + 1 == S / 2) {
+    if (!p.soft && i + 1 == S / 2) {
       // The midpoint rows λ·(‖p − o‖² − r²) and λ·(‖p_j − p_l‖² − d²) at x^{S/2}.
-      add_point_rows_gradient(g, b.x[S / 2].data(), lambda + rows_.midpoint_row(k), b.x_bar.data());
+      add_point_rows_gradient(g, b.x[S / 2].data(), midpoint_lambda, b.x_bar.data());
     }
     // xⁱ⁺¹ = xⁱ + h/6·Σ w_s k_s
     b.sub_bar = b.x_bar;
     for (int s = 0; s < 4; ++s) {
-      b.k_bar[s] = (h / 6.0) * w[s] * b.x_bar;
-      h_bar += w[s] / 6.0 * dot(b.x_bar, b.k[4 * i + s]);
+      b.k_bar[s] = (h / 6.0) * kStageW[s] * b.x_bar;
+      h_bar += kStageW[s] / 6.0 * robots_dot(p, robots, b.x_bar, b.k[4 * i + s]);
     }
     for (int s = 3; s >= 0; --s) {
       const int t = 4 * i + s;
-      if (soft) {
-        b.xi_bar = (sigma * w[s] / 6.0 * h) * b.grad[t];
-        h_bar += sigma * w[s] / 6.0 * b.P[t];
+      if (p.soft) {
+        b.xi_bar = (sigma * kStageW[s] / 6.0 * h) * b.grad[t];
+        h_bar += sigma * kStageW[s] / 6.0 * b.P[t];
       } else {
         b.xi_bar.setZero();
       }
       // k_s = f(ξ_s, u): ξ̄ += Aᵀk̄, ū += Bᵀk̄, robot by robot.
-      for (int j : robots) {
-        const RobotModel& model = *g.robot(j).model;
-        const int off = g.state_offset(j), nj = model.state_size(), cu = g.control_offset(j), mj = model.control_size();
-        const int slot = t * R + j;
-        if (tape.computes(j)) {
-          model.jacobians(b.xi[t].data() + off, u + cu, b.A, b.B);
-          if (tape.mode == TapeUse::kRecord) {
-            b.A_tape[slot] = b.A;
-            b.B_tape[slot] = b.B;
-          }
-        }
-        const Eigen::MatrixXd& A = tape.computes(j) ? b.A : b.A_tape[slot];
-        const Eigen::MatrixXd& B = tape.computes(j) ? b.B : b.B_tape[slot];
-        b.xi_bar.segment(off, nj).noalias() += A.transpose() * b.k_bar[s].segment(off, nj);
-        b.u_bar.segment(cu, mj).noalias() += B.transpose() * b.k_bar[s].segment(off, nj);
-      }
+      reverse_dynamics(p, robots, t, s, b);
       // ξ_s = xⁱ + c_s·h·k_{s−1}
       b.sub_bar += b.xi_bar;
       if (s > 0) {
-        b.k_bar[s - 1] += (c[s] * h) * b.xi_bar;
-        h_bar += c[s] * dot(b.xi_bar, b.k[t - 1]);
+        b.k_bar[s - 1] += (kStageC[s] * h) * b.xi_bar;
+        h_bar += kStageC[s] * robots_dot(p, robots, b.xi_bar, b.k[t - 1]);
       }
     }
     b.x_bar = b.sub_bar;
   }
+  return h_bar;
+}
+
+}  // namespace
+
+void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, int k, double sigma,
+                                                      const double* lambda, AdjointBuffers& b,
+                                                      Eigen::VectorXd& out, const TapeUse& tape) const {
+  const Group& g = problem_.group;
+  const bool soft = settings_.mode == ConstraintMode::kSoft;
+  const double dh = step_share(k), h = z[time_index()] * dh;
+  const IntervalSweep sweep{g, g.robot_count(), settings_.substeps, soft, dh, h, problem_.cost.a, problem_.cost.b,
+                            z.data() + control_index(k), tape};
+
+  // Forward: the interval's substeps, taped.
+  b.x[0] = z.segment(state_index(k), n_);
+  forward_sweep(sweep, b);
+
+  // Reverse. x̄ starts as ∂/∂x^S of −λ_kᵀ x^S.
+  for (int i = 0; i < n_; ++i) b.x_bar[i] = -lambda[k * n_ + i];
+  const double h_bar = reverse_sweep(sweep, sigma, soft ? nullptr : lambda + rows_.midpoint_row(k), b);
   out.resize(local_size());
   out.head(n_) = b.x_bar;
   out.segment(n_, m_) = b.u_bar;
