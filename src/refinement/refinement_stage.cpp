@@ -600,7 +600,6 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
   WorkerPool pool(std::max(1, problem.optimizer.resolved_threads()));
   StageContext ctx(problem, candidates, settings, stop, progress, runner, pool, report, screen);
   const std::vector<int> ranked = rank_starts(ctx);
-  // What the full grid starts from: the screened solution where there is one.
   Shortlist list{candidates, {}, std::vector<std::unique_ptr<ShootingTranscription>>(ctx.count)};
   if (screen)
     screen_starts(ctx, ranked, screen_intervals, list);
