@@ -125,7 +125,7 @@ def main():
             lines.append(f"| {name[7:]} | seed {r['seed']} | {r['status']} | {r['J']:.5f} | {r['nlp_t_f']:.5f} | {r['t_f']:.5f} | "
                          f"{bound:.5f} ({what}) | {r['nlp_t_f'] / bound:.4f} | {fmt(r['clear'])} | {fmt(r['dist'])} ({d}) | {r['wall']:.1f} |")
             best_dirs.setdefault(name, s["_dir"])
-    lines += ["", "## Figures", ""]
+    lines += [""] + kept_sections(out_md, lines) + ["## Figures", ""]
     os.makedirs(fig_dir, exist_ok=True)
     for name, d in best_dirs.items():
         target = os.path.join(fig_dir, "refined-" + name)
@@ -142,6 +142,24 @@ def main():
     with open(out_md + ".tmp", "w") as f:
         f.write("\n".join(lines) + "\n")
     shutil.move(out_md + ".tmp", out_md)
+
+
+def kept_sections(out_md, generated):
+    """The sections of an existing report that this script does not write (hand-written ones, such
+    as the hard series' analysis), in their order, so that a rerun keeps them."""
+    if not os.path.isfile(out_md):
+        return []
+    ours = {line for line in generated if line.startswith("## ")} | {"## Figures"}
+    kept, keep = [], False
+    with open(out_md) as f:
+        for line in f.read().splitlines():
+            if line.startswith("## "):
+                keep = line not in ours
+            if keep:
+                kept.append(line)
+    if kept and kept[-1] != "":
+        kept.append("")
+    return kept
 
 
 if __name__ == "__main__":

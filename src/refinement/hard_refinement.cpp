@@ -171,6 +171,54 @@ double hard_violation(const Problem& p, const Verification& v) {
   return worst;
 }
 
+namespace {
+
+// Every constraint's violation (required distance − distance) at replay sample x, in the rows'
+// constraint order (robot j's obstacle o at j·O + o, then the pairs).
+void sample_violations(const Group& g, const double* x, double margin, std::vector<double>& out) {
+  const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
+  auto position = [&](int j) {
+    const RobotModel& m = *g.robot(j).model;
+    return std::pair{x[g.state_offset(j) + m.position_x_index()], x[g.state_offset(j) + m.position_y_index()]};
+  };
+  out.resize(R * O + g.pairs().size());
+  for (int j = 0; j < R; ++j) {
+    const auto [px, py] = position(j);
+    for (int o = 0; o < O; ++o) {
+      const CircularObstacle& ob = g.obstacles()[o];
+      out[j * O + o] = ob.radius + margin - std::hypot(px - ob.x, py - ob.y);
+    }
+  }
+  for (std::size_t q = 0; q < g.pairs().size(); ++q) {
+    const auto [j, l] = g.pairs()[q];
+    const auto [ax, ay] = position(j);
+    const auto [bx, by] = position(l);
+    out[R * O + static_cast<int>(q)] = g.min_distance() + margin - std::hypot(ax - bx, ay - by);
+  }
+}
+
+// The dip's time and depth from the parabola through the samples around sample i, the largest
+// violation of constraint c in its interval (kept at the sample where the parabola does not rise).
+void refine_dip(const Trajectory& replay, const std::vector<std::vector<double>>& v, int i, int c, IntervalDip& d) {
+  const int rows = static_cast<int>(replay.rows.size());
+  if (i <= 0 || i + 1 >= rows) return;
+  const double t0 = replay.rows[i - 1][0], t1 = replay.rows[i][0], t2 = replay.rows[i + 1][0];
+  const double f0 = v[i - 1][c], f1 = v[i][c], f2 = v[i + 1][c];
+  const double den = (t0 - t1) * (t0 - t2) * (t1 - t2);
+  if (!(std::abs(den) > 0.0)) return;
+  const double A = (t2 * (f1 - f0) + t1 * (f0 - f2) + t0 * (f2 - f1)) / den;
+  const double B = (t2 * t2 * (f0 - f1) + t1 * t1 * (f2 - f0) + t0 * t0 * (f1 - f2)) / den;
+  if (!(A < 0.0)) return;
+  const double tv = std::clamp(-B / (2.0 * A), t0, t2);
+  const double fv = f1 + A * (tv - t1) * (tv - t1) + (2.0 * A * t1 + B) * (tv - t1);
+  if (fv >= f1) {
+    d.t = tv;
+    d.violation = fv;
+  }
+}
+
+}  // namespace
+
 std::vector<IntervalDip> interval_dips(const Problem& p, const Trajectory& replay, int N, double t_f, double margin,
                                        double threshold, const std::vector<double>& fractions) {
   const Group& g = p.group;
@@ -178,30 +226,8 @@ std::vector<IntervalDip> interval_dips(const Problem& p, const Trajectory& repla
   const int P = R * O + static_cast<int>(g.pairs().size());
   const int rows = static_cast<int>(replay.rows.size());
   if (rows < 3 || N <= 0 || !(t_f > 0.0) || P == 0) return {};
-  // violation[c] of sample i: required distance − distance.
-  auto violations = [&](int i, std::vector<double>& out) {
-    const double* x = replay.rows[i].data() + 1;
-    auto position = [&](int j) {
-      const RobotModel& m = *g.robot(j).model;
-      return std::pair{x[g.state_offset(j) + m.position_x_index()], x[g.state_offset(j) + m.position_y_index()]};
-    };
-    out.resize(P);
-    for (int j = 0; j < R; ++j) {
-      const auto [px, py] = position(j);
-      for (int o = 0; o < O; ++o) {
-        const CircularObstacle& ob = g.obstacles()[o];
-        out[j * O + o] = ob.radius + margin - std::hypot(px - ob.x, py - ob.y);
-      }
-    }
-    for (std::size_t q = 0; q < g.pairs().size(); ++q) {
-      const auto [j, l] = g.pairs()[q];
-      const auto [ax, ay] = position(j);
-      const auto [bx, by] = position(l);
-      out[R * O + static_cast<int>(q)] = g.min_distance() + margin - std::hypot(ax - bx, ay - by);
-    }
-  };
   std::vector<std::vector<double>> v(rows);
-  for (int i = 0; i < rows; ++i) violations(i, v[i]);
+  for (int i = 0; i < rows; ++i) sample_violations(g, replay.rows[i].data() + 1, margin, v[i]);
   const double dt = t_f / N;
   const bool uniform = fractions.empty() || static_cast<int>(fractions.size()) != N;
   std::vector<double> node(N + 1, t_f);  // a non-uniform grid's node times
@@ -228,24 +254,7 @@ std::vector<IntervalDip> interval_dips(const Problem& p, const Trajectory& repla
       const int i = best[static_cast<std::size_t>(k) * P + c];
       if (i < 0) continue;
       IntervalDip d{k, c, replay.rows[i][0], 0.0, v[i][c]};
-      if (i > 0 && i + 1 < rows) {
-        // The parabola through the three samples around the maximum of the violation.
-        const double t0 = replay.rows[i - 1][0], t1 = replay.rows[i][0], t2 = replay.rows[i + 1][0];
-        const double f0 = v[i - 1][c], f1 = v[i][c], f2 = v[i + 1][c];
-        const double den = (t0 - t1) * (t0 - t2) * (t1 - t2);
-        if (std::abs(den) > 0.0) {
-          const double A = (t2 * (f1 - f0) + t1 * (f0 - f2) + t0 * (f2 - f1)) / den;
-          const double B = (t2 * t2 * (f0 - f1) + t1 * t1 * (f2 - f0) + t0 * t0 * (f1 - f2)) / den;
-          if (A < 0.0) {
-            const double tv = std::clamp(-B / (2.0 * A), t0, t2);
-            const double fv = f1 + A * (tv - t1) * (tv - t1) + (2.0 * A * t1 + B) * (tv - t1);
-            if (fv >= f1) {
-              d.t = tv;
-              d.violation = fv;
-            }
-          }
-        }
-      }
+      refine_dip(replay, v, i, c, d);
       d.fraction = uniform ? std::clamp(d.t / dt - k, 0.0, 1.0)
                            : std::clamp((d.t - node[k]) / (node[k + 1] - node[k]), 0.0, 1.0);
       out.push_back(d);
