@@ -41,6 +41,11 @@ TEST_CASE("double integrator: NLP multipliers are the costates, and the extremal
   CHECK(guess.costates[10][2] == Approx(-guess.costates[30][2]).epsilon(0.05));  // linear through 0 at t = 1
 
   IndirectShootingSettings is;
+  // One default per knob: a library caller of certify_extremal gets what the command runs.
+  const RefineSettings refine;
+  CHECK(is.substeps == refine.extremal_substeps);
+  CHECK(is.intervals == refine.extremal_intervals);
+  CHECK(is.epsilon == refine.extremal_epsilon);
   is.epsilon = 1e-3;
   is.intervals = 20;
   is.substeps = 200;  // as the command runs it (refine.extremal_substeps)

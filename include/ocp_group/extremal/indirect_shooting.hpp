@@ -24,9 +24,9 @@ struct ExtremalGuess {
 };
 
 struct IndirectShootingSettings {
-  double epsilon = 1e-3;       // smoothing of the control law
-  int intervals = 40;          // M shooting arcs on a uniform grid in s = t/t_f
-  int substeps = 50;           // RK4 steps per arc
+  double epsilon = kExtremalEpsilon;  // smoothing of the control law
+  int intervals = kExtremalIntervals;  // M shooting arcs on a uniform grid in s = t/t_f
+  int substeps = kExtremalSubsteps;    // RK4 steps per arc (problem/refine_settings.hpp says why)
   int max_iterations = 50;     // Newton iterations
   double tolerance = 1e-10;    // on the residual's max-norm
   double singular_band = 1e-2; // |σ| below this counts as a singular (not bang) stretch in the report

@@ -58,6 +58,14 @@ struct EnumNames<ExtremalUse> {
 };
 inline const char* to_string(ExtremalUse use) { return enum_name(use); }
 
+// The indirect stage's defaults, owned here for the problem file and the library's
+// IndirectShootingSettings alike: smoothing ε of the control law, shooting arcs, and RK4 steps per
+// arc (the penalties' kinks cost RK4 its order, and 200 keep H_ε's drift below 1e-6 on the paper's
+// problem; 50 give 3e-5).
+inline constexpr double kExtremalEpsilon = 1e-3;
+inline constexpr int kExtremalIntervals = 40;
+inline constexpr int kExtremalSubsteps = 200;
+
 struct RefineSettings {
   bool enabled = true;          // false: the paper's pure search (--refine none)
   int starts = 8;               // distinct routes of the search refined, best first
@@ -111,11 +119,9 @@ struct RefineSettings {
   bool hard_fallback = true;
   // The indirect stage (soft constraints only): smoothing ε of the control law, shooting arcs M.
   ExtremalUse extremal = ExtremalUse::kAuto;
-  double extremal_epsilon = 1e-3;
-  int extremal_intervals = 40;
-  // RK4 steps per arc: the penalties' kinks cost RK4 its order, and 200 keep H_ε's drift below 1e-6
-  // on the paper's problem (50 give 3e-5).
-  int extremal_substeps = 200;
+  double extremal_epsilon = kExtremalEpsilon;
+  int extremal_intervals = kExtremalIntervals;
+  int extremal_substeps = kExtremalSubsteps;
 
   // Worker processes for the NLP solves (IPOPT's MUMPS is not thread-safe, so the starts use more
   // than one core only as processes). 1: every solve in this process. A run-time choice, not a
