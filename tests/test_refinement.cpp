@@ -2,6 +2,7 @@
 // minimum time, and the paper's problem converged from the paper's own direct solution.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -498,9 +499,16 @@ objective: time
   // The default run (fallback on) goes on from the soft optimum to the hard problem and keeps it.
   p.refine.transcription.mode = ConstraintMode::kSoft;
   p.refine.hard_fallback = true;
-  const Solution fallback = solve(p, Method::kDirect);
+  std::vector<std::string> lines;
+  const Solution fallback = solve(p, Method::kDirect, {}, {}, nullptr, [&](const std::string& l) { lines.push_back(l); });
   INFO(fallback.FullReport());
   CHECK(fallback.refinement.hard_fallback);
+  // Each solve of the fallback is a progress line, the first from the soft optimum.
+  const auto said = [&](const std::string& what) {
+    return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(what) != std::string::npos; });
+  };
+  CHECK(said("the soft optimum breaks the constraint tolerance"));
+  CHECK(said("hard solve from the soft optimum: t_f = "));
   CHECK(fallback.status == SolutionStatus::kLocallyOptimal);
   CHECK(fallback.verification.min_obstacle_clearance >= -kHardClearanceTolerance);
   CHECK(fallback.verification.t_f == Approx(hard.verification.t_f).margin(1e-3));
