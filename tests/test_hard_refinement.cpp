@@ -153,3 +153,33 @@ TEST_CASE("without mesh refinement the paper's hard problem keeps its uniform gr
   CHECK(w.transcription.margin == 0.0);
   CHECK(w.check_points > 0);
 }
+
+TEST_CASE("the hard fallback goes on from the winner that breaks the tolerance, or from a clearly better finalist that does",
+          "[hard]") {
+  const auto finalist = [](double J, bool cuts) {
+    StartResult s;
+    s.finalist = s.reached = true;
+    s.verification.simulated = true;
+    s.verification.J = J;
+    s.nlp.z = Eigen::VectorXd::Zero(3);
+    s.verification.constraints.tolerance = 0.05;
+    s.verification.constraints.obstacle.found = true;
+    s.verification.constraints.obstacle.relative = cuts ? 0.09 : -0.1;
+    s.verification.constraints.obstacle.value = cuts ? -0.056 : 0.06;
+    s.feasible = !cuts;
+    return s;
+  };
+  RefinementReport report;
+  CHECK(fallback_start(report) == -1);  // no winner
+  report.starts = {finalist(6.694, false), finalist(5.576, true), finalist(5.621, true), finalist(6.65, true)};
+  report.winner = 0;
+  CHECK(fallback_start(report) == 1);  // the best of those more than 1 % below the feasible winner
+  report.starts[1].finalist = false;   // a start that was not converged does not count
+  CHECK(fallback_start(report) == 2);
+  report.starts[2].reached = false;    // nor one whose replay missed the targets
+  CHECK(fallback_start(report) == -1);  // 6.65 is within 1 % of the winner
+  report.starts[0] = finalist(6.694, true);
+  CHECK(fallback_start(report) == 0);  // the winner itself breaks the tolerance
+  report.starts[0].nlp.z.resize(0);
+  CHECK(fallback_start(report) == -1);  // nothing to start from
+}

@@ -423,6 +423,16 @@ TEST_CASE("screening on a coarse grid finds the full grid's best start", "[refin
   for (const StartResult& s : full.starts) full_solves += s.finalist;
   CHECK(finalists == 1);
   CHECK(full_solves == 3);
+  CHECK(full.screening_stop == "not screened; every start solved");
+  // Unscreened, the full-grid solves are the screening: they stop at its limit once one reached the
+  // targets.
+  p.refine.screen_limit = 2;
+  const RefinementReport limited = refine_candidates(p, candidates, p.refine);
+  int limited_solves = 0;
+  for (const StartResult& s : limited.starts) limited_solves += s.finalist;
+  CHECK(limited_solves == 2);
+  CHECK(limited.screening_stop.find("refine.screen_limit") != std::string::npos);
+  REQUIRE(limited.winner >= 0);
   // The finalist starts from its coarse solution: a few iterations, not a cold start's.
   CHECK(a.nlp.iterations < 30);
 }

@@ -366,11 +366,40 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
 
 namespace ocp_group {
 
+namespace {
+
+// A feasible winner is passed over for a soft finalist this much (relative) better.
+constexpr double kFallbackGain = 0.01;
+
+bool breaks_tolerance(const StartResult& s) {
+  return s.finalist && s.reached && s.verification.simulated && s.verification.constraints.violated() && s.nlp.z.size() > 0;
+}
+
+}  // namespace
+
+int fallback_start(const RefinementReport& report) {
+  if (report.winner < 0) return -1;
+  const StartResult& w = report.starts[report.winner];
+  if (!w.feasible) return breaks_tolerance(w) ? report.winner : -1;
+  // The winner keeps the constraints: a finalist that reached the targets with a J more than 1 %
+  // lower, but broke the tolerance, is the better way to a trajectory that keeps them (a 32-robot
+  // obstacle field: keep_left J = 5.576 cut an obstacle by 0.056, the feasible winner had 6.694).
+  int best = -1;
+  for (int i = 0; i < static_cast<int>(report.starts.size()); ++i) {
+    const StartResult& s = report.starts[i];
+    if (!breaks_tolerance(s) || !(s.verification.J < w.verification.J * (1.0 - kFallbackGain))) continue;
+    if (best < 0 || s.verification.J < report.starts[best].verification.J) best = i;
+  }
+  return best;
+}
+
 bool hard_from_soft(const Problem& p, RefinementReport& report, const StopRequest& stop,
                     const RefineProgress& progress) {
   if (!p.refine.hard_fallback || report.mode != ConstraintMode::kSoft || report.winner < 0) return false;
-  const StartResult& soft = report.starts[report.winner];
-  if (!soft.verification.simulated || !soft.verification.constraints.violated() || soft.nlp.z.size() == 0) return false;
+  const int from = fallback_start(report);
+  if (from < 0) return false;
+  const StartResult& soft = report.starts[from];
+  const bool beside = from != report.winner;  // the winner keeps the constraints; `soft` is better
   if (stop && stop()) return false;
   const auto t0 = std::chrono::steady_clock::now();
   WorkerPool pool(std::max(1, p.optimizer.resolved_threads()));
@@ -384,8 +413,13 @@ bool hard_from_soft(const Problem& p, RefinementReport& report, const StopReques
   RefineSettings settings = p.refine;
   settings.mesh_rounds = 0;
   if (progress)
-    progress("the soft optimum breaks the constraint tolerance: solving the hard problem from it on " +
-             std::to_string(ts.intervals) + " intervals");
+    progress(beside ? "the soft optimum of " + soft.nlp.route + " (J = " + number_text(soft.verification.J) +
+                          ") beats the winner that keeps the constraints (J = " +
+                          number_text(report.starts[report.winner].verification.J) +
+                          ") but breaks the tolerance: solving the hard problem from it on " + std::to_string(ts.intervals) +
+                          " intervals"
+                    : "the soft optimum breaks the constraint tolerance: solving the hard problem from it on " +
+                          std::to_string(ts.intervals) + " intervals");
   StartResult r = solve_hard(p, candidate, ts, soft.nlp.z, settings, &pool, stop, StartKind::kWarm);
   say_solve(progress, "hard solve from the soft optimum", r);
   r.hard_seconds = 0.0;
@@ -394,11 +428,12 @@ bool hard_from_soft(const Problem& p, RefinementReport& report, const StopReques
   r.finalist = true;
   r.screen.status = "not_run";
   r.screen.route = r.nlp.route;
-  const bool keeps = r.feasible && !r.verification.constraints.violated();
+  const bool keeps = r.feasible && !r.verification.constraints.violated() &&
+                     (!beside || r.verification.J < report.starts[report.winner].verification.J);
   report.starts.push_back(std::move(r));
   if (keeps) {
     report.hard_fallback = true;
-    report.soft_winner = report.winner;
+    report.soft_winner = from;
     report.winner = static_cast<int>(report.starts.size()) - 1;
   }
   report.seconds += seconds_since(t0);

@@ -548,11 +548,19 @@ void converge_finalists(StageContext& ctx, const Shortlist& list) {
   // with the next ones within the gap, up to the feasible finalists still wanted.
   // The stop is agreed on every pass, the last one too, so that every rank takes part in each
   // agreement whatever this pass would decide.
+  // Unscreened (the coarse grid would need the full grid's intervals), the full-grid solves are the
+  // screening, and its limit holds once one reached the targets: a 32-robot obstacle field used to
+  // converge all of its 45 starts, 35–70 s each, six of them into one optimum.
+  const int limit = settings.screen_limit > 0 ? settings.screen_limit : ctx.count;
   while (!ctx.agreed_stop() && f.pos < list.order.size()) {
     if (ctx.screen && f.any_reached &&
         (f.feasible_count >= settings.finalists || f.solved >= 2 * settings.finalists ||
          !f.within_gap(report.starts[list.order[f.pos]].screen)))
       break;
+    if (!ctx.screen && f.any_reached && f.solved >= limit) {
+      report.screening_stop = "not screened; the limit of " + std::to_string(limit) + " full-grid solves (refine.screen_limit)";
+      break;
+    }
     const int want = ctx.screen ? std::max(1, settings.finalists - f.feasible_count) : ctx.runner.workers();
     const Batch batch = choose_batch(ctx, list, f, want);
     if (batch.starts.empty()) break;
@@ -601,10 +609,16 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
   StageContext ctx(problem, candidates, settings, stop, progress, runner, pool, report, screen);
   const std::vector<int> ranked = rank_starts(ctx);
   Shortlist list{candidates, {}, std::vector<std::unique_ptr<ShootingTranscription>>(ctx.count)};
-  if (screen)
+  if (screen) {
     screen_starts(ctx, ranked, screen_intervals, list);
-  else
+  } else {
     list.order = ranked;
+    report.screening_stop = "not screened; every start solved";
+    ctx.say("no screening (the obstacles' size asks for all " + std::to_string(settings.transcription.intervals) +
+            " intervals): the best " +
+            std::to_string(std::min(ctx.count, settings.screen_limit > 0 ? settings.screen_limit : ctx.count)) +
+            " of " + std::to_string(ctx.count) + " starts by estimate solved on the full grid (more while none reaches the targets)");
+  }
   converge_finalists(ctx, list);
   report.winner = pick_winner(ctx);
   report.seconds = seconds_since(start);

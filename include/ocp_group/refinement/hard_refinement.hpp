@@ -72,10 +72,16 @@ StartResult tighten_hard(const Problem& problem, const StartGuess& candidate, St
 
 namespace ocp_group {
 
+// The soft start hard_from_soft goes on from (−1: none): the winner when it breaks the tolerance;
+// when the winner keeps the constraints, the best finalist that reached the targets, broke the
+// tolerance and has a J more than 1 % lower (adopted only if its hard solution beats the winner).
+int fallback_start(const RefinementReport& report);
+
 // The default run's way to a trajectory that keeps the constraints: when the soft winner of
-// `report` breaks the problem's constraint tolerance (and RefineSettings::hard_fallback is on), the
-// hard problem is solved on its grid from its solution, made to keep the constraints in continuous
-// time (tighten_hard), and appended to report.starts; when it keeps them it becomes the winner
+// `report` breaks the problem's constraint tolerance, or a better finalist does (fallback_start),
+// and RefineSettings::hard_fallback is on, the hard problem is solved on its grid from that
+// solution, made to keep the constraints in continuous time (tighten_hard), and appended to
+// report.starts; when it keeps them (and beats a winner that kept them) it becomes the winner
 // (report.hard_fallback, report.soft_winner). Returns whether the hard problem was tried. Each solve
 // is a line of `progress`.
 bool hard_from_soft(const Problem& problem, RefinementReport& report, const StopRequest& stop = {},
