@@ -568,6 +568,7 @@ void converge_finalists(StageContext& ctx, const Shortlist& list) {
     converge_batch(ctx, list, batch.starts);
     follow_lead(ctx, batch, f);
   }
+  if (!ctx.screen && ctx.stopped()) report.screening_stop = "not screened; interrupted";
   report.converge_seconds = seconds_since(converge_start);
 }
 
