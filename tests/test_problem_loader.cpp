@@ -217,3 +217,20 @@ TEST_CASE("the starts screened follow the group's size unless the file says", "[
   sixteen.refine.screen_limit = 6;
   CHECK(load_problem_from_string(problem_yaml(sixteen), "dump").refine.screen_limit == 6);
 }
+
+TEST_CASE("the functional of SPEC §2 has one formula: P_φ = a·∫μ²φ, P_χ = b·∫μ²χ, F = c·Σδ + P_φ + P_χ, J = t_f + F",
+          "[problem]") {
+  CostSettings w;
+  w.a = 2.0;
+  w.b = 3.0;
+  w.c = 5.0;
+  const CostValue v = cost_value(w, 1.5, 0.1, 0.2, 0.3);
+  CHECK(v.p_phi == Approx(0.4));
+  CHECK(v.p_chi == Approx(0.9));
+  CHECK(v.F == Approx(0.5 + 0.4 + 0.9));
+  CHECK(v.J == Approx(1.5 + 1.8));
+  // From weighted penalties, as the NLP reports them with the targets reached.
+  const CostValue r = weighted_cost(w, 1.5, 0.0, 0.4, 0.9);
+  CHECK(r.F == Approx(1.3));
+  CHECK(r.J == Approx(2.8));
+}

@@ -45,10 +45,11 @@ Evaluation ShootingEvaluator::finish(EvaluationStatus status, double t_f, const 
   e.message = std::move(message);
   e.t_f = t_f;
   e.sum_delta = problem_->group.terminal_error_sum(x);
-  e.p_phi = cost.a * obstacle_integral;
-  e.p_chi = cost.b * collision_integral;
-  e.F = cost.c * e.sum_delta + e.p_phi + e.p_chi;
-  e.J = e.t_f + e.F;
+  const CostValue v = cost_value(cost, e.t_f, e.sum_delta, obstacle_integral, collision_integral);
+  e.p_phi = v.p_phi;
+  e.p_chi = v.p_chi;
+  e.F = v.F;
+  e.J = v.J;
   const double value = cost.objective == ObjectiveKind::kTime ? e.J : e.F;
   e.objective = (is_failure(status) || !std::isfinite(value)) ? kFailureValue : value;
   return e;

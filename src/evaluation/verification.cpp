@@ -70,10 +70,11 @@ Verification verify_controls(const Problem& p, const ControlSignal& control, con
   v.simulated = true;
   v.t_f = out.t_final;
   v.terminal_error = g.terminal_error_sum(z.data());
-  v.p_phi = p.cost.a * z[n];
-  v.p_chi = p.cost.b * z[n + 1];
-  v.F = p.cost.c * v.terminal_error + v.p_phi + v.p_chi;
-  v.J = v.t_f + v.F;
+  const CostValue cost = cost_value(p.cost, v.t_f, v.terminal_error, z[n], z[n + 1]);
+  v.p_phi = cost.p_phi;
+  v.p_chi = cost.p_chi;
+  v.F = cost.F;
+  v.J = cost.J;
   v.constraints = check_constraints(g, v.trajectory, p.constraint_tolerance);
   {
     // The reading an early-stopping replay would give (the first grid point with Σδ < ε), apart.
@@ -84,7 +85,7 @@ Verification verify_controls(const Problem& p, const ControlSignal& control, con
     const IntegrationOutcome early = again.integrate(stopping, ze, search.t_f, nullptr);
     if (!is_failure(early.status) && early.t_final < v.t_f - 1e-12) {
       v.early_stop_t = early.t_final;
-      v.early_stop_J = early.t_final + p.cost.c * g.terminal_error_sum(ze.data()) + p.cost.a * ze[n] + p.cost.b * ze[n + 1];
+      v.early_stop_J = cost_value(p.cost, early.t_final, g.terminal_error_sum(ze.data()), ze[n], ze[n + 1]).J;
     }
   }
   for (const auto& row : v.trajectory.rows) {

@@ -448,7 +448,7 @@ NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::Ve
   if (out.z.size() == tr.variable_count()) {
     out.t_f = out.z[tr.time_index()];
     tr.penalty_integrals(out.z, &out.p_phi, &out.p_chi);
-    out.J = out.t_f + out.p_phi + out.p_chi;
+    out.J = weighted_cost(tr.problem().cost, out.t_f, 0.0, out.p_phi, out.p_chi).J;  // X_N = x_f: Σδ = 0
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::ostringstream msg;

@@ -31,10 +31,11 @@ Evaluation reached_evaluation(const Problem& problem, double t_f, double p_phi, 
   Evaluation e;
   e.status = EvaluationStatus::kEarlyStop;
   e.t_f = t_f;
-  e.p_phi = p_phi;
-  e.p_chi = p_chi;
-  e.F = p_phi + p_chi;
-  e.J = t_f + e.F;
+  const CostValue v = weighted_cost(problem.cost, t_f, 0.0, p_phi, p_chi);  // the targets reached: Σδ = 0
+  e.p_phi = v.p_phi;
+  e.p_chi = v.p_chi;
+  e.F = v.F;
+  e.J = v.J;
   e.objective = problem.cost.objective == ObjectiveKind::kTime ? e.J : e.F;
   return e;
 }

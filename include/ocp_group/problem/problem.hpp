@@ -34,6 +34,19 @@ struct CostSettings {
   bool IsValid(std::string* why) const;
 };
 
+// The functional of SPEC §2 from its parts, the one place its weights meet its terms:
+// P_φ = a·∫Σμ²(φ), P_χ = b·∫Σμ²(χ), F = c·Σδ + P_φ + P_χ, J = t_f + F.
+struct CostValue {
+  double p_phi = 0.0, p_chi = 0.0, F = 0.0, J = 0.0;
+};
+// From the penalties already weighted (P_φ, P_χ).
+CostValue weighted_cost(const CostSettings& w, double t_f, double sum_delta, double p_phi, double p_chi);
+// From the unweighted integrals ∫Σμ²(φ) and ∫Σμ²(χ).
+inline CostValue cost_value(const CostSettings& w, double t_f, double sum_delta, double obstacle_integral,
+                            double collision_integral) {
+  return weighted_cost(w, t_f, sum_delta, w.a * obstacle_integral, w.b * collision_integral);
+}
+
 struct PmpSettings {
   double t_plus = 3.5;
   double psi_lower = -1.0, psi_upper = 1.0;
