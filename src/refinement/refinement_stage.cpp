@@ -616,8 +616,10 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
   } else {
     list.order = ranked;
     report.screening_stop = "not screened; every start solved";
-    ctx.say("no screening (the obstacles' size asks for all " + std::to_string(settings.transcription.intervals) +
-            " intervals): the best " +
+    const std::string why = settings.screen_intervals > 0 ? "refine.screen_intervals is the full grid's"
+                                                          : "the obstacles' size asks for all " +
+                                                                std::to_string(settings.transcription.intervals) + " intervals";
+    ctx.say("no screening (" + why + "): the best " +
             std::to_string(std::min(ctx.count, settings.screen_limit > 0 ? settings.screen_limit : ctx.count)) +
             " of " + std::to_string(ctx.count) + " starts by estimate solved on the full grid (more while none reaches the targets)");
   }
