@@ -239,6 +239,8 @@ struct StageContext {
   StageContext& operator=(const StageContext&) = delete;
 
   bool stopped() const { return stop && stop(); }
+  // The starts worth screening (refine.screen_limit; 0: all), or solving on the full grid unscreened.
+  int start_limit() const { return settings.screen_limit > 0 ? std::min(settings.screen_limit, count) : count; }
   // Every decision of the stage on a stop is the runner's agreement, so that every rank that runs
   // the stage alike (mpi_tasks.hpp) takes it at the same point; a task polls its own stop only.
   bool agreed_stop() const { return runner.agree_stop(stopped()); }
@@ -300,7 +302,7 @@ Screening screening_of(const StageContext& ctx, int screen_intervals) {
   sc.settings = settings;
   sc.settings.tolerance = std::max(settings.tolerance, 1e-4);  // ranks basins; the full grid converges
   if (settings.screen_iterations > 0) sc.settings.max_iterations = std::min(settings.max_iterations, settings.screen_iterations);
-  sc.limit = settings.screen_limit > 0 ? std::min(settings.screen_limit, ctx.count) : ctx.count;
+  sc.limit = ctx.start_limit();
   return sc;
 }
 
@@ -552,7 +554,7 @@ void converge_finalists(StageContext& ctx, const Shortlist& list) {
   // Unscreened (the coarse grid would need the full grid's intervals), the full-grid solves are the
   // screening, and its limit holds once one reached the targets: a 32-robot obstacle field used to
   // converge all of its 45 starts, 35–70 s each, six of them into one optimum.
-  const int limit = settings.screen_limit > 0 ? settings.screen_limit : ctx.count;
+  const int limit = ctx.start_limit();
   while (!ctx.agreed_stop() && f.pos < list.order.size()) {
     if (ctx.screen && f.any_reached &&
         (f.feasible_count >= settings.finalists || f.solved >= 2 * settings.finalists ||
@@ -620,7 +622,7 @@ RefinementReport refine_candidates(const Problem& problem, const std::vector<Sta
                                                           : "the obstacles' size asks for all " +
                                                                 std::to_string(settings.transcription.intervals) + " intervals";
     ctx.say("no screening (" + why + "): the best " +
-            std::to_string(std::min(ctx.count, settings.screen_limit > 0 ? settings.screen_limit : ctx.count)) +
+            std::to_string(ctx.start_limit()) +
             " of " + std::to_string(ctx.count) + " starts by estimate solved on the full grid (more while none reaches the targets)");
   }
   converge_finalists(ctx, list);
