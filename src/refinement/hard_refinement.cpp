@@ -34,9 +34,8 @@ void say_solve(const RefineProgress& progress, const std::string& what, const St
   if (!progress) return;
   std::ostringstream o;
   o.precision(6);
-  o << what << ": t_f = " << r.nlp.t_f << " (" << r.nlp.status << ", " << r.nlp.iterations << " iterations, ";
-  o.precision(r.nlp.seconds < 10 ? 2 : 3);
-  o << r.nlp.seconds << " s), clearance ";
+  o << what << ": t_f = " << r.nlp.t_f << " (" << r.nlp.status << ", " << r.nlp.iterations << " iterations, "
+    << seconds_text(r.nlp.seconds) << "), clearance ";
   o.precision(3);
   o << r.verification.min_obstacle_clearance << ", robot distance " << r.verification.min_robot_distance;
   if (!r.reached) o << ", targets missed";

@@ -202,13 +202,6 @@ constexpr int kScreenRound = 4;
 // Screened values this close (relative) are taken for mirror images of one optimum.
 constexpr double kMirrorTie = 1e-3;
 
-std::string seconds_text(double s) {
-  std::ostringstream o;
-  o.precision(s < 10 ? 2 : 3);
-  o << s << " s";
-  return o.str();
-}
-
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -593,6 +586,13 @@ int pick_winner(const StageContext& ctx) {
 }
 
 }  // namespace
+
+std::string seconds_text(double s) {
+  std::ostringstream o;
+  o.precision(s < 10 ? 2 : 3);
+  o << s << " s";
+  return o.str();
+}
 
 RefinementReport refine_candidates(const Problem& problem, const std::vector<StartGuess>& candidates,
                                    const RefineSettings& settings, const StopRequest& stop,

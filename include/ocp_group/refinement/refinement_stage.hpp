@@ -82,6 +82,8 @@ double start_estimate(const Problem& problem, const Trajectory& guess);
 
 // Progress of the stage, a line at a time (each screened start, each finalist).
 using RefineProgress = std::function<void(const std::string& line)>;
+// A duration as the progress lines give it ("0.31 s", "44.5 s").
+std::string seconds_text(double seconds);
 
 // Ranks the candidates by start_estimate, screens them in that order on a coarse grid
 // (RefineSettings::screen_intervals; at most screen_limit of them), converges the best few
