@@ -85,6 +85,7 @@ add_library(ocp_group_lib STATIC
   src/refinement/transcription.cpp
   src/refinement/transcription_hessian.cpp
   src/refinement/nlp_solver.cpp
+  src/refinement/dual_start.cpp
   src/search/route_class.cpp
   src/problem/time_scale.cpp
   src/refinement/path_trajectory.cpp

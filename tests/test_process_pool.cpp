@@ -148,14 +148,18 @@ TEST_CASE("records of numbers, strings and vectors read back whole, and a short 
   s.iterations = 13;
   s.J = 1.74491377135;
   s.z = Eigen::VectorXd::LinSpaced(5, 0.0, 1.0);
-  s.multipliers = Eigen::VectorXd::Constant(2, -3.0);
+  s.duals.constraints = Eigen::VectorXd::Constant(2, -3.0);
+  s.duals.lower = Eigen::VectorXd::Constant(3, 0.5);
+  s.duals.upper = Eigen::VectorXd::Constant(3, 0.25);
   const NlpSolution back = nlp_solution_from_bytes(to_bytes(s));
   CHECK(back.route == s.route);
   CHECK(back.converged);
   CHECK(back.iterations == 13);
   CHECK(back.J == s.J);
   CHECK(back.z == s.z);
-  CHECK(back.multipliers == s.multipliers);
+  CHECK(back.duals.constraints == s.duals.constraints);
+  CHECK(back.duals.lower == s.duals.lower);
+  CHECK(back.duals.upper == s.duals.upper);
 }
 
 TEST_CASE("the refinement's result does not depend on how many processes ran it", "[process][refine]") {

@@ -18,7 +18,7 @@ ExtremalGuess extremal_guess(const ShootingTranscription& tr, const NlpSolution&
     guess.times.push_back(guess.final_time * k / N);
     guess.states.push_back(solution.z.segment(tr.state_index(k), n));
     const int row = std::max(k - 1, 0) * n;  // defect k − 1 ends at node k
-    guess.costates.push_back(solution.multipliers.segment(row, n));
+    guess.costates.push_back(solution.duals.constraints.segment(row, n));
   }
   return guess;
 }

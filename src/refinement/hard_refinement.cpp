@@ -1,5 +1,7 @@
 #include "ocp_group/refinement/hard_refinement.hpp"
 
+#include "ocp_group/refinement/dual_start.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -42,14 +44,17 @@ void say_solve(const RefineProgress& progress, const std::string& what, const St
   progress(o.str());
 }
 
-// The verified full-grid solve of `ts` from z0 (warm), as the refinement stage's own.
+// The verified full-grid solve of `ts` from z0 (warm), as the refinement stage's own. `from` (may
+// be null): the solve z0 comes from, whose multipliers are carried to ts's grid (dual_start.hpp).
 StartResult solve_hard(const Problem& p, const StartGuess& candidate, const TranscriptionSettings& ts,
                        const Eigen::VectorXd& z0, const RefineSettings& settings, WorkerPool* pool,
-                       const StopRequest& stop, StartKind kind = StartKind::kHot) {
+                       const StopRequest& stop, StartKind kind = StartKind::kHot, const StartResult* from = nullptr) {
   StartResult out;
   ShootingTranscription tr(p, ts);
   tr.use_pool(pool);
-  out.nlp = solve_transcription(tr, z0, settings, stop, kind);
+  NlpDuals duals;
+  if (from) duals = prolong_duals(ShootingTranscription(p, from->transcription), from->nlp.duals, tr);
+  out.nlp = solve_transcription(tr, z0, settings, stop, kind, &duals);
   out.nlp.route = candidate.route;
   out.nlp.search_value = candidate.search_value;
   out.transcription = ts;
@@ -149,7 +154,7 @@ StartResult refine_mesh(const Problem& p, const StartGuess& candidate, StartResu
     ShootingTranscription fine(p, ts);
     fine.use_pool(pool);
     const Eigen::VectorXd z0 = prolong_split(tr, out.nlp.z, fine);
-    StartResult next = solve_hard(p, candidate, ts, z0, settings, pool, stop, StartKind::kHot);
+    StartResult next = solve_hard(p, candidate, ts, z0, settings, pool, stop, StartKind::kHot, &out);
     ++out.mesh_rounds;
     say_solve(progress, "mesh round " + std::to_string(round + 1) + " on " + std::to_string(ts.intervals) + " intervals", next);
     if (restoration_failures) *restoration_failures += next.nlp.status == "restoration_failure";
@@ -342,7 +347,7 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
     ++rounds;
     ++solves;
     const Eigen::VectorXd last = out.nlp.z;
-    StartResult next = solve_hard(p, candidate, ts, last, settings, pool, stop);
+    StartResult next = solve_hard(p, candidate, ts, last, settings, pool, stop, StartKind::kHot, &out);
     failures += next.nlp.status == "restoration_failure";
     say_solve(progress,
               rounds <= kCheckRounds ? "check-point round " + std::to_string(rounds) + " (" +
@@ -419,7 +424,10 @@ bool hard_from_soft(const Problem& p, RefinementReport& report, const StopReques
                           " intervals"
                     : "the soft optimum breaks the constraint tolerance: solving the hard problem from it on " +
                           std::to_string(ts.intervals) + " intervals");
-  StartResult r = solve_hard(p, candidate, ts, soft.nlp.z, settings, &pool, stop, StartKind::kWarm);
+  // Hot: the soft optimum of this grid lies within the penalties' cut of the hard one. A barrier
+  // starting at 1e-3 over 10^4 inequality rows pushed field_08_2's t_f from 3.04 to 4.30 before
+  // it came back: 115 iterations, against 30 from 1e-6 (the same t_f to 1e-5).
+  StartResult r = solve_hard(p, candidate, ts, soft.nlp.z, settings, &pool, stop, StartKind::kHot);
   say_solve(progress, "hard solve from the soft optimum", r);
   r.hard_seconds = 0.0;
   r = tighten_hard(p, candidate, std::move(r), settings, &pool, stop, progress);

@@ -66,7 +66,8 @@ std::string to_bytes(const NlpSolution& s) {
   w.put(s.route).put(s.search_value).put(s.status).put(static_cast<long long>(s.converged));
   w.put(static_cast<long long>(s.iterations)).put(s.seconds).put(s.margin);
   w.put(s.t_f).put(s.p_phi).put(s.p_chi).put(s.J).put(s.constraint_violation);
-  w.put(as_vector(s.z)).put(as_vector(s.multipliers)).put(s.message);
+  w.put(as_vector(s.z)).put(as_vector(s.duals.constraints)).put(as_vector(s.duals.lower));
+  w.put(as_vector(s.duals.upper)).put(s.message);
   return w.take();
 }
 
@@ -86,7 +87,9 @@ NlpSolution nlp_solution_from_bytes(const std::string& bytes) {
   s.J = r.real();
   s.constraint_violation = r.real();
   s.z = as_eigen(r.reals());
-  s.multipliers = as_eigen(r.reals());
+  s.duals.constraints = as_eigen(r.reals());
+  s.duals.lower = as_eigen(r.reals());
+  s.duals.upper = as_eigen(r.reals());
   s.message = r.text();
   if (!r.done()) throw std::runtime_error("an NLP solution record has trailing bytes");
   return s;
@@ -237,8 +240,10 @@ using Ipopt::Number;
 // (the sensitivities serve the gradient and the Jacobian) and cached until the point changes.
 class TranscriptionNlp final : public Ipopt::TNLP {
  public:
-  TranscriptionNlp(const ShootingTranscription& tr, const Eigen::VectorXd& z0, const StopRequest& stop)
-      : tr_(tr), z0_(z0), stop_(stop) {}
+  TranscriptionNlp(const ShootingTranscription& tr, const Eigen::VectorXd& z0, const StopRequest& stop,
+                   const NlpDuals* duals)
+      : tr_(tr), z0_(z0), stop_(stop), duals_(duals && duals->fits(tr) ? *duals : NlpDuals{}) {}
+  bool warm_duals() const { return duals_.fits(tr_); }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = tr_.variable_count();
@@ -257,8 +262,15 @@ class TranscriptionNlp final : public Ipopt::TNLP {
     std::copy(gu_.data(), gu_.data() + m, gu);
     return true;
   }
-  bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U, Index m,
+                          bool init_lambda, Number* lambda) override {
     if (init_x) std::copy(z0_.data(), z0_.data() + n, x);
+    if ((init_z || init_lambda) && !warm_duals()) return false;  // asked only when warm_duals()
+    if (init_z) {
+      std::copy(duals_.lower.data(), duals_.lower.data() + n, z_L);
+      std::copy(duals_.upper.data(), duals_.upper.data() + n, z_U);
+    }
+    if (init_lambda) std::copy(duals_.constraints.data(), duals_.constraints.data() + m, lambda);
     return true;
   }
   bool eval_f(Index n, const Number* x, bool new_x, Number& f) override {
@@ -310,12 +322,14 @@ class TranscriptionNlp final : public Ipopt::TNLP {
     iterations_ = iter;
     return !(stop_ && stop_());
   }
-  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*, Index m,
-                         const Number* g, const Number* lambda, Number, const Ipopt::IpoptData*,
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number* z_L, const Number* z_U,
+                         Index m, const Number* g, const Number* lambda, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     status_ = status;
     z_ = Eigen::Map<const Eigen::VectorXd>(x, n);
-    lambda_ = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+    solution_duals_.constraints = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+    solution_duals_.lower = Eigen::Map<const Eigen::VectorXd>(z_L, n);
+    solution_duals_.upper = Eigen::Map<const Eigen::VectorXd>(z_U, n);
     Eigen::VectorXd zl, zu, gl, gu;
     tr_.bounds(zl, zu, gl, gu);
     violation_ = 0.0;
@@ -324,7 +338,7 @@ class TranscriptionNlp final : public Ipopt::TNLP {
 
   Ipopt::SolverReturn status() const { return status_; }
   const Eigen::VectorXd& solution() const { return z_; }
-  const Eigen::VectorXd& multipliers() const { return lambda_; }
+  const NlpDuals& duals() const { return solution_duals_; }
   double violation() const { return violation_; }
   int iterations() const { return iterations_; }
 
@@ -345,7 +359,9 @@ class TranscriptionNlp final : public Ipopt::TNLP {
   Eigen::VectorXd grad_, g_;
   std::vector<double> jac_, hess_;
   Ipopt::SolverReturn status_ = Ipopt::UNASSIGNED;
-  Eigen::VectorXd z_, lambda_;
+  NlpDuals duals_;  // the starting multipliers (empty: IPOPT's own initialisation)
+  Eigen::VectorXd z_;
+  NlpDuals solution_duals_;
   double violation_ = 0.0;
   int iterations_ = 0;
 };
@@ -394,7 +410,8 @@ void single_threaded_blas() {
 }  // namespace
 
 NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::VectorXd& z0,
-                                    const RefineSettings& settings, const StopRequest& stop, StartKind kind) {
+                                    const RefineSettings& settings, const StopRequest& stop, StartKind kind,
+                                    const NlpDuals* duals) {
   const auto start = std::chrono::steady_clock::now();
   NlpSolution out;
   out.margin = tr.settings().margin;
@@ -403,7 +420,7 @@ NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::Ve
     out.message = why;
     return out;
   }
-  Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(tr, z0, stop);
+  Ipopt::SmartPtr<TranscriptionNlp> nlp = new TranscriptionNlp(tr, z0, stop, duals);
   {
     std::lock_guard<std::mutex> lock(ipopt_mutex());
     single_threaded_blas();
@@ -432,6 +449,14 @@ NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::Ve
     }
     opt->SetNumericValue("bound_push", 1e-6);  // the guess's controls often sit on their bounds
     opt->SetNumericValue("bound_frac", 1e-6);
+    if (nlp->warm_duals()) {
+      // A primal-dual point of a nearby problem: IPOPT's warm-start pushes (1e-3 by default) would
+      // move it off the contacts it touches, the same as bound_push above.
+      opt->SetStringValue("warm_start_init_point", "yes");
+      for (const char* push : {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
+                               "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
+        opt->SetNumericValue(push, 1e-6);
+    }
     if (app->Initialize() != Ipopt::Solve_Succeeded) {
       out.status = "invalid_option";
       out.message = "IPOPT could not be initialised";
@@ -443,7 +468,7 @@ NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::Ve
   out.converged = nlp->status() == Ipopt::SUCCESS || nlp->status() == Ipopt::STOP_AT_ACCEPTABLE_POINT;
   out.iterations = nlp->iterations();
   out.z = nlp->solution();
-  out.multipliers = nlp->multipliers();
+  out.duals = nlp->duals();
   out.constraint_violation = nlp->violation();
   if (out.z.size() == tr.variable_count()) {
     out.t_f = out.z[tr.time_index()];

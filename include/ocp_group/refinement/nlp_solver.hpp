@@ -29,6 +29,17 @@ Eigen::VectorXd prolong(const ShootingTranscription& coarse, const Eigen::Vector
 Eigen::VectorXd prolong_split(const ShootingTranscription& coarse, const Eigen::VectorXd& zc,
                               const ShootingTranscription& fine);
 
+// IPOPT's multipliers at a solution: λ of the constraint rows (in g's order) and z_L, z_U of the
+// variables' bounds (in z's order). Given to a solve, they start IPOPT from this dual point too
+// (dual_start.hpp carries them to another grid).
+struct NlpDuals {
+  Eigen::VectorXd constraints, lower, upper;
+  bool fits(const ShootingTranscription& tr) const {
+    return constraints.size() == tr.constraint_count() && lower.size() == tr.variable_count() &&
+           upper.size() == tr.variable_count();
+  }
+};
+
 struct NlpSolution {
   std::string route;          // the route class of the start (route_class.hpp)
   double search_value = 0.0;  // the search's objective for this start
@@ -41,7 +52,7 @@ struct NlpSolution {
   double t_f = 0.0, p_phi = 0.0, p_chi = 0.0, J = 0.0;
   double constraint_violation = 0.0;  // max |defect| or bound violation at the solution
   Eigen::VectorXd z;                  // the NLP variables (layout: ShootingTranscription)
-  Eigen::VectorXd multipliers;        // IPOPT's constraint multipliers λ (same order as g)
+  NlpDuals duals;                     // IPOPT's multipliers at z
   std::string message;
 };
 
@@ -64,9 +75,11 @@ bool nlp_within_limits(const ShootingTranscription& transcription, std::string* 
 
 // Solves the NLP from z0. `stop` (may be null) is polled every iteration: true ends the solve.
 // IPOPT's linear solver (MUMPS) is not thread-safe, so concurrent calls are serialised inside.
+// `duals` (may be null; ignored unless they fit the transcription) start the multipliers too: the
+// point is then taken as it is, pushed off its bounds by no more than 1e-6.
 NlpSolution solve_transcription(const ShootingTranscription& transcription, const Eigen::VectorXd& z0,
                                     const RefineSettings& settings, const StopRequest& stop = {},
-                                    StartKind kind = StartKind::kCold);
+                                    StartKind kind = StartKind::kCold, const NlpDuals* duals = nullptr);
 
 // The group's piecewise-constant controls of a solution z as a trajectory to replay: one row
 // [t_k, X_k, U_k] per node (the last node repeats the last control).
