@@ -187,6 +187,19 @@ TEST_CASE("the search's generations before the refinement follow the group's siz
   CHECK(load_problem_from_string(problem_yaml(asked), "dump").refine.search_generations == 40);
 }
 
+TEST_CASE("the hard mode's mesh rounds follow the group's size unless the file says", "[problem]") {
+  CHECK(default_mesh_rounds(7) == 1);
+  CHECK(default_mesh_rounds(8) == 0);
+  CHECK(load_problem(test::source_path("data/paper_two_robots.yaml")).refine.mesh_rounds == 1);
+  CHECK(load_problem(test::source_path("data/four_robot_swap.yaml")).refine.mesh_rounds == 1);
+  const Problem eight = load_problem(test::source_path("data/eight_robot_circle.yaml"));
+  CHECK(eight.refine.mesh_rounds == 0);
+  // Said in the file: kept, whatever the group.
+  Problem asked = eight;
+  asked.refine.mesh_rounds = 2;
+  CHECK(load_problem_from_string(problem_yaml(asked), "dump").refine.mesh_rounds == 2);
+}
+
 TEST_CASE("the starts screened follow the group's size unless the file says", "[problem]") {
   CHECK(default_screen_limit(7) == 8);
   CHECK(default_screen_limit(8) == 6);

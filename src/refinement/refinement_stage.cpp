@@ -93,6 +93,21 @@ StartResult verified(const Problem& p, const TranscriptionSettings& ts, NlpSolut
   return out;
 }
 
+// A hard full-grid solve from its coarse hard solution starts hot (IPOPT's barrier at 1e-6) when a
+// point has at least this many constraint rows (robots·obstacles + pairs), warm (1e-3) below. The
+// warm barrier's push over many rows inflates t_f before it can come back: the eight-robot circle
+// (44 rows a point) stopped at IPOPT's 60 s limit at t_f = 5.98 against 2.2535 in 147 iterations
+// hot; on the 4-robot layouts of the benchmark set (14-30 rows) hot took half the time, with the
+// same J to 1e-4. With few rows the warm start's detour finds the better basin: the paper's problem
+// (5 rows) hot ended at t_f = 1.79026 after the mesh and margin rounds, against 1.77942.
+constexpr int kHotRowsPerPoint = 10;
+
+StartKind start_kind(const ShootingTranscription& tr, bool warm) {
+  if (!warm) return StartKind::kCold;
+  const bool many_rows = tr.settings().mode == ConstraintMode::kHard && tr.rows().per_point >= kHotRowsPerPoint;
+  return many_rows ? StartKind::kHot : StartKind::kWarm;
+}
+
 // One solve of `ts`, warm from `warm` or cold from the candidate's trajectory. The solution's z is
 // the start when IPOPT returned none, so that it can always be replayed.
 NlpSolution solve_nlp(const Problem& p, const StartGuess& candidate, const TranscriptionSettings& ts,
@@ -102,7 +117,7 @@ NlpSolution solve_nlp(const Problem& p, const StartGuess& candidate, const Trans
   tr.use_pool(pool);
   const Eigen::VectorXd start = warm ? warm(tr) : guess_from_trajectory(tr, candidate.trajectory);
   couple_near(tr, start);
-  NlpSolution nlp = solve_transcription(tr, start, settings, stop, warm ? StartKind::kWarm : StartKind::kCold);
+  NlpSolution nlp = solve_transcription(tr, start, settings, stop, start_kind(tr, static_cast<bool>(warm)));
   nlp.route = candidate.route;
   nlp.search_value = candidate.search_value;
   if (nlp.z.size() != tr.variable_count()) nlp.z = start;

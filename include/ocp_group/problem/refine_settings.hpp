@@ -111,7 +111,8 @@ struct RefineSettings {
   // Hard mode: after the verified full-grid solve, at most this many mesh-refinement rounds, each
   // splitting the intervals where a constraint is active or the control switches into quarters and
   // solving the split grid again hot, until t_f moves less than 1e-4 (relative); 0: the uniform
-  // grid alone (and check points where its replay dips, as before).
+  // grid alone (and check points where its replay dips, as before). A file that does not set it
+  // gets default_mesh_rounds(robots).
   int mesh_rounds = 1;
   // Soft mode: when the soft winner breaks the constraint tolerance, go on to the hard problem from
   // it and adopt that if it keeps the constraints (hard_refinement.hpp). An explicit
@@ -142,5 +143,13 @@ inline int default_search_generations(int robots) { return robots >= 8 ? 16 : 48
 // winner of the benchmark set ranked below 5th by its estimate (docs/performance.md); 4 from 16 on,
 // where one screening solve costs 10-40 s and the winners ranked in the first 2.
 inline int default_screen_limit(int robots) { return robots >= 16 ? 4 : robots >= 8 ? 6 : 8; }
+
+// The hard mode's mesh-refinement rounds when the problem file does not say: 1 below 8 robots, 0
+// from 8 on. At eight robots (the eight-robot circle) the split grid of 227 intervals stopped at
+// IPOPT's 60 s limit after 145 iterations of 0.38 s without reaching the targets; on the uniform
+// grid with check points where the replay dips the run ends in 36 s at t_f = 2.25851, 0.8 % above
+// the soft optimum's 2.2403 (docs/performance.md). Below 8 robots a round costs 1-3 s and wins the
+// last 0.1-0.5 % (the paper's problem: t_f 1.78179 without, 1.77942 with).
+inline int default_mesh_rounds(int robots) { return robots >= 8 ? 0 : 1; }
 
 }  // namespace ocp_group
