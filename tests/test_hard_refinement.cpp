@@ -183,3 +183,26 @@ TEST_CASE("the hard fallback goes on from the winner that breaks the tolerance, 
   report.starts[0].nlp.z.resize(0);
   CHECK(fallback_start(report) == -1);  // nothing to start from
 }
+
+TEST_CASE("eight robots in hard mode: every constraint kept, within 3 % of the soft optimum", "[hard][eight]") {
+  if (test::sanitized()) {  // about 35 s in Release, minutes there; the paper's hard cases run the same stages
+    WARN("skipped under the sanitizers");
+    return;
+  }
+  Problem p = load_problem(test::source_path("data/eight_robot_circle.yaml"));
+  p.optimizer.threads = 2;
+  p.refine.transcription.mode = ConstraintMode::kHard;
+  const Solution s = solve(p, Method::kDirect);
+  INFO(s.FullReport());
+  REQUIRE((s.status == SolutionStatus::kLocallyOptimal || s.status == SolutionStatus::kSolved));
+  // The soft optimum of this file: t_f = 2.23688, J = 2.23921 (seed 1, defaults). Hard mode
+  // measured t_f = 2.25851 (+1.0 %): the robots keep d and the radii exactly, where the penalties
+  // let them cut both by a little.
+  CHECK(s.verification.t_f <= 1.03 * 2.23688);
+  CHECK(s.verification.t_f >= 2.23688);
+  CHECK(s.verification.min_obstacle_clearance >= -kHardClearanceTolerance);
+  CHECK(s.verification.min_robot_distance >= p.group.min_distance() - kHardClearanceTolerance);
+  const StartResult& w = s.refinement.starts[s.refinement.winner];
+  CHECK(w.mesh_rounds == 0);  // default_mesh_rounds(8)
+  CHECK(w.check_points > 0);
+}
