@@ -97,7 +97,7 @@ StartResult verified(const Problem& p, const TranscriptionSettings& ts, NlpSolut
 // point has at least this many constraint rows (robots·obstacles + pairs), warm (1e-3) below. The
 // warm barrier's push over many rows inflates t_f before it can come back: the eight-robot circle
 // (44 rows a point) stopped at IPOPT's 60 s limit at t_f = 5.98 against 2.2535 in 147 iterations
-// hot; on the 4-robot layouts of the benchmark set (14-30 rows) hot took half the time, with the
+// hot; on the 4-robot layouts of the benchmark set (10-26 rows) hot took half the time, with the
 // same J to 1e-4. With few rows the warm start's detour finds the better basin: the paper's problem
 // (5 rows) hot ended at t_f = 1.79026 after the mesh and margin rounds, against 1.77942.
 constexpr int kHotRowsPerPoint = 10;

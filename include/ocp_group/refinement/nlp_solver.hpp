@@ -65,8 +65,10 @@ NlpSolution nlp_solution_from_bytes(const std::string& bytes);
 // barrier small and decreases it monotonically, so the first iterations do not push the point
 // back into the interior, away from the constraints it already touches, and then spend a hundred
 // iterations coming back (measured on the hard problem: 230 iterations cold, 33–60 warm).
-// A hot start (z0 the solution of the same grid with a few more rows or a slightly larger margin:
-// hard_refinement.hpp's rounds) starts the barrier smaller still, at 1e-6.
+// A hot start starts the barrier smaller still, at 1e-6: z0 the solution of the same grid with a
+// few more rows or a slightly larger margin (hard_refinement.hpp's rounds), of the same grid's soft
+// problem (the hard fallback), or of a coarse hard grid where a point has many rows (the
+// refinement stage's rule: there a barrier of 1e-3 over thousands of rows inflates t_f first).
 enum class StartKind { kCold, kWarm, kHot };
 
 // Whether the transcription's NLP keeps the documented bounds (support/work_limits.hpp: dimension
