@@ -12,6 +12,7 @@
 #include "ocp_group/output/output.hpp"
 #include "ocp_group/problem/example_problems.hpp"
 #include "ocp_group/problem/problem_loader.hpp"
+#include "ocp_group/refinement/nlp_status.hpp"
 #include "test_helpers.hpp"
 
 using namespace ocp_group;
@@ -158,6 +159,12 @@ TEST_CASE("every named enum has one name per value, read and written alike", "[p
   check_names({ObjectiveKind::kTime, ObjectiveKind::kTerminal});
   check_names({IntegratorKind::kCvode, IntegratorKind::kRk4});
   check_names({ConstraintMode::kSoft, ConstraintMode::kHard});
+  check_names({NlpStatus::kNotRun, NlpStatus::kFailed, NlpStatus::kTooLarge, NlpStatus::kInvalidOption,
+               NlpStatus::kOptimal, NlpStatus::kAcceptable, NlpStatus::kIterationLimit, NlpStatus::kTimeLimit,
+               NlpStatus::kTinyStep, NlpStatus::kLocallyInfeasible, NlpStatus::kInterrupted, NlpStatus::kFeasiblePoint,
+               NlpStatus::kDiverging, NlpStatus::kRestorationFailure, NlpStatus::kStepComputationError,
+               NlpStatus::kInvalidNumber, NlpStatus::kTooFewDegreesOfFreedom, NlpStatus::kOutOfMemory,
+               NlpStatus::kInternalError});
   check_names({ExtremalUse::kAuto, ExtremalUse::kAlways, ExtremalUse::kNever});
   check_names({IslandTopology::kRing, IslandTopology::kAll});
   // What a problem file is told it may write is the table's list, and the writer writes those names.

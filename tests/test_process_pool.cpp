@@ -143,7 +143,7 @@ TEST_CASE("records of numbers, strings and vectors read back whole, and a short 
 
   NlpSolution s;
   s.route = "keep_left";
-  s.status = "optimal";
+  s.status = NlpStatus::kOptimal;
   s.converged = true;
   s.iterations = 13;
   s.J = 1.74491377135;

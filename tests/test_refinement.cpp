@@ -414,7 +414,7 @@ TEST_CASE("screening on a coarse grid finds the full grid's best start", "[refin
   CHECK(screened.starts[0].screen.converged);
   CHECK(screened.starts[0].screen.J > 1.9);
   CHECK_FALSE(screened.starts[0].finalist);
-  CHECK(screened.starts[0].nlp.status == "not_run");
+  CHECK(screened.starts[0].nlp.status == NlpStatus::kNotRun);
   CHECK(screened.winner != 0);
   CHECK(a.verification.J == Approx(b.verification.J).margin(1e-5));
   CHECK(a.verification.J == Approx(1.7449).margin(1e-3));

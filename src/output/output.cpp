@@ -290,7 +290,7 @@ void emit_refinement_start(YAML::Emitter& e, const RefinementReport& r, const St
   number(e, st.estimate);
   e << YAML::Key << "rank" << YAML::Value << st.rank;
   if (r.screen_intervals > 0) {
-    e << YAML::Key << "screen_status" << YAML::Value << st.screen.status;
+    e << YAML::Key << "screen_status" << YAML::Value << to_string(st.screen.status);
     e << YAML::Key << "screen_iterations" << YAML::Value << st.screen.iterations;
     e << YAML::Key << "screen_seconds" << YAML::Value << st.screen.seconds;
     e << YAML::Key << "screen_J" << YAML::Value << st.screen.J;
@@ -298,7 +298,7 @@ void emit_refinement_start(YAML::Emitter& e, const RefinementReport& r, const St
     e << YAML::Key << "finalist" << YAML::Value << st.finalist;
   }
   if (st.finalist) {
-    e << YAML::Key << "status" << YAML::Value << st.nlp.status;
+    e << YAML::Key << "status" << YAML::Value << to_string(st.nlp.status);
     e << YAML::Key << "iterations" << YAML::Value << st.nlp.iterations;
     e << YAML::Key << "seconds" << YAML::Value << st.nlp.seconds;
     e << YAML::Key << "J" << YAML::Value << st.nlp.J;

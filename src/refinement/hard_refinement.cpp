@@ -36,7 +36,7 @@ void say_solve(const RefineProgress& progress, const std::string& what, const St
   if (!progress) return;
   std::ostringstream o;
   o.precision(6);
-  o << what << ": t_f = " << r.nlp.t_f << " (" << r.nlp.status << ", " << r.nlp.iterations << " iterations, "
+  o << what << ": t_f = " << r.nlp.t_f << " (" << to_string(r.nlp.status) << ", " << r.nlp.iterations << " iterations, "
     << seconds_text(r.nlp.seconds) << "), clearance ";
   o.precision(3);
   o << r.verification.min_obstacle_clearance << ", robot distance " << r.verification.min_robot_distance;
@@ -157,7 +157,7 @@ StartResult refine_mesh(const Problem& p, const StartGuess& candidate, StartResu
     StartResult next = solve_hard(p, candidate, ts, z0, settings, pool, stop, StartKind::kHot, &out);
     ++out.mesh_rounds;
     say_solve(progress, "mesh round " + std::to_string(round + 1) + " on " + std::to_string(ts.intervals) + " intervals", next);
-    if (restoration_failures) *restoration_failures += next.nlp.status == "restoration_failure";
+    if (restoration_failures) *restoration_failures += next.nlp.status == NlpStatus::kRestorationFailure;
     if (!next.reached) break;  // keep the last grid that reached the targets
     const double change = std::abs(next.nlp.t_f - out.nlp.t_f) / std::max(out.nlp.t_f, 1e-12);
     next.mesh_rounds = out.mesh_rounds;
@@ -298,7 +298,7 @@ Eigen::VectorXd hard_coarse_start(const Problem& problem, const ShootingTranscri
   tr.use_pool(pool);
   const NlpSolution h = solve_transcription(tr, zc, settings, stop, StartKind::kWarm);
   if (seconds) *seconds += seconds_since(t0);
-  if (restoration_failures && h.status == "restoration_failure") ++*restoration_failures;
+  if (restoration_failures && h.status == NlpStatus::kRestorationFailure) ++*restoration_failures;
   return h.converged && h.z.size() == zc.size() ? h.z : zc;
 }
 
@@ -306,7 +306,7 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
                          WorkerPool* pool, const StopRequest& stop, const RefineProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   const double first_seconds = out.nlp.seconds;
-  int rounds = 0, solves = 0, failures = out.restoration_failures + (out.nlp.status == "restoration_failure");
+  int rounds = 0, solves = 0, failures = out.restoration_failures + (out.nlp.status == NlpStatus::kRestorationFailure);
   const double hard_before = out.hard_seconds;
   // First the grid: intervals split where constraints are active or the control switches.
   out = refine_mesh(p, candidate, std::move(out), settings, pool, stop, &failures, progress);
@@ -348,7 +348,7 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
     ++solves;
     const Eigen::VectorXd last = out.nlp.z;
     StartResult next = solve_hard(p, candidate, ts, last, settings, pool, stop, StartKind::kHot, &out);
-    failures += next.nlp.status == "restoration_failure";
+    failures += next.nlp.status == NlpStatus::kRestorationFailure;
     say_solve(progress,
               rounds <= kCheckRounds ? "check-point round " + std::to_string(rounds) + " (" +
                                            std::to_string(ts.check_points.size()) + " points)"
@@ -433,7 +433,7 @@ bool hard_from_soft(const Problem& p, RefinementReport& report, const StopReques
   r = tighten_hard(p, candidate, std::move(r), settings, &pool, stop, progress);
   r.hard_seconds = seconds_since(t0);
   r.finalist = true;
-  r.screen.status = "not_run";
+  r.screen.status = NlpStatus::kNotRun;
   r.screen.route = r.nlp.route;
   const bool keeps = r.feasible && !r.verification.constraints.violated() &&
                      (!beside || r.verification.J < report.starts[report.winner].verification.J);

@@ -63,7 +63,7 @@ Eigen::VectorXd as_eigen(const std::vector<double>& v) {
 
 std::string to_bytes(const NlpSolution& s) {
   ByteWriter w;
-  w.put(s.route).put(s.search_value).put(s.status).put(static_cast<long long>(s.converged));
+  w.put(s.route).put(s.search_value).put(static_cast<long long>(s.status)).put(static_cast<long long>(s.converged));
   w.put(static_cast<long long>(s.iterations)).put(s.seconds).put(s.margin);
   w.put(s.t_f).put(s.p_phi).put(s.p_chi).put(s.J).put(s.constraint_violation);
   w.put(as_vector(s.z)).put(as_vector(s.duals.constraints)).put(as_vector(s.duals.lower));
@@ -76,7 +76,10 @@ NlpSolution nlp_solution_from_bytes(const std::string& bytes) {
   NlpSolution s;
   s.route = r.text();
   s.search_value = r.real();
-  s.status = r.text();
+  const long long status = r.integer();
+  if (status < 0 || status >= static_cast<long long>(EnumNames<NlpStatus>::table.size()))
+    throw std::runtime_error("an NLP solution record has an unknown status");
+  s.status = static_cast<NlpStatus>(status);
   s.converged = r.integer() != 0;
   s.iterations = static_cast<int>(r.integer());
   s.seconds = r.real();
@@ -366,27 +369,27 @@ class TranscriptionNlp final : public Ipopt::TNLP {
   int iterations_ = 0;
 };
 
-const char* status_name(Ipopt::SolverReturn s) {
+NlpStatus nlp_status_of(Ipopt::SolverReturn s) {
   switch (s) {
-    case Ipopt::SUCCESS: return "optimal";
-    case Ipopt::MAXITER_EXCEEDED: return "iteration_limit";
-    case Ipopt::CPUTIME_EXCEEDED: return "time_limit";
-    case Ipopt::STOP_AT_TINY_STEP: return "tiny_step";
-    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return "acceptable";
-    case Ipopt::LOCAL_INFEASIBILITY: return "locally_infeasible";
-    case Ipopt::USER_REQUESTED_STOP: return "interrupted";
-    case Ipopt::FEASIBLE_POINT_FOUND: return "feasible_point";
-    case Ipopt::DIVERGING_ITERATES: return "diverging";
-    case Ipopt::RESTORATION_FAILURE: return "restoration_failure";
-    case Ipopt::ERROR_IN_STEP_COMPUTATION: return "step_computation_error";
-    case Ipopt::INVALID_NUMBER_DETECTED: return "invalid_number";
-    case Ipopt::TOO_FEW_DEGREES_OF_FREEDOM: return "too_few_degrees_of_freedom";
-    case Ipopt::INVALID_OPTION: return "invalid_option";
-    case Ipopt::OUT_OF_MEMORY: return "out_of_memory";
-    case Ipopt::INTERNAL_ERROR: return "internal_error";
-    case Ipopt::UNASSIGNED: return "not_run";
+    case Ipopt::SUCCESS: return NlpStatus::kOptimal;
+    case Ipopt::MAXITER_EXCEEDED: return NlpStatus::kIterationLimit;
+    case Ipopt::CPUTIME_EXCEEDED: return NlpStatus::kTimeLimit;
+    case Ipopt::STOP_AT_TINY_STEP: return NlpStatus::kTinyStep;
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return NlpStatus::kAcceptable;
+    case Ipopt::LOCAL_INFEASIBILITY: return NlpStatus::kLocallyInfeasible;
+    case Ipopt::USER_REQUESTED_STOP: return NlpStatus::kInterrupted;
+    case Ipopt::FEASIBLE_POINT_FOUND: return NlpStatus::kFeasiblePoint;
+    case Ipopt::DIVERGING_ITERATES: return NlpStatus::kDiverging;
+    case Ipopt::RESTORATION_FAILURE: return NlpStatus::kRestorationFailure;
+    case Ipopt::ERROR_IN_STEP_COMPUTATION: return NlpStatus::kStepComputationError;
+    case Ipopt::INVALID_NUMBER_DETECTED: return NlpStatus::kInvalidNumber;
+    case Ipopt::TOO_FEW_DEGREES_OF_FREEDOM: return NlpStatus::kTooFewDegreesOfFreedom;
+    case Ipopt::INVALID_OPTION: return NlpStatus::kInvalidOption;
+    case Ipopt::OUT_OF_MEMORY: return NlpStatus::kOutOfMemory;
+    case Ipopt::INTERNAL_ERROR: return NlpStatus::kInternalError;
+    case Ipopt::UNASSIGNED: return NlpStatus::kNotRun;
   }
-  return "unknown";
+  return NlpStatus::kInternalError;
 }
 
 // MUMPS, IPOPT's linear solver here, keeps global state: one solve at a time per process.
@@ -416,7 +419,7 @@ NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::Ve
   NlpSolution out;
   out.margin = tr.settings().margin;
   if (std::string why; !nlp_within_limits(tr, &why)) {  // never ask MUMPS for more than the documented bound
-    out.status = "too_large";
+    out.status = NlpStatus::kTooLarge;
     out.message = why;
     return out;
   }
@@ -458,13 +461,13 @@ NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::Ve
         opt->SetNumericValue(push, 1e-6);
     }
     if (app->Initialize() != Ipopt::Solve_Succeeded) {
-      out.status = "invalid_option";
+      out.status = NlpStatus::kInvalidOption;
       out.message = "IPOPT could not be initialised";
       return out;
     }
     app->OptimizeTNLP(nlp);
   }
-  out.status = status_name(nlp->status());
+  out.status = nlp_status_of(nlp->status());
   out.converged = nlp->status() == Ipopt::SUCCESS || nlp->status() == Ipopt::STOP_AT_ACCEPTABLE_POINT;
   out.iterations = nlp->iterations();
   out.z = nlp->solution();
@@ -477,7 +480,7 @@ NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::Ve
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::ostringstream msg;
-  msg << "IPOPT " << out.status << " after " << out.iterations << " iterations, max constraint violation "
+  msg << "IPOPT " << to_string(out.status) << " after " << out.iterations << " iterations, max constraint violation "
       << out.constraint_violation;
   out.message = msg.str();
   return out;

@@ -207,7 +207,7 @@ namespace {
 // 155–176 iterations, and without this the screening went past its limit, since nothing had
 // "converged").
 bool usable(const NlpSolution& s) {
-  return s.converged || ((s.status == "time_limit" || s.status == "iteration_limit") && s.constraint_violation <= 1e-3);
+  return s.converged || (at_limit(s.status) && s.constraint_violation <= 1e-3);
 }
 
 // Starts screened between two looks at the screening's limit: a fixed number, so that which starts
@@ -264,7 +264,7 @@ std::vector<int> rank_starts(StageContext& ctx) {
   report.starts.resize(count);
   for (int i = 0; i < count; ++i) {
     StartResult& r = report.starts[i];
-    r.screen.status = r.nlp.status = "not_run";
+    r.screen.status = r.nlp.status = NlpStatus::kNotRun;
     r.screen.route = r.nlp.route = ctx.candidates[i].route;
     r.screen.search_value = r.nlp.search_value = ctx.candidates[i].search_value;
     r.estimate = start_estimate(ctx.problem, ctx.candidates[i].trajectory);
@@ -335,7 +335,7 @@ void screen_round(StageContext& ctx, const Screening& sc, const std::vector<int>
       o << "failed (" << res.error << ")";
     } else {
       const NlpSolution s = nlp_solution_from_bytes(res.bytes);
-      o << "J = " << s.J << " (" << s.status << ", " << s.iterations << " iterations, " << seconds_text(s.seconds) << ")";
+      o << "J = " << s.J << " (" << to_string(s.status) << ", " << s.iterations << " iterations, " << seconds_text(s.seconds) << ")";
     }
     ctx.say(o.str());
   };
@@ -347,12 +347,12 @@ void screen_round(StageContext& ctx, const Screening& sc, const std::vector<int>
     if (results[t].ok) {
       r = nlp_solution_from_bytes(results[t].bytes);
     } else {
-      r.status = cut ? "not_run" : "failed";
+      r.status = cut ? NlpStatus::kNotRun : NlpStatus::kFailed;
       r.message = results[t].error;
     }
     r.route = ctx.candidates[i].route;
     r.search_value = ctx.candidates[i].search_value;
-    if (r.status == "not_run") continue;
+    if (r.status == NlpStatus::kNotRun) continue;
     ++report.screened;
     list.screened_on[i] = std::make_unique<ShootingTranscription>(ctx.problem, sc.coarse_for(ctx, i));
     if (usable(r) && r.z.size() == list.screened_on[i]->variable_count()) {
@@ -507,7 +507,7 @@ void converge_batch(StageContext& ctx, const Shortlist& list, const std::vector<
     } else {
       ByteReader in(res.bytes);
       const NlpSolution s = nlp_solution_from_bytes(in.text());
-      o << "J = " << s.J << ", t_f = " << s.t_f << " (" << s.status << ", " << s.iterations << " iterations, "
+      o << "J = " << s.J << ", t_f = " << s.t_f << " (" << to_string(s.status) << ", " << s.iterations << " iterations, "
         << seconds_text(s.seconds) << ")";
     }
     ctx.say(o.str());
@@ -517,7 +517,7 @@ void converge_batch(StageContext& ctx, const Shortlist& list, const std::vector<
   for (std::size_t t = 0; t < batch.size(); ++t) {
     const int i = batch[t];
     if (!results[t].ok) {
-      ctx.report.starts[i].nlp.status = cut ? "not_run" : "failed";
+      ctx.report.starts[i].nlp.status = cut ? NlpStatus::kNotRun : NlpStatus::kFailed;
       ctx.report.starts[i].nlp.message = results[t].error;
       continue;
     }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ocp_group/problem/evaluation.hpp"
+#include "ocp_group/refinement/nlp_status.hpp"
 #include "ocp_group/refinement/transcription.hpp"
 
 namespace ocp_group {
@@ -43,7 +44,7 @@ struct NlpDuals {
 struct NlpSolution {
   std::string route;          // the route class of the start (route_class.hpp)
   double search_value = 0.0;  // the search's objective for this start
-  std::string status;         // IPOPT's return status
+  NlpStatus status = NlpStatus::kNotRun;
   bool converged = false;     // IPOPT reports a (locally) optimal point
   int iterations = 0;
   double seconds = 0.0;
@@ -72,7 +73,7 @@ NlpSolution nlp_solution_from_bytes(const std::string& bytes);
 enum class StartKind { kCold, kWarm, kHot };
 
 // Whether the transcription's NLP keeps the documented bounds (support/work_limits.hpp: dimension
-// and nonzeros); solve_transcription refuses one that does not (status "too_large").
+// and nonzeros); solve_transcription refuses one that does not (NlpStatus::kTooLarge).
 bool nlp_within_limits(const ShootingTranscription& transcription, std::string* why);
 
 // Solves the NLP from z0. `stop` (may be null) is polled every iteration: true ends the solve.

@@ -16,7 +16,7 @@
 namespace ocp_group {
 
 struct StartResult {
-  NlpSolution screen;      // the solve on the coarse screening grid (status "not_run" without one)
+  NlpSolution screen;      // the solve on the coarse screening grid (status kNotRun without one)
   bool finalist = false;       // converged on the full grid too (nlp, verification, trajectory below)
   NlpSolution nlp;
   TranscriptionSettings transcription;  // of the final solve
