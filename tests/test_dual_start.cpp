@@ -41,7 +41,7 @@ NlpSolution cold_hard_solve(const Problem& p, const ShootingTranscription& tr) {
   line.state_size = 3;
   line.control_size = 2;
   for (int i = 0; i <= 10; ++i) line.rows.push_back({1.2 * i / 10.0, 0.6 * i, 0.0, 0.0, 5.0, 5.0});
-  return solve_transcription(tr, guess_from_trajectory(tr, line), p.refine);
+  return solve_transcription(tr, guess_from_trajectory(tr, line), p.refine.nlp_options());
 }
 
 }  // namespace
@@ -63,8 +63,8 @@ TEST_CASE("a hard solve started at its own solution and multipliers stops at onc
   CHECK(same.upper == first.duals.upper);
   // From the primal-dual solution IPOPT is at its optimum: a few iterations at most, against a
   // primal start alone that must find its multipliers again.
-  const NlpSolution hot = solve_transcription(tr, first.z, p.refine, {}, StartKind::kHot, &same);
-  const NlpSolution primal = solve_transcription(tr, first.z, p.refine, {}, StartKind::kHot);
+  const NlpSolution hot = solve_transcription(tr, first.z, p.refine.nlp_options(), {}, StartKind::kHot, &same);
+  const NlpSolution primal = solve_transcription(tr, first.z, p.refine.nlp_options(), {}, StartKind::kHot);
   INFO(hot.message << " / " << primal.message);
   REQUIRE(hot.converged);
   CHECK(hot.iterations <= 5);  // measured: 4 (acceptable), against 9 from the point alone
@@ -135,7 +135,7 @@ TEST_CASE("multipliers carried to a split grid: costates at the old nodes, contr
   // away, against 0.0375 to interval 4's midpoint), times its own weight 0.0125.
   CHECK(d.constraints[fr.midpoint_row(7)] == Approx(sol.duals.constraints[cr.node_row(5)] * 0.0125 / 0.05).margin(1e-15));
   // The split grid solves from the prolonged point and these multipliers to the same optimum.
-  const NlpSolution next = solve_transcription(fine, prolong_split(coarse, sol.z, fine), p.refine, {}, StartKind::kHot, &d);
+  const NlpSolution next = solve_transcription(fine, prolong_split(coarse, sol.z, fine), p.refine.nlp_options(), {}, StartKind::kHot, &d);
   INFO(next.message);
   REQUIRE(next.converged);
   CHECK(next.t_f == Approx(sol.t_f).epsilon(2e-3));

@@ -28,7 +28,7 @@ TEST_CASE("double integrator: NLP multipliers are the costates, and the extremal
   for (int i = 0; i <= 10; ++i) line.rows.push_back({0.3 * i, -1.0 + 0.1 * i, -1.0 + 0.1 * i, 0.0, 0.0, 0.0, 0.0});
   StartResult start;
   start.transcription = tr.settings();
-  start.nlp = solve_transcription(tr, guess_from_trajectory(tr, line), p.refine);
+  start.nlp = solve_transcription(tr, guess_from_trajectory(tr, line), p.refine.nlp_options());
   REQUIRE(start.nlp.converged);
   CHECK(start.nlp.t_f == Approx(2.0).margin(1e-6));
 

@@ -289,7 +289,7 @@ TEST_CASE("single robot in free space refines to the rotate-drive-rotate minimum
     const double s = i / 10.0;
     guess.rows.push_back({2 * T * s, 6.0 * s, 3.0 * s, 0.5 * s, 1.0, 1.0});
   }
-  const NlpSolution out = solve_transcription(tr, guess_from_trajectory(tr, guess), p.refine);
+  const NlpSolution out = solve_transcription(tr, guess_from_trajectory(tr, guess), p.refine.nlp_options());
   INFO(out.message);
   REQUIRE(out.converged);
   // Piecewise-constant controls on 60 intervals reproduce bang-bang spins and a straight run up to
@@ -363,7 +363,7 @@ TEST_CASE("straight-line starts follow their paths and converge on a coarse grid
       TranscriptionSettings ts = p.refine.transcription;
       ts.intervals = 20;
       ShootingTranscription tr(p, ts);
-      const NlpSolution r = solve_transcription(tr, guess_from_trajectory(tr, c.trajectory), p.refine);
+      const NlpSolution r = solve_transcription(tr, guess_from_trajectory(tr, c.trajectory), p.refine.nlp_options());
       INFO(r.message);
       REQUIRE(r.converged);
       // The coarse grid's J of the best route (1.7575 measured; 1.7449 at N = 80).

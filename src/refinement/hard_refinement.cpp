@@ -54,7 +54,7 @@ StartResult solve_hard(const Problem& p, const StartGuess& candidate, const Tran
   tr.use_pool(pool);
   NlpDuals duals;
   if (from) duals = prolong_duals(ShootingTranscription(p, from->transcription), from->nlp.duals, tr);
-  out.nlp = solve_transcription(tr, z0, settings, stop, kind, &duals);
+  out.nlp = solve_transcription(tr, z0, settings.nlp_options(), stop, kind, &duals);
   out.nlp.route = candidate.route;
   out.nlp.search_value = candidate.search_value;
   out.transcription = ts;
@@ -296,7 +296,7 @@ Eigen::VectorXd hard_coarse_start(const Problem& problem, const ShootingTranscri
   hard_coarse.check_points.clear();
   ShootingTranscription tr(problem, hard_coarse);
   tr.use_pool(pool);
-  const NlpSolution h = solve_transcription(tr, zc, settings, stop, StartKind::kWarm);
+  const NlpSolution h = solve_transcription(tr, zc, settings.nlp_options(), stop, StartKind::kWarm);
   if (seconds) *seconds += seconds_since(t0);
   if (restoration_failures && h.status == NlpStatus::kRestorationFailure) ++*restoration_failures;
   return h.converged && h.z.size() == zc.size() ? h.z : zc;

@@ -413,7 +413,7 @@ void single_threaded_blas() {
 }  // namespace
 
 NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::VectorXd& z0,
-                                    const RefineSettings& settings, const StopRequest& stop, StartKind kind,
+                                    const NlpOptions& settings, const StopRequest& stop, StartKind kind,
                                     const NlpDuals* duals) {
   const auto start = std::chrono::steady_clock::now();
   NlpSolution out;

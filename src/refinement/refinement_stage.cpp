@@ -117,7 +117,7 @@ NlpSolution solve_nlp(const Problem& p, const StartGuess& candidate, const Trans
   tr.use_pool(pool);
   const Eigen::VectorXd start = warm ? warm(tr) : guess_from_trajectory(tr, candidate.trajectory);
   couple_near(tr, start);
-  NlpSolution nlp = solve_transcription(tr, start, settings, stop, start_kind(tr, static_cast<bool>(warm)));
+  NlpSolution nlp = solve_transcription(tr, start, settings.nlp_options(), stop, start_kind(tr, static_cast<bool>(warm)));
   nlp.route = candidate.route;
   nlp.search_value = candidate.search_value;
   if (nlp.z.size() != tr.variable_count()) nlp.z = start;
@@ -291,7 +291,7 @@ struct Shortlist {
 // The screening's solves: their grid, their solver settings and how many starts they take.
 struct Screening {
   TranscriptionSettings coarse;
-  RefineSettings settings;
+  NlpOptions nlp;  // the screening solves': a looser tolerance, fewer iterations
   int limit = 0;
   TranscriptionSettings coarse_for(const StageContext& ctx, int i) const {
     return around(coarse, ctx.candidates[i].trajectory);
@@ -307,9 +307,9 @@ Screening screening_of(const StageContext& ctx, int screen_intervals) {
   sc.coarse.intervals = screen_intervals;
   sc.coarse.mode = ConstraintMode::kSoft;
   sc.coarse.margin = 0.0;
-  sc.settings = settings;
-  sc.settings.tolerance = std::max(settings.tolerance, 1e-4);  // ranks basins; the full grid converges
-  if (settings.screen_iterations > 0) sc.settings.max_iterations = std::min(settings.max_iterations, settings.screen_iterations);
+  sc.nlp = settings.nlp_options();
+  sc.nlp.tolerance = std::max(settings.tolerance, 1e-4);  // ranks basins; the full grid converges
+  if (settings.screen_iterations > 0) sc.nlp.max_iterations = std::min(settings.max_iterations, settings.screen_iterations);
   sc.limit = ctx.start_limit();
   return sc;
 }
@@ -325,7 +325,7 @@ void screen_round(StageContext& ctx, const Screening& sc, const std::vector<int>
     tr.use_pool(forked ? nullptr : &ctx.pool);  // a child has none of the parent's threads
     const Eigen::VectorXd guess = guess_from_trajectory(tr, ctx.candidates[i].trajectory);
     couple_near(tr, guess);
-    return to_bytes(solve_transcription(tr, guess, sc.settings, ctx.task_stop));
+    return to_bytes(solve_transcription(tr, guess, sc.nlp, ctx.task_stop));
   };
   const auto done = [&](int t, const ProcessTaskResult& res) {
     const int i = batch[t];

@@ -66,6 +66,16 @@ inline constexpr double kExtremalEpsilon = 1e-3;
 inline constexpr int kExtremalIntervals = 40;
 inline constexpr int kExtremalSubsteps = 200;
 
+// What one IPOPT solve of the refinement may spend and must reach: the NLP solver's own options
+// (refinement/nlp_solver.hpp), taken from RefineSettings, which owns them (nlp_options()).
+struct NlpOptions {
+  int max_iterations = 3000;
+  double tolerance = 1e-7;
+  double acceptable_tolerance = 1e-5;
+  int acceptable_iterations = 3;
+  double max_seconds = 60.0;
+};
+
 struct RefineSettings {
   bool enabled = true;          // false: the paper's pure search (--refine none)
   int starts = 8;               // distinct routes of the search refined, best first
@@ -95,16 +105,17 @@ struct RefineSettings {
   // finalist every time (docs/performance.md); the second cost a full-grid solve (16 robots: 56 s).
   int finalists = 1;
   double finalist_gap = 0.02;
-  int max_iterations = 3000;    // IPOPT iterations per start
-  double tolerance = 1e-7;      // IPOPT's tol (scaled KKT error)
+  // The NLP solver's options; their defaults are NlpOptions' (one owner).
+  int max_iterations = NlpOptions{}.max_iterations;  // IPOPT iterations per start
+  double tolerance = NlpOptions{}.tolerance;         // IPOPT's tol (scaled KKT error)
   // IPOPT may stop earlier at a point whose KKT error stays below acceptable_tolerance for
   // acceptable_iterations iterations in a row (with defects below 1e-6; IPOPT's optimal point allows
   // 1e-4). At eight robots the full-grid solve has J to 7 digits after ~70 iterations and then crept
   // for 70 more with the regularisation on (measured); the paper's problem reaches `tolerance` first.
   // 0 iterations: only `tolerance` stops.
-  double acceptable_tolerance = 1e-5;
-  int acceptable_iterations = 3;
-  double max_seconds = 60.0;    // IPOPT's CPU budget per start
+  double acceptable_tolerance = NlpOptions{}.acceptable_tolerance;
+  int acceptable_iterations = NlpOptions{}.acceptable_iterations;
+  double max_seconds = NlpOptions{}.max_seconds;  // IPOPT's CPU budget per start
   // Hard mode: when the verified clearance is negative, the margin grows by the violation (plus the
   // current margin) and the start is solved again, at most this many times.
   int margin_rounds = 3;
@@ -131,6 +142,9 @@ struct RefineSettings {
   int processes = 1;
 
   bool IsValid(std::string* why) const;
+  NlpOptions nlp_options() const {
+    return {max_iterations, tolerance, acceptable_tolerance, acceptable_iterations, max_seconds};
+  }
 };
 
 // The search's generations before the refinement when the problem file does not say: 48, or 16 for

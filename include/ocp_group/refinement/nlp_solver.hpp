@@ -81,7 +81,7 @@ bool nlp_within_limits(const ShootingTranscription& transcription, std::string* 
 // `duals` (may be null; ignored unless they fit the transcription) start the multipliers too: the
 // point is then taken as it is, pushed off its bounds by no more than 1e-6.
 NlpSolution solve_transcription(const ShootingTranscription& transcription, const Eigen::VectorXd& z0,
-                                    const RefineSettings& settings, const StopRequest& stop = {},
+                                    const NlpOptions& options, const StopRequest& stop = {},
                                     StartKind kind = StartKind::kCold, const NlpDuals* duals = nullptr);
 
 // The group's piecewise-constant controls of a solution z as a trajectory to replay: one row
