@@ -5,6 +5,7 @@
 #include "ocp_group/problem/problem_loader.hpp"
 #include "ocp_group/refinement/dual_start.hpp"
 #include "ocp_group/refinement/nlp_solver.hpp"
+#include "test_helpers.hpp"
 
 using namespace ocp_group;
 
@@ -12,21 +13,7 @@ namespace {
 
 // One robot driving 6 m past an obstacle that a straight line cuts by 0.01: the hard optimum
 // touches it on an arc, so constraint multipliers are non-zero there.
-const char* kPass = R"(robots:
-  - name: r1
-    model: differential_drive
-    initial: [0, 0, 0]
-    target: [6, 0, 0]
-    control_lower: [-10, -10]
-    control_upper: [10, 10]
-obstacles:
-  - {center: [3.0, 0.29], radius: 0.3}
-min_distance: 0
-epsilon: 0.01
-epsilon0: 0.1
-weights: {a: 2, b: 2, c: 1}
-objective: time
-)";
+const std::string kPass = test::one_robot_past_obstacle("[3.0, 0.29]", 0.3);
 
 TranscriptionSettings hard_grid(const Problem& p, int N) {
   TranscriptionSettings ts = p.refine.transcription;

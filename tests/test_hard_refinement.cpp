@@ -14,21 +14,7 @@ using namespace ocp_group;
 
 namespace {
 
-const char* kOneObstacle = R"(robots:
-  - name: r1
-    model: differential_drive
-    initial: [0, 0, 0]
-    target: [6, 0, 0]
-    control_lower: [-10, -10]
-    control_upper: [10, 10]
-obstacles:
-  - {center: [3.3, 0.29], radius: 0.3}
-min_distance: 0
-epsilon: 0.01
-epsilon0: 0.1
-weights: {a: 2, b: 2, c: 1}
-objective: time
-)";
+const std::string kOneObstacle = test::one_robot_past_obstacle("[3.3, 0.29]", 0.3);
 
 }  // namespace
 

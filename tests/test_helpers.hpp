@@ -21,6 +21,24 @@ inline std::vector<std::vector<double>> random_points(const SearchSpace& space, 
   return sample_uniform(space, count, seed);
 }
 
+// A problem file: one differential-drive robot driving from (0, 0) to (6, 0) past one obstacle.
+inline std::string one_robot_past_obstacle(const std::string& center, double radius) {
+  return "robots:\n"
+         "  - name: r1\n"
+         "    model: differential_drive\n"
+         "    initial: [0, 0, 0]\n"
+         "    target: [6, 0, 0]\n"
+         "    control_lower: [-10, -10]\n"
+         "    control_upper: [10, 10]\n"
+         "obstacles:\n"
+         "  - {center: " + center + ", radius: " + std::to_string(radius) + "}\n"
+         "min_distance: 0\n"
+         "epsilon: 0.01\n"
+         "epsilon0: 0.1\n"
+         "weights: {a: 2, b: 2, c: 1}\n"
+         "objective: time\n";
+}
+
 // True when the tests run under the sanitizers (slower): long statistical tests use fewer trials.
 inline bool sanitized() { return std::getenv("OCP_GROUP_SANITIZED") != nullptr; }
 

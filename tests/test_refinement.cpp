@@ -474,21 +474,7 @@ TEST_CASE("data/single_robot.yaml: the hybrid solve reaches the closed-form mini
 // drives through it. That answer is reported as what it is, constraints_violated, not replaced by
 // the search's worse one; the hard problem goes round.
 TEST_CASE("a soft optimum that cuts through a small obstacle is reported as constraints_violated", "[refine]") {
-  const std::string yaml = R"(robots:
-  - name: r1
-    model: differential_drive
-    initial: [0, 0, 0]
-    target: [6, 0, 0]
-    control_lower: [-10, -10]
-    control_upper: [10, 10]
-obstacles:
-  - {center: [3, 0.05], radius: 0.3}
-min_distance: 0
-epsilon: 0.01
-epsilon0: 0.1
-weights: {a: 2, b: 2, c: 1}
-objective: time
-)";
+  const std::string yaml = test::one_robot_past_obstacle("[3, 0.05]", 0.3);
   Problem p = load_problem_from_string(yaml, "small-obstacle");
   p.optimizer.threads = 2;
   p.refine.search_generations = 8;
