@@ -2,6 +2,9 @@
 // solve, on the same grid, on a split grid, and with more check points.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <span>
+
 #include "ocp_group/problem/problem_loader.hpp"
 #include "ocp_group/refinement/dual_start.hpp"
 #include "ocp_group/refinement/nlp_solver.hpp"
@@ -153,4 +156,38 @@ TEST_CASE("multipliers carried to more check points: the old points keep theirs,
   soft.mode = ConstraintMode::kSoft;
   const ShootingTranscription other(p, soft);
   CHECK_FALSE(prolong_duals(before, sol.duals, other).fits(other));
+}
+
+// A working set (TranscriptionSettings::point_constraints) changes which rows a point has: a
+// multiplier goes to the row of the same constraint, and a row the old set did not have starts at 0.
+TEST_CASE("multipliers carried between working sets follow their constraints", "[hard][duals]") {
+  std::string file = kPass;
+  file.insert(file.find("min_distance:"), "  - {center: [10, 10], radius: 0.5}\n");  // constraint 1
+  const Problem p = load_problem_from_string(file, "pass");
+  const TranscriptionSettings every = hard_grid(p, 4);
+  TranscriptionSettings some = every;
+  some.point_constraints = {{0, 1}, {1}, {}, {0}, {0, 1}, {1}, {0}};  // nodes 1–3, midpoints 0–3
+  const ShootingTranscription all(p, every), part(p, some);
+  REQUIRE(part.constraint_count() == all.constraint_count() - 6);  // 8 of 14 point rows
+  NlpDuals d;
+  d.constraints = Eigen::VectorXd::LinSpaced(all.constraint_count(), 1.0, static_cast<double>(all.constraint_count()));
+  d.lower = Eigen::VectorXd::Zero(all.variable_count());
+  d.upper = Eigen::VectorXd::Zero(all.variable_count());
+  const NlpDuals down = prolong_duals(all, d, part);
+  REQUIRE(down.fits(part));
+  const ConstraintRows &ar = all.rows(), &pr = part.rows();
+  for (int q = 0; q < 7; ++q) {
+    const std::span<const int> at = pr.constraints_at(q);
+    for (std::size_t i = 0; i < at.size(); ++i)
+      CHECK(down.constraints[pr.first[q] + static_cast<int>(i)] == d.constraints[ar.first[q] + at[i]]);
+  }
+  const NlpDuals up = prolong_duals(part, down, all);
+  REQUIRE(up.fits(all));
+  for (int q = 0; q < 7; ++q)
+    for (int c = 0; c < 2; ++c) {
+      const std::span<const int> at = pr.constraints_at(q);
+      const bool had = std::find(at.begin(), at.end(), c) != at.end();
+      CHECK(up.constraints[ar.first[q] + c] == (had ? d.constraints[ar.first[q] + c] : 0.0));
+    }
+  CHECK(up.constraints.head(ar.nodes) == d.constraints.head(ar.nodes));  // defects and terminal rows
 }

@@ -3,10 +3,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
 
 #include "ocp_group/problem/example_problems.hpp"
 #include "ocp_group/problem/problem_loader.hpp"
 #include "ocp_group/refinement/hard_refinement.hpp"
+#include "ocp_group/refinement/nlp_solver.hpp"
 #include "ocp_group/solve.hpp"
 #include "test_helpers.hpp"
 
@@ -16,7 +18,95 @@ namespace {
 
 const std::string kOneObstacle = test::one_robot_past_obstacle("[3.3, 0.29]", 0.3);
 
+// The robot of kOneObstacle with nine more obstacles 8 m away: 10 constraints a point, a group
+// that solves its hard problems on a working set, of which only the near obstacle can be part.
+std::string near_and_far_obstacles() {
+  std::string file = test::one_robot_past_obstacle("[3.3, 0.29]", 0.3);
+  std::string far;
+  for (int i = 0; i < 9; ++i) far += "  - {center: [" + std::to_string(0.7 * i) + ", 8.0], radius: 0.3}\n";
+  const std::string key = "min_distance:";
+  file.insert(file.find(key), far);
+  return file;
+}
+
+// A start that detours 2 m below the near obstacle (distance 2.29 from its centre, beyond the
+// working set's reach of 3 radii), with the controls of a straight run.
+Eigen::VectorXd detour_start(const ShootingTranscription& tr) {
+  Trajectory detour;
+  detour.state_size = 3;
+  detour.control_size = 2;
+  for (int i = 0; i <= 20; ++i)
+    detour.rows.push_back({1.2 * i / 20.0, 0.3 * i, -2.0 * std::sin(std::numbers::pi * i / 20.0), 0.0, 5.0, 5.0});
+  return guess_from_trajectory(tr, detour);
+}
+
 }  // namespace
+
+TEST_CASE("the hard working set keeps the constraints within reach of contact", "[hard]") {
+  const Problem p = load_problem_from_string(near_and_far_obstacles(), "near-and-far");
+  REQUIRE(point_constraint_count(p.group) == 10);
+  CHECK(uses_working_set(p));
+  CHECK_FALSE(uses_working_set(paper_problem()));  // 5 constraints a point: every row
+  TranscriptionSettings ts = p.refine.transcription;
+  ts.mode = ConstraintMode::kHard;
+  ts.intervals = 10;
+  const ShootingTranscription tr(p, ts);
+  // The robot standing at the nodes of a straight run, controls zero: every point of an interval
+  // is at its node, x = 0.6·k, and the near obstacle (3.3, 0.29), r = 0.3, is within reach 2
+  // (distance < 0.9) at x = 2.6 … 3.9: nodes 5 and 6, and the midpoints of intervals 5 and 6.
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(tr.variable_count());
+  for (int k = 0; k <= 10; ++k) z[tr.state_index(k)] = 0.6 * k;
+  z[tr.time_index()] = 1.0;
+  const std::vector<std::vector<int>> set = hard_working_set(p, ts, z, 2.0, {});
+  REQUIRE(set.size() == 19);
+  const ConstraintRows& rows = tr.rows();
+  for (int q = 0; q < 19; ++q) {
+    const bool node = q < 9;
+    const int k = node ? q + 1 : q - 9;
+    INFO((node ? "node " : "midpoint ") << k);
+    CHECK(set[q] == (k == 5 || k == 6 ? std::vector<int>{0} : std::vector<int>{}));
+    CHECK(q == (node ? rows.node_point(k) : rows.midpoint_point(k)));
+  }
+  // A kept list stays; reach 0.1 (distance < 0.33) keeps none of this layout's points.
+  std::vector<std::vector<int>> kept(19);
+  kept[0] = {4};
+  const std::vector<std::vector<int>> grown = hard_working_set(p, ts, z, 0.1, kept);
+  CHECK(grown[0] == std::vector<int>{4});
+  for (int q = 1; q < 19; ++q) CHECK(grown[q].empty());
+}
+
+// Started 2 m from the near obstacle, the first solve has none of its rows and runs straight
+// through it; the check at its solution adds them and the hard optimum of every row is reached.
+TEST_CASE("a working set grows to the constraints the solve comes near and ends at the full problem's optimum",
+          "[hard]") {
+  const Problem p = load_problem_from_string(near_and_far_obstacles(), "near-and-far");
+  TranscriptionSettings ts = p.refine.transcription;
+  ts.mode = ConstraintMode::kHard;
+  ts.intervals = 20;
+  const ShootingTranscription full(p, ts);
+  const Eigen::VectorXd z0 = detour_start(full);
+  REQUIRE(hard_working_set(p, ts, z0, 2.0, {}) == std::vector<std::vector<int>>(39));  // nothing near
+  const NlpSolution every = solve_transcription(full, z0, p.refine.nlp_options());
+  TranscriptionSettings set = ts;
+  const NlpSolution working = solve_on_working_set(p, set, z0, p.refine.nlp_options(), nullptr, {}, StartKind::kCold);
+  INFO(every.message << " / " << working.message);
+  REQUIRE(every.converged);
+  REQUIRE(working.converged);
+  CHECK(working.t_f == Approx(every.t_f).epsilon(1e-5));
+  // Its set: the near obstacle at some points, never a far one.
+  REQUIRE(set.point_constraints.size() == 39);
+  int kept = 0;
+  for (const std::vector<int>& list : set.point_constraints) {
+    for (int c : list) CHECK(c == 0);
+    kept += static_cast<int>(list.size());
+  }
+  CHECK(kept > 0);
+  CHECK(kept < 39);
+  // The solution keeps the obstacle at every node and midpoint of the full transcription.
+  Eigen::VectorXd g;
+  REQUIRE(full.evaluate(working.z, nullptr, nullptr, &g, nullptr));
+  CHECK(g.tail(full.inequality_count()).minCoeff() >= -1e-6);
+}
 
 TEST_CASE("interval_dips finds a constraint's minimum inside its interval", "[hard]") {
   const Problem p = load_problem_from_string(kOneObstacle, "one-obstacle");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <span>
 
 #include "ocp_group/evaluation/direct_evaluator.hpp"
 #include "ocp_group/problem/example_problems.hpp"
@@ -47,7 +48,22 @@ std::vector<double> uneven_fractions(int intervals) {
   return w;
 }
 
-Problem paper_with(ConstraintMode mode, int intervals, bool check_points = false, bool uneven = false) {
+// A working set (TranscriptionSettings::point_constraints) that leaves out a third of the
+// constraints, different ones at each point, and one point's every constraint.
+std::vector<std::vector<int>> sparse_working_set(int intervals, int per_point) {
+  std::vector<std::vector<int>> kept(2 * intervals - 1);
+  for (int q = 1; q < static_cast<int>(kept.size()); ++q)
+    for (int c = 0; c < per_point; ++c)
+      if ((q + c) % 3 != 0) kept[q].push_back(c);
+  return kept;
+}
+
+int constraints_per_point(const Group& g) {
+  return g.robot_count() * static_cast<int>(g.obstacles().size()) + static_cast<int>(g.pairs().size());
+}
+
+Problem paper_with(ConstraintMode mode, int intervals, bool check_points = false, bool uneven = false,
+                   bool working_set = false) {
   Problem p = paper_problem();
   p.refine.transcription.mode = mode;
   p.refine.transcription.intervals = intervals;
@@ -59,22 +75,27 @@ Problem paper_with(ConstraintMode mode, int intervals, bool check_points = false
     const int pair = 2 * static_cast<int>(p.group.obstacles().size());
     p.refine.transcription.check_points = {{0, 0.25, 0}, {0, 0.25, pair}, {2, 0.1, 1}, {2, 0.8, pair}, {3, 0.6, 0}};
   }
+  if (working_set) p.refine.transcription.point_constraints = sparse_working_set(intervals, constraints_per_point(p.group));
   return p;
 }
 
-// The variants every derivative test runs: soft, hard, hard with extra check points.
-// Each also on a non-uniform grid (TranscriptionSettings::interval_fractions).
+// The variants every derivative test runs: soft, hard, hard with extra check points, hard on a
+// working set of the point rows. Each also on a non-uniform grid (TranscriptionSettings::interval_fractions).
 struct Variant {
   const char* name;
   ConstraintMode mode;
   bool check_points;
   bool uneven = false;
+  bool working_set = false;
 };
 constexpr Variant kVariants[] = {{"soft", ConstraintMode::kSoft, false},
                                  {"hard", ConstraintMode::kHard, false},
                                  {"hard with check points", ConstraintMode::kHard, true},
+                                 {"hard, working set", ConstraintMode::kHard, false, false, true},
                                  {"soft, non-uniform grid", ConstraintMode::kSoft, false, true},
-                                 {"hard with check points, non-uniform grid", ConstraintMode::kHard, true, true}};
+                                 {"hard with check points, non-uniform grid", ConstraintMode::kHard, true, true},
+                                 {"hard with check points and a working set, non-uniform grid", ConstraintMode::kHard,
+                                  true, true, true}};
 
 // Single differential-drive robot, no obstacles: the minimum time is (D + |Δ1| + |Δ2|)/u_max with
 // the turns to and from the line of travel (forward or backward, whichever turns less): with
@@ -95,7 +116,7 @@ double rotate_drive_rotate(double x, double y, double theta0, double theta1, dou
 TEST_CASE("transcription gradient and Jacobian match central differences", "[refine]") {
   for (const Variant& variant : kVariants) {
     DYNAMIC_SECTION(variant.name) {
-      const Problem p = paper_with(variant.mode, 12, variant.check_points, variant.uneven);
+      const Problem p = paper_with(variant.mode, 12, variant.check_points, variant.uneven, variant.working_set);
       const ShootingTranscription tr(p, p.refine.transcription);
       const Eigen::VectorXd z = active_point(tr, 3);
       double f = 0.0;
@@ -137,11 +158,14 @@ TEST_CASE("transcription Hessian matches differences of the Lagrangian gradient"
   if (robots == 5 && (variant.check_points || variant.uneven)) continue;
   DYNAMIC_SECTION(robots << " robots, " << variant.name) {
   const ConstraintMode mode = variant.mode;
-  Problem p = robots == 2 ? paper_with(mode, 6, variant.check_points, variant.uneven) : circle_swap_problem(robots);
+  Problem p = robots == 2 ? paper_with(mode, 6, variant.check_points, variant.uneven, variant.working_set)
+                          : circle_swap_problem(robots);
   if (robots != 2) {
     p.refine.transcription.mode = mode;
     p.refine.transcription.intervals = 8;
     p.refine.transcription.margin = mode == ConstraintMode::kHard ? 0.05 : 0.0;
+    if (variant.working_set)
+      p.refine.transcription.point_constraints = sparse_working_set(8, constraints_per_point(p.group));
   }
   const ShootingTranscription tr(p, p.refine.transcription);
   const Eigen::VectorXd z = active_point(tr, 5);
@@ -195,6 +219,78 @@ TEST_CASE("transcription Hessian matches differences of the Lagrangian gradient"
   CHECK(scale > 1.0);  // the point is one where the terms are active
   }
   }
+}
+
+// The working set only leaves rows out: a kept row is the full transcription's row of the same
+// constraint (value and Jacobian), and the Hessian is the full one's with the left-out rows'
+// multipliers zero, bit for bit (the sums run in the same order).
+TEST_CASE("a working set of the hard rows is the full transcription without the rows it leaves out", "[refine]") {
+  for (int robots : {2, 5}) {
+    DYNAMIC_SECTION(robots << " robots") {
+      Problem p = robots == 2 ? paper_with(ConstraintMode::kHard, 6, true) : circle_swap_problem(robots);
+      p.refine.transcription.mode = ConstraintMode::kHard;
+      p.refine.transcription.intervals = 6;
+      TranscriptionSettings sparse = p.refine.transcription;
+      sparse.point_constraints = sparse_working_set(6, constraints_per_point(p.group));
+      const ShootingTranscription full(p, p.refine.transcription), part(p, sparse);
+      const ConstraintRows &fr = full.rows(), &pr = part.rows();
+      int kept = 0;
+      for (const auto& list : sparse.point_constraints) kept += static_cast<int>(list.size());
+      CHECK(part.constraint_count() == full.constraint_count() - (11 * fr.per_point - kept));
+      CHECK(pr.point_rows(0) == 0);  // the first point keeps nothing
+      const Eigen::VectorXd z = active_point(full, 3);
+      Eigen::VectorXd gf, gp;
+      std::vector<double> jf, jp;
+      REQUIRE(full.evaluate(z, nullptr, nullptr, &gf, &jf));
+      REQUIRE(part.evaluate(z, nullptr, nullptr, &gp, &jp));
+      // Full row of each part row; defects, terminal rows and check points map one to one.
+      std::vector<int> row_of(part.constraint_count());
+      for (int r = 0; r < pr.nodes; ++r) row_of[r] = r;
+      for (int q = 0; q < 11; ++q) {
+        const std::span<const int> at = pr.constraints_at(q);
+        for (std::size_t i = 0; i < at.size(); ++i) row_of[pr.first[q] + i] = fr.first[q] + at[i];
+      }
+      for (int i = 0; i < static_cast<int>(sparse.check_points.size()); ++i) row_of[pr.extra_row(i)] = fr.extra_row(i);
+      Eigen::MatrixXd Jf = Eigen::MatrixXd::Zero(full.constraint_count(), full.variable_count());
+      Eigen::MatrixXd Jp = Eigen::MatrixXd::Zero(part.constraint_count(), part.variable_count());
+      for (std::size_t e = 0; e < jf.size(); ++e) Jf(full.jacobian_structure()[e].row, full.jacobian_structure()[e].col) += jf[e];
+      for (std::size_t e = 0; e < jp.size(); ++e) Jp(part.jacobian_structure()[e].row, part.jacobian_structure()[e].col) += jp[e];
+      Eigen::VectorXd lambda_full = Eigen::VectorXd::Zero(full.constraint_count());
+      const Eigen::VectorXd lambda = Eigen::VectorXd::Random(part.constraint_count());
+      for (int r = 0; r < part.constraint_count(); ++r) {
+        CHECK(gp[r] == gf[row_of[r]]);
+        CHECK(Jp.row(r) == Jf.row(row_of[r]));
+        lambda_full[row_of[r]] = lambda[r];
+      }
+      std::vector<double> hf, hp;
+      full.hessian(z, 0.7, lambda_full.data(), hf);
+      part.hessian(z, 0.7, lambda.data(), hp);
+      CHECK(hf == hp);
+    }
+  }
+}
+
+TEST_CASE("a working set that does not fit its grid or its group is refused", "[refine]") {
+  Problem p = paper_with(ConstraintMode::kHard, 6);
+  const int per_point = constraints_per_point(p.group);
+  TranscriptionSettings ts = p.refine.transcription;
+  std::string why;
+  ts.point_constraints = sparse_working_set(6, per_point);
+  CHECK(ts.IsValid(&why));
+  ts.point_constraints.pop_back();
+  CHECK_FALSE(ts.IsValid(&why));
+  CHECK(why.find("one list per node and midpoint (11), got 10") != std::string::npos);
+  ts.point_constraints = sparse_working_set(6, per_point);
+  ts.point_constraints[3] = {2, 1};
+  CHECK_FALSE(ts.IsValid(&why));
+  CHECK(why.find("increasing") != std::string::npos);
+  ts.point_constraints[3] = {1, 1};
+  CHECK_FALSE(ts.IsValid(&why));
+  ts.point_constraints[3] = {-1, 1};
+  CHECK_FALSE(ts.IsValid(&why));
+  ts.point_constraints[3] = {0, per_point};
+  CHECK(ts.IsValid(&why));  // the group's size is the transcription's to check
+  CHECK_THROWS_AS(ShootingTranscription(p, ts), std::invalid_argument);
 }
 
 TEST_CASE("a uniform grid given as its interval fractions is the uniform grid, bit for bit", "[refine]") {

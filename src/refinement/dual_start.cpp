@@ -12,10 +12,10 @@ constexpr double kSameTime = 1e-12;  // node times on the unit horizon (t_f = 1)
 
 // The constraint points of a grid (nodes 1 … N−1 and the N midpoints, as ConstraintRows orders
 // them): each one's time on the unit horizon, the time it stands for (half the spacing to each
-// neighbouring point) and its first row.
+// neighbouring point) and its index in ConstraintRows.
 struct GridPoint {
   double time = 0.0, weight = 0.0;
-  int row = 0;
+  int point = 0;
 };
 
 std::vector<GridPoint> grid_points(const ShootingTranscription& tr) {
@@ -25,8 +25,8 @@ std::vector<GridPoint> grid_points(const ShootingTranscription& tr) {
   out.reserve(2 * N - 1);
   for (int k = 0; k < N; ++k) {
     const double h = tr.interval_share(k), t0 = tr.node_time(1.0, k);
-    if (k > 0) out.push_back({t0, 0.25 * (tr.interval_share(k - 1) + h), rows.node_row(k)});
-    out.push_back({t0 + 0.5 * h, 0.5 * h, rows.midpoint_row(k)});
+    if (k > 0) out.push_back({t0, 0.25 * (tr.interval_share(k - 1) + h), rows.node_point(k)});
+    out.push_back({t0 + 0.5 * h, 0.5 * h, rows.midpoint_point(k)});
   }
   return out;  // in time order: mid 0, node 1, mid 1, …
 }
@@ -98,7 +98,15 @@ NlpDuals prolong_duals(const ShootingTranscription& coarse, const NlpDuals& dual
     if (after != from.begin() && (after == from.end() || q.time - (after - 1)->time < after->time - q.time))
       near = &*(after - 1);
     const double scale = q.weight / near->weight;
-    for (int c = 0; c < cr.per_point; ++c) out.constraints[q.row + c] = scale * duals.constraints[near->row + c];
+    // The same constraint's row there (the working sets may differ): both lists increase.
+    const std::span<const int> have = cr.constraints_at(near->point), want = fr.constraints_at(q.point);
+    std::size_t a = 0;
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      while (a < have.size() && have[a] < want[i]) ++a;
+      if (a < have.size() && have[a] == want[i])
+        out.constraints[fr.first[q.point] + static_cast<int>(i)] =
+            scale * duals.constraints[cr.first[near->point] + static_cast<int>(a)];
+    }
   }
   // Check points: the same point keeps its multiplier; a new one starts at 0.
   const std::vector<CheckPoint>& old_points = coarse.settings().check_points;

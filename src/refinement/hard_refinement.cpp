@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <sstream>
 #include <string>
 
@@ -32,7 +33,7 @@ std::string number_text(double v) {
 }
 
 // One solve of the hard stages, as a progress line: what it was, then its outcome.
-void say_solve(const RefineProgress& progress, const std::string& what, const StartResult& r) {
+void say_solve(const Problem& p, const RefineProgress& progress, const std::string& what, const StartResult& r) {
   if (!progress) return;
   std::ostringstream o;
   o.precision(6);
@@ -40,24 +41,34 @@ void say_solve(const RefineProgress& progress, const std::string& what, const St
     << seconds_text(r.nlp.seconds) << "), clearance ";
   o.precision(3);
   o << r.verification.min_obstacle_clearance << ", robot distance " << r.verification.min_robot_distance;
+  if (const auto& set = r.transcription.point_constraints; !set.empty()) {
+    std::size_t kept = 0;
+    for (const std::vector<int>& list : set) kept += list.size();
+    o << ", working set " << kept << " of " << set.size() * static_cast<std::size_t>(point_constraint_count(p.group))
+      << " point rows";
+  }
   if (!r.reached) o << ", targets missed";
   progress(o.str());
 }
 
-// The verified full-grid solve of `ts` from z0 (warm), as the refinement stage's own. `from` (may
-// be null): the solve z0 comes from, whose multipliers are carried to ts's grid (dual_start.hpp).
+// The verified full-grid solve of `ts` from z0 (hot unless `kind` says), on a working set of the
+// hard rows for a big group (solve_on_working_set), as the refinement stage's own. `from` (may be
+// null): the solve z0 comes from, whose multipliers are carried to ts's grid (dual_start.hpp).
 StartResult solve_hard(const Problem& p, const StartGuess& candidate, const TranscriptionSettings& ts,
                        const Eigen::VectorXd& z0, const RefineSettings& settings, WorkerPool* pool,
                        const StopRequest& stop, StartKind kind = StartKind::kHot, const StartResult* from = nullptr) {
   StartResult out;
-  ShootingTranscription tr(p, ts);
-  tr.use_pool(pool);
-  NlpDuals duals;
-  if (from) duals = prolong_duals(ShootingTranscription(p, from->transcription), from->nlp.duals, tr);
-  out.nlp = solve_transcription(tr, z0, settings.nlp_options(), stop, kind, &duals);
+  out.transcription = ts;
+  if (from) {
+    const ShootingTranscription before(p, from->transcription);
+    out.nlp = solve_on_working_set(p, out.transcription, z0, settings.nlp_options(), pool, stop, kind, &before,
+                                   &from->nlp.duals);
+  } else {
+    out.nlp = solve_on_working_set(p, out.transcription, z0, settings.nlp_options(), pool, stop, kind);
+  }
   out.nlp.route = candidate.route;
   out.nlp.search_value = candidate.search_value;
-  out.transcription = ts;
+  const ShootingTranscription tr(p, out.transcription);
   if (out.nlp.z.size() != tr.variable_count()) out.nlp.z = z0;
   out.trajectory = trajectory_of(tr, out.nlp.z);
   const Evaluation nlp_value = reached_evaluation(p, out.nlp.t_f, out.nlp.p_phi, out.nlp.p_chi);
@@ -92,11 +103,15 @@ std::vector<char> intervals_to_split(const ShootingTranscription& tr, const Eige
     return r * r;
   };
   const auto near = [&](int row, int c) { return gv.size() > row && gv[row] <= kContact * required(c); };
-  for (int c = 0; c < rows.per_point; ++c) {
-    for (int k = 1; k < N; ++k)
-      if (near(rows.node_row(k) + c, c)) split[k - 1] = split[k] = 1;
-    for (int k = 0; k < N; ++k)
-      if (near(rows.midpoint_row(k) + c, c)) split[k] = 1;
+  for (int k = 1; k < N; ++k) {
+    const std::span<const int> at = rows.constraints_at(rows.node_point(k));
+    for (std::size_t i = 0; i < at.size(); ++i)
+      if (near(rows.node_row(k) + static_cast<int>(i), at[i])) split[k - 1] = split[k] = 1;
+  }
+  for (int k = 0; k < N; ++k) {
+    const std::span<const int> at = rows.constraints_at(rows.midpoint_point(k));
+    for (std::size_t i = 0; i < at.size(); ++i)
+      if (near(rows.midpoint_row(k) + static_cast<int>(i), at[i])) split[k] = 1;
   }
   const std::vector<CheckPoint>& points = tr.settings().check_points;
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -114,6 +129,7 @@ std::vector<char> intervals_to_split(const ShootingTranscription& tr, const Eige
 // constraint).
 TranscriptionSettings split_grid(const ShootingTranscription& tr, const std::vector<char>& split, int parts) {
   TranscriptionSettings ts = tr.settings();
+  ts.point_constraints.clear();  // of the old grid: the next solve chooses its own
   const int N = tr.intervals();
   std::vector<int> first(N);  // the new index of each old interval's first part
   ts.interval_fractions.clear();
@@ -139,6 +155,85 @@ TranscriptionSettings split_grid(const ShootingTranscription& tr, const std::vec
 
 }  // namespace
 
+namespace {
+
+// The working set's reach (solve_on_working_set): a point keeps the constraints whose distance is
+// below (1 + kReach)·required; one left out that comes within (1 + kRecheck)·required at a
+// solution joins. Measured against every row (reach 100) and reach 1 (docs/performance.md): reach 1
+// left out constraints that a check-point round then crossed (t_f 3.0796 against 3.0443 on
+// field_08_2, 310 iterations); reach 2 ended where every row did in as many or fewer iterations.
+constexpr double kReach = 2.0;
+constexpr double kRecheck = 1.0;
+constexpr int kSetSolves = 3;     // solves of one working-set solve at most
+constexpr int kWorkingSetRows = 10;
+
+}  // namespace
+
+int point_constraint_count(const Group& g) {
+  return g.robot_count() * static_cast<int>(g.obstacles().size()) + static_cast<int>(g.pairs().size());
+}
+
+bool uses_working_set(const Problem& p) { return point_constraint_count(p.group) >= kWorkingSetRows; }
+
+std::vector<std::vector<int>> hard_working_set(const Problem& p, const TranscriptionSettings& ts, const Eigen::VectorXd& z,
+                                               double reach, const std::vector<std::vector<int>>& kept) {
+  const Group& g = p.group;
+  const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
+  TranscriptionSettings all = ts;
+  all.mode = ConstraintMode::kHard;
+  all.point_constraints.clear();
+  all.check_points.clear();
+  const ShootingTranscription tr(p, all);
+  Eigen::VectorXd gv;
+  tr.evaluate(z, nullptr, nullptr, &gv, nullptr);
+  const ConstraintRows& rows = tr.rows();
+  std::vector<std::vector<int>> out(2 * tr.intervals() - 1);
+  for (int q = 0; q < static_cast<int>(out.size()); ++q) {
+    if (q < static_cast<int>(kept.size())) out[q] = kept[q];
+    const std::span<const int> at = rows.constraints_at(q);
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      const int c = at[i];
+      const double required = (c < R * O ? g.obstacles()[c % O].radius : g.min_distance()) + ts.margin;
+      const double distance2 = gv[rows.first[q] + static_cast<int>(i)] + required * required;  // g = ‖Δ‖² − r²
+      const double limit = (1.0 + reach) * required;
+      if (!(distance2 >= limit * limit)) out[q].push_back(c);  // a non-finite value is kept
+    }
+    std::sort(out[q].begin(), out[q].end());
+    out[q].erase(std::unique(out[q].begin(), out[q].end()), out[q].end());
+  }
+  return out;
+}
+
+NlpSolution solve_on_working_set(const Problem& p, TranscriptionSettings& ts, const Eigen::VectorXd& z0,
+                                 const NlpOptions& options, WorkerPool* pool, const StopRequest& stop, StartKind kind,
+                                 const ShootingTranscription* from, const NlpDuals* duals) {
+  const bool working = ts.mode == ConstraintMode::kHard && uses_working_set(p);
+  if (working && ts.point_constraints.empty()) ts.point_constraints = hard_working_set(p, ts, z0, kReach, {});
+  NlpSolution out;
+  int iterations = 0;
+  double seconds = 0.0;
+  TranscriptionSettings previous;  // the settings of the last solve, whose multipliers go on
+  Eigen::VectorXd start = z0;
+  for (int solve = 0;; ++solve) {
+    ShootingTranscription tr(p, ts);
+    tr.use_pool(pool);
+    NlpDuals carried;
+    if (solve > 0) carried = prolong_duals(ShootingTranscription(p, previous), out.duals, tr);
+    else if (from && duals) carried = prolong_duals(*from, *duals, tr);
+    out = solve_transcription(tr, start, options, stop, solve == 0 ? kind : StartKind::kHot, &carried);
+    iterations += out.iterations;
+    seconds += out.seconds;
+    if (!working || solve + 1 >= kSetSolves || (stop && stop()) || out.z.size() != tr.variable_count()) break;
+    if (hard_working_set(p, ts, out.z, kRecheck, ts.point_constraints) == ts.point_constraints) break;
+    previous = ts;
+    ts.point_constraints = hard_working_set(p, ts, out.z, kReach, ts.point_constraints);
+    start = out.z;
+  }
+  out.iterations = iterations;
+  out.seconds = seconds;
+  return out;
+}
+
 StartResult refine_mesh(const Problem& p, const StartGuess& candidate, StartResult out, const RefineSettings& settings,
                         WorkerPool* pool, const StopRequest& stop, int* restoration_failures,
                         const RefineProgress& progress) {
@@ -156,7 +251,7 @@ StartResult refine_mesh(const Problem& p, const StartGuess& candidate, StartResu
     const Eigen::VectorXd z0 = prolong_split(tr, out.nlp.z, fine);
     StartResult next = solve_hard(p, candidate, ts, z0, settings, pool, stop, StartKind::kHot, &out);
     ++out.mesh_rounds;
-    say_solve(progress, "mesh round " + std::to_string(round + 1) + " on " + std::to_string(ts.intervals) + " intervals", next);
+    say_solve(p, progress, "mesh round " + std::to_string(round + 1) + " on " + std::to_string(ts.intervals) + " intervals", next);
     if (restoration_failures) *restoration_failures += next.nlp.status == NlpStatus::kRestorationFailure;
     if (!next.reached) break;  // keep the last grid that reached the targets
     const double change = std::abs(next.nlp.t_f - out.nlp.t_f) / std::max(out.nlp.t_f, 1e-12);
@@ -294,9 +389,7 @@ Eigen::VectorXd hard_coarse_start(const Problem& problem, const ShootingTranscri
   hard_coarse.mode = ConstraintMode::kHard;
   hard_coarse.margin = settings.transcription.margin;
   hard_coarse.check_points.clear();
-  ShootingTranscription tr(problem, hard_coarse);
-  tr.use_pool(pool);
-  const NlpSolution h = solve_transcription(tr, zc, settings.nlp_options(), stop, StartKind::kWarm);
+  const NlpSolution h = solve_on_working_set(problem, hard_coarse, zc, settings.nlp_options(), pool, stop, StartKind::kWarm);
   if (seconds) *seconds += seconds_since(t0);
   if (restoration_failures && h.status == NlpStatus::kRestorationFailure) ++*restoration_failures;
   return h.converged && h.z.size() == zc.size() ? h.z : zc;
@@ -349,7 +442,7 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
     const Eigen::VectorXd last = out.nlp.z;
     StartResult next = solve_hard(p, candidate, ts, last, settings, pool, stop, StartKind::kHot, &out);
     failures += next.nlp.status == NlpStatus::kRestorationFailure;
-    say_solve(progress,
+    say_solve(p, progress,
               rounds <= kCheckRounds ? "check-point round " + std::to_string(rounds) + " (" +
                                            std::to_string(ts.check_points.size()) + " points)"
                                      : "margin " + number_text(ts.margin),
@@ -428,7 +521,7 @@ bool hard_from_soft(const Problem& p, RefinementReport& report, const StopReques
   // starting at 1e-3 over 10^4 inequality rows pushed field_08_2's t_f from 3.04 to 4.30 before
   // it came back: 115 iterations, against 30 from 1e-6 (the same t_f to 1e-5).
   StartResult r = solve_hard(p, candidate, ts, soft.nlp.z, settings, &pool, stop, StartKind::kHot);
-  say_solve(progress, "hard solve from the soft optimum", r);
+  say_solve(p, progress, "hard solve from the soft optimum", r);
   r.hard_seconds = 0.0;
   r = tighten_hard(p, candidate, std::move(r), settings, &pool, stop, progress);
   r.hard_seconds = seconds_since(t0);

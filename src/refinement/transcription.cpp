@@ -30,6 +30,17 @@ bool TranscriptionSettings::IsValid(std::string* why) const {
       break;
     }
   }
+  if (!point_constraints.empty()) {
+    if (static_cast<int>(point_constraints.size()) != 2 * intervals - 1)
+      err << "point constraints must be one list per node and midpoint (" << 2 * intervals - 1 << "), got "
+          << point_constraints.size() << "; ";
+    for (const std::vector<int>& list : point_constraints)
+      if (!std::is_sorted(list.begin(), list.end()) || std::adjacent_find(list.begin(), list.end()) != list.end() ||
+          (!list.empty() && list.front() < 0)) {
+        err << "each point's constraints must be increasing and >= 0; ";
+        break;
+      }
+  }
   if (!interval_fractions.empty()) {
     double sum = 0.0;
     bool positive = true;
@@ -90,10 +101,23 @@ ShootingTranscription::ShootingTranscription(const Problem& problem, const Trans
   rows_.defects = 0;
   rows_.terminal = N_ * n_;
   rows_.nodes = rows_.terminal + n_;
+  rows_.intervals = N_;
+  rows_.first.assign(2 * N_, rows_.nodes);
   if (settings_.mode == ConstraintMode::kHard) {
     rows_.per_point = g.robot_count() * static_cast<int>(g.obstacles().size()) + static_cast<int>(g.pairs().size());
-    rows_.midpoints = rows_.nodes + (N_ - 1) * rows_.per_point;
-    rows_.extras = rows_.midpoints + N_ * rows_.per_point;
+    const std::vector<std::vector<int>>& kept = settings_.point_constraints;
+    for (int p = 0; p < 2 * N_ - 1; ++p) {
+      if (kept.empty()) {
+        for (int c = 0; c < rows_.per_point; ++c) rows_.constraint.push_back(c);
+      } else {
+        if (!kept[p].empty() && kept[p].back() >= rows_.per_point)
+          throw std::invalid_argument("invalid transcription settings: point constraint out of range");
+        rows_.constraint.insert(rows_.constraint.end(), kept[p].begin(), kept[p].end());
+      }
+      rows_.first[p + 1] = rows_.nodes + static_cast<int>(rows_.constraint.size());
+    }
+    rows_.midpoints = rows_.first[N_ - 1];
+    rows_.extras = rows_.first[2 * N_ - 1];
     rows_.count = rows_.extras + static_cast<int>(settings_.check_points.size());
   } else {
     rows_.midpoints = rows_.extras = rows_.count = rows_.nodes;
@@ -419,13 +443,14 @@ void constraint_row(RowWriter& out, int k, const std::vector<RobotSensitivity>& 
 void hard_rows(RowWriter& out, const std::vector<std::vector<RobotSensitivity>>& mid,
                const std::vector<std::vector<RobotSensitivity>>& extra) {
   const ShootingTranscription& tr = out.tr;
-  const int N = tr.intervals(), per_point = tr.rows().per_point;
+  const int N = tr.intervals();
+  const ConstraintRows& rows = tr.rows();
   for (int k = 1; k < N; ++k) {
     const std::vector<RobotSensitivity> node = node_states(tr, out.z, k);
-    for (int c = 0; c < per_point; ++c) constraint_row(out, k, node, c, false);
+    for (int c : rows.constraints_at(rows.node_point(k))) constraint_row(out, k, node, c, false);
   }
   for (int k = 0; k < N; ++k)
-    for (int c = 0; c < per_point; ++c) constraint_row(out, k, mid[k], c, true);
+    for (int c : rows.constraints_at(rows.midpoint_point(k))) constraint_row(out, k, mid[k], c, true);
   for (std::size_t i = 0; i < tr.settings().check_points.size(); ++i) {
     const CheckPoint& cp = tr.settings().check_points[i];
     constraint_row(out, cp.interval, extra[i], cp.constraint, true);

@@ -54,21 +54,24 @@ struct TapeUse {
 
 namespace {
 
-// out += ∇_x of one check point's hard rows Σ λ·(‖p_j − o‖² − r²) and Σ λ·(‖p_j − p_l‖² − d²) at
-// the group state x; λ in the rows' order (robot by robot, obstacle by obstacle, then the pairs).
-void add_point_rows_gradient(const Group& g, const double* x, const double* lambda, double* out) {
+// out += ∇_x of one point's hard rows Σ λ·(‖p_j − o‖² − r²) and Σ λ·(‖p_j − p_l‖² − d²) at the
+// group state x; row i checks constraint constraints[i] (ConstraintRows' numbering), multiplier λ[i].
+void add_point_rows_gradient(const Group& g, const double* x, const double* lambda, std::span<const int> constraints,
+                             double* out) {
   const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
   const auto ix = [&](int j) { return g.state_offset(j) + g.robot(j).model->position_x_index(); };
   const auto iy = [&](int j) { return g.state_offset(j) + g.robot(j).model->position_y_index(); };
-  for (int j = 0; j < R; ++j)
-    for (int o = 0; o < O; ++o) {
-      const double l = lambda[j * O + o];
+  for (std::size_t i = 0; i < constraints.size(); ++i) {
+    const int c = constraints[i];
+    if (c < R * O) {
+      const int j = c / O, o = c % O;
+      const double l = lambda[i];
       out[ix(j)] += l * 2.0 * (x[ix(j)] - g.obstacles()[o].x);
       out[iy(j)] += l * 2.0 * (x[iy(j)] - g.obstacles()[o].y);
+      continue;
     }
-  for (std::size_t q = 0; q < g.pairs().size(); ++q) {
-    const auto [j, l] = g.pairs()[q];
-    const double lam = lambda[R * O + static_cast<int>(q)];
+    const auto [j, l] = g.pairs()[c - R * O];
+    const double lam = lambda[i];
     const double ex = x[ix(j)] - x[ix(l)], ey = x[iy(j)] - x[iy(l)];
     out[ix(j)] += lam * 2.0 * ex;
     out[iy(j)] += lam * 2.0 * ey;
@@ -170,8 +173,10 @@ void reverse_dynamics(const IntervalSweep& p, const std::vector<int>& robots, in
 }
 
 // Reverse, from x̄ = ∂/∂x^S in b.x_bar back to x̄ = ∂/∂X_k, with ū in b.u_bar; returns h̄.
-// midpoint_lambda: the multipliers of the interval's midpoint rows (hard mode).
-double reverse_sweep(const IntervalSweep& p, double sigma, const double* midpoint_lambda, AdjointBuffers& b) {
+// midpoint_lambda: the multipliers of the interval's midpoint rows (hard mode), which check
+// midpoint_constraints.
+double reverse_sweep(const IntervalSweep& p, double sigma, const double* midpoint_lambda,
+                     std::span<const int> midpoint_constraints, AdjointBuffers& b) {
   const Group& g = p.g;
   const int S = p.S;
   const double h = p.h;
@@ -187,7 +192,7 @@ double reverse_sweep(const IntervalSweep& p, double sigma, const double* midpoin
   for (int i = S - 1; i >= 0; --i) {
     if (!p.soft && i + 1 == S / 2) {
       // The midpoint rows λ·(‖p − o‖² − r²) and λ·(‖p_j − p_l‖² − d²) at x^{S/2}.
-      add_point_rows_gradient(g, b.x[S / 2].data(), midpoint_lambda, b.x_bar.data());
+      add_point_rows_gradient(g, b.x[S / 2].data(), midpoint_lambda, midpoint_constraints, b.x_bar.data());
     }
     // xⁱ⁺¹ = xⁱ + h/6·Σ w_s k_s
     b.sub_bar = b.x_bar;
@@ -234,14 +239,18 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
 
   // Reverse. x̄ starts as ∂/∂x^S of −λ_kᵀ x^S.
   for (int i = 0; i < n_; ++i) b.x_bar[i] = -lambda[k * n_ + i];
-  const double h_bar = reverse_sweep(sweep, sigma, soft ? nullptr : lambda + rows_.midpoint_row(k), b);
+  const double h_bar = soft ? reverse_sweep(sweep, sigma, nullptr, {}, b)
+                            : reverse_sweep(sweep, sigma, lambda + rows_.midpoint_row(k),
+                                            rows_.constraints_at(rows_.midpoint_point(k)), b);
   out.resize(local_size());
   out.head(n_) = b.x_bar;
   out.segment(n_, m_) = b.u_bar;
   out[n_ + m_] = h_bar * dh;
   if (soft) return;
   // Node rows of node k (interior nodes only): functions of X_k.
-  if (k >= 1 && k <= N_ - 1) add_point_rows_gradient(g, z.data() + state_index(k), lambda + rows_.node_row(k), out.data());
+  if (k >= 1 && k <= N_ - 1)
+    add_point_rows_gradient(g, z.data() + state_index(k), lambda + rows_.node_row(k),
+                            rows_.constraints_at(rows_.node_point(k)), out.data());
   add_check_point_gradient(z, k, lambda, b.probe, b.probe_states, out, tape.mode == TapeUse::kReplay ? tape.robot : -1);
 }
 

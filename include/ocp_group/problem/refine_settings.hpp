@@ -45,6 +45,12 @@ struct TranscriptionSettings {
   // empty for the uniform grid (w_k = 1/N); else N positive shares summing to 1 (to 1e-9). The hard
   // mode's mesh refinement (hard_refinement.hpp) splits intervals where they need it.
   std::vector<double> interval_fractions;
+  // Hard mode: the constraints checked at each node and midpoint (a working set), per point in the
+  // rows' order (nodes 1 … N−1, then midpoints 0 … N−1: 2N − 1 lists), each a strictly increasing
+  // list of constraint indices (robot j's obstacle o at j·O + o, then the pairs); empty: every
+  // constraint at every point. The hard stages keep the ones that can come near contact
+  // (hard_refinement.cpp, working_set).
+  std::vector<std::vector<int>> point_constraints;
 
   bool IsValid(std::string* why) const;
 };

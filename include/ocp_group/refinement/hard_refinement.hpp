@@ -46,6 +46,33 @@ Eigen::VectorXd hard_coarse_start(const Problem& problem, const ShootingTranscri
                                   const RefineSettings& settings, WorkerPool* pool, const StopRequest& stop,
                                   double* seconds = nullptr, int* restoration_failures = nullptr);
 
+// The hard rows' working set (TranscriptionSettings::point_constraints). A point of a group has
+// robots·obstacles + pairs constraints (8 robots past 6 obstacles: 76), and IPOPT gives every
+// inequality row a slack and a multiplier in its linear system, but at a point only the robots
+// near an obstacle or each other can touch. Groups with at least 10 constraints a point
+// (uses_working_set; the paper's problem has 5) solve their hard problems on a working set: at each
+// node and midpoint the constraints whose distance at the start is below 3 times the required
+// one (a radius or d, plus the margin); a constraint left out that comes within twice the
+// required distance at the solution joins, and the solve goes on hot from there (3 solves at most).
+// The replay checks every constraint whatever the set.
+int point_constraint_count(const Group& group);
+bool uses_working_set(const Problem& problem);
+
+// `kept` (empty, or one list per point) with every constraint whose distance at z is below
+// (1 + reach)·required added, per point of ts's grid (ConstraintRows' order), each list increasing.
+std::vector<std::vector<int>> hard_working_set(const Problem& problem, const TranscriptionSettings& ts,
+                                               const Eigen::VectorXd& z, double reach,
+                                               const std::vector<std::vector<int>>& kept);
+
+// One hard solve of `ts` from z0 on its working set (ts's own, or one chosen at z0 when it has
+// none; every row for a small group), grown while the solution comes near a constraint it left
+// out; `ts` ends as the settings of the last solve. `from` and `duals` (may be null): the solve z0
+// comes from and its multipliers, carried to ts's grid (dual_start.hpp). The iterations and
+// seconds are every solve's.
+NlpSolution solve_on_working_set(const Problem& problem, TranscriptionSettings& ts, const Eigen::VectorXd& z0,
+                                 const NlpOptions& options, WorkerPool* pool, const StopRequest& stop, StartKind kind,
+                                 const ShootingTranscription* from = nullptr, const NlpDuals* duals = nullptr);
+
 // Mesh refinement of a verified hard solve `out`: at most settings.mesh_rounds rounds, each
 // splitting into quarters the intervals where a constraint row is within 1e-4·r² of its bound (a
 // node marks both intervals beside it) or a control component jumps by more than a tenth of its

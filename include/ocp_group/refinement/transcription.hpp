@@ -13,6 +13,7 @@
 // The transcription holds a reference to the problem: the problem must outlive it.
 #include <Eigen/Dense>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -34,19 +35,29 @@ struct JacobianEntry {
 };
 
 // The order of the constraint rows g, the one owner of it for values, Jacobian and Hessian:
-// defects (N·n), the terminal state (n), then in hard mode a point's rows (every constraint:
-// robot j's obstacle o at j·O + o, then the pairs) at nodes 1…N−1 and at the N midpoints, then
-// one row per extra check point (settings().check_points, in their order).
+// defects (N·n), the terminal state (n), then in hard mode the points' rows at nodes 1…N−1 and at
+// the N midpoints (points 0 … 2N−2 in that order), each point's constraints in increasing order
+// (robot j's obstacle o at j·O + o, then the pairs; every one, or the settings' working set
+// point_constraints), then one row per extra check point (settings().check_points, in their order).
 struct ConstraintRows {
   int defects = 0;      // first defect row (0)
   int terminal = 0;     // first row of X_N = x_f
-  int per_point = 0;    // constraints at a node or midpoint: robots·obstacles + pairs
+  int per_point = 0;    // the constraints a point can have: robots·obstacles + pairs
   int nodes = 0;        // first row of node 1
   int midpoints = 0;    // first row of interval 0's midpoint
   int extras = 0;       // row of check point 0
   int count = 0;        // all rows
-  int node_row(int k) const { return nodes + (k - 1) * per_point; }
-  int midpoint_row(int k) const { return midpoints + k * per_point; }
+  int intervals = 0;    // N
+  std::vector<int> first;       // point p's rows are first[p] … first[p + 1] − 1 (2N entries)
+  std::vector<int> constraint;  // the constraint of point row r at [r − nodes]
+  int node_point(int k) const { return k - 1; }
+  int midpoint_point(int k) const { return intervals - 1 + k; }
+  int node_row(int k) const { return first[node_point(k)]; }
+  int midpoint_row(int k) const { return first[midpoint_point(k)]; }
+  int point_rows(int p) const { return first[p + 1] - first[p]; }
+  std::span<const int> constraints_at(int p) const {
+    return {constraint.data() + (first[p] - nodes), static_cast<std::size_t>(point_rows(p))};
+  }
   int extra_row(int i) const { return extras + i; }
 };
 
