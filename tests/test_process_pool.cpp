@@ -151,7 +151,9 @@ TEST_CASE("records of numbers, strings and vectors read back whole, and a short 
   s.duals.constraints = Eigen::VectorXd::Constant(2, -3.0);
   s.duals.lower = Eigen::VectorXd::Constant(3, 0.5);
   s.duals.upper = Eigen::VectorXd::Constant(3, 0.25);
+  s.point_constraints = {{0, 3}, {}, {7}};
   const NlpSolution back = nlp_solution_from_bytes(to_bytes(s));
+  CHECK(back.point_constraints == s.point_constraints);
   CHECK(back.route == s.route);
   CHECK(back.converged);
   CHECK(back.iterations == 13);

@@ -206,7 +206,8 @@ std::vector<std::vector<int>> hard_working_set(const Problem& p, const Transcrip
 
 NlpSolution solve_on_working_set(const Problem& p, TranscriptionSettings& ts, const Eigen::VectorXd& z0,
                                  const NlpOptions& options, WorkerPool* pool, const StopRequest& stop, StartKind kind,
-                                 const ShootingTranscription* from, const NlpDuals* duals) {
+                                 const ShootingTranscription* from, const NlpDuals* duals,
+                                 const PrepareTranscription& prepare) {
   const bool working = ts.mode == ConstraintMode::kHard && uses_working_set(p);
   if (working && ts.point_constraints.empty()) ts.point_constraints = hard_working_set(p, ts, z0, kReach, {});
   NlpSolution out;
@@ -217,6 +218,7 @@ NlpSolution solve_on_working_set(const Problem& p, TranscriptionSettings& ts, co
   for (int solve = 0;; ++solve) {
     ShootingTranscription tr(p, ts);
     tr.use_pool(pool);
+    if (prepare) prepare(tr, start);
     NlpDuals carried;
     if (solve > 0) carried = prolong_duals(ShootingTranscription(p, previous), out.duals, tr);
     else if (from && duals) carried = prolong_duals(*from, *duals, tr);
@@ -231,6 +233,7 @@ NlpSolution solve_on_working_set(const Problem& p, TranscriptionSettings& ts, co
   }
   out.iterations = iterations;
   out.seconds = seconds;
+  out.point_constraints = ts.point_constraints;
   return out;
 }
 

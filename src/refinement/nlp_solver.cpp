@@ -68,6 +68,8 @@ std::string to_bytes(const NlpSolution& s) {
   w.put(s.t_f).put(s.p_phi).put(s.p_chi).put(s.J).put(s.constraint_violation);
   w.put(as_vector(s.z)).put(as_vector(s.duals.constraints)).put(as_vector(s.duals.lower));
   w.put(as_vector(s.duals.upper)).put(s.message);
+  w.put(static_cast<long long>(s.point_constraints.size()));
+  for (const std::vector<int>& list : s.point_constraints) w.put(std::vector<double>(list.begin(), list.end()));
   return w.take();
 }
 
@@ -94,6 +96,11 @@ NlpSolution nlp_solution_from_bytes(const std::string& bytes) {
   s.duals.lower = as_eigen(r.reals());
   s.duals.upper = as_eigen(r.reals());
   s.message = r.text();
+  const long long points = r.integer();
+  if (points < 0 || points > 2 * 5000) throw std::runtime_error("an NLP solution record has a bad working set");
+  s.point_constraints.resize(static_cast<std::size_t>(points));
+  for (std::vector<int>& list : s.point_constraints)
+    for (double c : r.reals()) list.push_back(static_cast<int>(c));
   if (!r.done()) throw std::runtime_error("an NLP solution record has trailing bytes");
   return s;
 }

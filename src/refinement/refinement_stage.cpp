@@ -116,8 +116,15 @@ NlpSolution solve_nlp(const Problem& p, const StartGuess& candidate, const Trans
   ShootingTranscription tr(p, ts);
   tr.use_pool(pool);
   const Eigen::VectorXd start = warm ? warm(tr) : guess_from_trajectory(tr, candidate.trajectory);
-  couple_near(tr, start);
-  NlpSolution nlp = solve_transcription(tr, start, settings.nlp_options(), stop, start_kind(tr, static_cast<bool>(warm)));
+  NlpSolution nlp;
+  if (ts.mode == ConstraintMode::kHard) {  // on a working set of the hard rows (hard_refinement.hpp)
+    TranscriptionSettings set = ts;
+    nlp = solve_on_working_set(p, set, start, settings.nlp_options(), pool, stop, start_kind(tr, static_cast<bool>(warm)),
+                               nullptr, nullptr, couple_near);
+  } else {
+    couple_near(tr, start);
+    nlp = solve_transcription(tr, start, settings.nlp_options(), stop, start_kind(tr, static_cast<bool>(warm)));
+  }
   nlp.route = candidate.route;
   nlp.search_value = candidate.search_value;
   if (nlp.z.size() != tr.variable_count()) nlp.z = start;
@@ -482,6 +489,7 @@ void record_finalist(StageContext& ctx, const Shortlist& list, int i, const std:
   const int restoration_failures = static_cast<int>(in.integer());
   TranscriptionSettings ts = around(ctx.settings.transcription, list.from[i].trajectory);
   ts.margin = nlp.margin;
+  ts.point_constraints = nlp.point_constraints;
   StartResult r = verified(ctx.problem, ts, std::move(nlp));
   if (ctx.hard) {
     // Check points where the replay dips, solved again warm (hard_refinement.hpp).

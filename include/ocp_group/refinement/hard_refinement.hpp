@@ -5,6 +5,7 @@
 // every interval is found, and where it dips the transcription gets extra check points (one row
 // per point and constraint, only there), and the start is solved again warm.
 #include <Eigen/Dense>
+#include <functional>
 #include <vector>
 
 #include "ocp_group/evaluation/replay_verdict.hpp"
@@ -67,11 +68,14 @@ std::vector<std::vector<int>> hard_working_set(const Problem& problem, const Tra
 // One hard solve of `ts` from z0 on its working set (ts's own, or one chosen at z0 when it has
 // none; every row for a small group), grown while the solution comes near a constraint it left
 // out; `ts` ends as the settings of the last solve. `from` and `duals` (may be null): the solve z0
-// comes from and its multipliers, carried to ts's grid (dual_start.hpp). The iterations and
-// seconds are every solve's.
+// comes from and its multipliers, carried to ts's grid (dual_start.hpp). `prepare` (may be empty)
+// is called on every solve's transcription with its start (the refinement stage's pair coupling).
+// The iterations and seconds are every solve's; the solution's point_constraints are ts's.
+using PrepareTranscription = std::function<void(ShootingTranscription&, const Eigen::VectorXd&)>;
 NlpSolution solve_on_working_set(const Problem& problem, TranscriptionSettings& ts, const Eigen::VectorXd& z0,
                                  const NlpOptions& options, WorkerPool* pool, const StopRequest& stop, StartKind kind,
-                                 const ShootingTranscription* from = nullptr, const NlpDuals* duals = nullptr);
+                                 const ShootingTranscription* from = nullptr, const NlpDuals* duals = nullptr,
+                                 const PrepareTranscription& prepare = {});
 
 // Mesh refinement of a verified hard solve `out`: at most settings.mesh_rounds rounds, each
 // splitting into quarters the intervals where a constraint row is within 1e-4·r² of its bound (a

@@ -54,6 +54,9 @@ struct NlpSolution {
   double constraint_violation = 0.0;  // max |defect| or bound violation at the solution
   Eigen::VectorXd z;                  // the NLP variables (layout: ShootingTranscription)
   NlpDuals duals;                     // IPOPT's multipliers at z
+  // Hard mode: the working set the solve ran on (TranscriptionSettings::point_constraints; empty:
+  // every row), which its multipliers' rows follow.
+  std::vector<std::vector<int>> point_constraints;
   std::string message;
 };
 
