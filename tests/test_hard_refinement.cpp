@@ -282,3 +282,24 @@ TEST_CASE("eight robots in hard mode: every constraint kept, within 3 % of the s
   CHECK(w.mesh_rounds == 0);  // default_mesh_rounds(8)
   CHECK(w.check_points > 0);
 }
+
+// The reference value of an irregular field (data/irregular_field_06.yaml, docs/results.md): the
+// default run, seed 1, found t_f = 1.90769 by the hard fallback from a soft optimum 0.145 inside an
+// obstacle, with every build since the fallback went hot (and with and without the working set).
+TEST_CASE("an irregular field's default run keeps every constraint at its reference t_f", "[hard][irregular]") {
+  if (test::sanitized()) {  // about 10 s in Release
+    WARN("skipped under the sanitizers");
+    return;
+  }
+  Problem p = load_problem(test::source_path("data/irregular_field_06.yaml"));
+  p.optimizer.threads = 2;
+  const Solution s = solve(p, Method::kDirect);
+  INFO(s.FullReport());
+  REQUIRE(s.status == SolutionStatus::kLocallyOptimal);
+  CHECK(s.refinement.hard_fallback);
+  CHECK(s.verification.min_obstacle_clearance >= -kHardClearanceTolerance);
+  CHECK(s.verification.min_robot_distance >= p.group.min_distance() - kHardClearanceTolerance);
+  // IPOPT's tolerance moves t_f by ~1e-6; another basin would move it by 1e-3 or more (field06's
+  // soft optimum 1.887 lies 1.1 % below, through the obstacle).
+  CHECK(s.verification.t_f == Approx(1.90769).epsilon(2e-4));
+}
