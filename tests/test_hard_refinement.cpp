@@ -44,7 +44,7 @@ Eigen::VectorXd detour_start(const ShootingTranscription& tr) {
 
 TEST_CASE("the hard working set keeps the constraints within reach of contact", "[hard]") {
   const Problem p = load_problem_from_string(near_and_far_obstacles(), "near-and-far");
-  REQUIRE(point_constraint_count(p.group) == 10);
+  REQUIRE(p.group.constraint_count() == 10);
   CHECK(uses_working_set(p));
   CHECK_FALSE(uses_working_set(paper_problem()));  // 5 constraints a point: every row
   TranscriptionSettings ts = p.refine.transcription;

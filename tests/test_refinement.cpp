@@ -58,10 +58,6 @@ std::vector<std::vector<int>> sparse_working_set(int intervals, int per_point) {
   return kept;
 }
 
-int constraints_per_point(const Group& g) {
-  return g.robot_count() * static_cast<int>(g.obstacles().size()) + static_cast<int>(g.pairs().size());
-}
-
 Problem paper_with(ConstraintMode mode, int intervals, bool check_points = false, bool uneven = false,
                    bool working_set = false) {
   Problem p = paper_problem();
@@ -75,7 +71,7 @@ Problem paper_with(ConstraintMode mode, int intervals, bool check_points = false
     const int pair = 2 * static_cast<int>(p.group.obstacles().size());
     p.refine.transcription.check_points = {{0, 0.25, 0}, {0, 0.25, pair}, {2, 0.1, 1}, {2, 0.8, pair}, {3, 0.6, 0}};
   }
-  if (working_set) p.refine.transcription.point_constraints = sparse_working_set(intervals, constraints_per_point(p.group));
+  if (working_set) p.refine.transcription.point_constraints = sparse_working_set(intervals, p.group.constraint_count());
   return p;
 }
 
@@ -165,7 +161,7 @@ TEST_CASE("transcription Hessian matches differences of the Lagrangian gradient"
     p.refine.transcription.intervals = 8;
     p.refine.transcription.margin = mode == ConstraintMode::kHard ? 0.05 : 0.0;
     if (variant.working_set)
-      p.refine.transcription.point_constraints = sparse_working_set(8, constraints_per_point(p.group));
+      p.refine.transcription.point_constraints = sparse_working_set(8, p.group.constraint_count());
   }
   const ShootingTranscription tr(p, p.refine.transcription);
   const Eigen::VectorXd z = active_point(tr, 5);
@@ -231,7 +227,7 @@ TEST_CASE("a working set of the hard rows is the full transcription without the 
       p.refine.transcription.mode = ConstraintMode::kHard;
       p.refine.transcription.intervals = 6;
       TranscriptionSettings sparse = p.refine.transcription;
-      sparse.point_constraints = sparse_working_set(6, constraints_per_point(p.group));
+      sparse.point_constraints = sparse_working_set(6, p.group.constraint_count());
       const ShootingTranscription full(p, p.refine.transcription), part(p, sparse);
       const ConstraintRows &fr = full.rows(), &pr = part.rows();
       int kept = 0;
@@ -272,7 +268,7 @@ TEST_CASE("a working set of the hard rows is the full transcription without the 
 
 TEST_CASE("a working set that does not fit its grid or its group is refused", "[refine]") {
   Problem p = paper_with(ConstraintMode::kHard, 6);
-  const int per_point = constraints_per_point(p.group);
+  const int per_point = p.group.constraint_count();
   TranscriptionSettings ts = p.refine.transcription;
   std::string why;
   ts.point_constraints = sparse_working_set(6, per_point);

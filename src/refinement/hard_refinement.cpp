@@ -44,7 +44,7 @@ void say_solve(const Problem& p, const RefineProgress& progress, const std::stri
   if (const auto& set = r.transcription.point_constraints; !set.empty()) {
     std::size_t kept = 0;
     for (const std::vector<int>& list : set) kept += list.size();
-    o << ", working set " << kept << " of " << set.size() * static_cast<std::size_t>(point_constraint_count(p.group))
+    o << ", working set " << kept << " of " << set.size() * static_cast<std::size_t>(p.group.constraint_count())
       << " point rows";
   }
   if (!r.reached) o << ", targets missed";
@@ -169,11 +169,7 @@ constexpr int kWorkingSetRows = 10;
 
 }  // namespace
 
-int point_constraint_count(const Group& g) {
-  return g.robot_count() * static_cast<int>(g.obstacles().size()) + static_cast<int>(g.pairs().size());
-}
-
-bool uses_working_set(const Problem& p) { return point_constraint_count(p.group) >= kWorkingSetRows; }
+bool uses_working_set(const Problem& p) { return p.group.constraint_count() >= kWorkingSetRows; }
 
 std::vector<std::vector<int>> hard_working_set(const Problem& p, const TranscriptionSettings& ts, const Eigen::VectorXd& z,
                                                double reach, const std::vector<std::vector<int>>& kept) {
@@ -283,7 +279,7 @@ void sample_violations(const Group& g, const double* x, double margin, std::vect
     const RobotModel& m = *g.robot(j).model;
     return std::pair{x[g.state_offset(j) + m.position_x_index()], x[g.state_offset(j) + m.position_y_index()]};
   };
-  out.resize(R * O + g.pairs().size());
+  out.resize(g.constraint_count());
   for (int j = 0; j < R; ++j) {
     const auto [px, py] = position(j);
     for (int o = 0; o < O; ++o) {
@@ -324,8 +320,7 @@ void refine_dip(const Trajectory& replay, const std::vector<std::vector<double>>
 std::vector<IntervalDip> interval_dips(const Problem& p, const Trajectory& replay, int N, double t_f, double margin,
                                        double threshold, const std::vector<double>& fractions) {
   const Group& g = p.group;
-  const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
-  const int P = R * O + static_cast<int>(g.pairs().size());
+  const int P = g.constraint_count();
   const int rows = static_cast<int>(replay.rows.size());
   if (rows < 3 || N <= 0 || !(t_f > 0.0) || P == 0) return {};
   std::vector<std::vector<double>> v(rows);

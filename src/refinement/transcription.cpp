@@ -104,7 +104,7 @@ ShootingTranscription::ShootingTranscription(const Problem& problem, const Trans
   rows_.intervals = N_;
   rows_.first.assign(2 * N_, rows_.nodes);
   if (settings_.mode == ConstraintMode::kHard) {
-    rows_.per_point = g.robot_count() * static_cast<int>(g.obstacles().size()) + static_cast<int>(g.pairs().size());
+    rows_.per_point = g.constraint_count();
     const std::vector<std::vector<int>>& kept = settings_.point_constraints;
     for (int p = 0; p < 2 * N_ - 1; ++p) {
       if (kept.empty()) {

@@ -40,6 +40,11 @@ class Group {
   int control_offset(int j) const { return control_offsets_[j]; }
   const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }  // all j < k
   const std::vector<CircularObstacle>& obstacles() const { return obstacles_; }
+  // The phase constraints at one instant, numbered robot j's obstacle o at j·O + o, then the pairs
+  // in pairs()' order: what the hard rows, check points and dips of the refinement count.
+  int constraint_count() const {
+    return robot_count() * static_cast<int>(obstacles_.size()) + static_cast<int>(pairs_.size());
+  }
   double min_distance() const { return min_distance_; }
   // Where this group's (0, 0) lies in the coordinates the problem was given in (layout_shift.hpp):
   // descriptions add it, so that they speak the user's coordinates. Zero unless shifted.

@@ -56,7 +56,6 @@ Eigen::VectorXd hard_coarse_start(const Problem& problem, const ShootingTranscri
 // one (a radius or d, plus the margin); a constraint left out that comes within twice the
 // required distance at the solution joins, and the solve goes on hot from there (3 solves at most).
 // The replay checks every constraint whatever the set.
-int point_constraint_count(const Group& group);
 bool uses_working_set(const Problem& problem);
 
 // `kept` (empty, or one list per point) with every constraint whose distance at z is below
