@@ -217,6 +217,7 @@ ByteWriter& ByteWriter::put(const std::vector<double>& v) {
 
 void ByteReader::raw(void* p, std::size_t n) {
   if (n > in_.size() - at_) throw std::runtime_error("a task's result record is shorter than its fields");
+  if (n == 0) return;  // an empty vector's data() may be null, which memcpy must not get
   std::memcpy(p, in_.data() + at_, n);
   at_ += n;
 }
