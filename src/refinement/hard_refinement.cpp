@@ -171,8 +171,16 @@ constexpr int kWorkingSetRows = 10;
 
 bool uses_working_set(const Problem& p) { return p.group.constraint_count() >= kWorkingSetRows; }
 
-std::vector<std::vector<int>> hard_working_set(const Problem& p, const TranscriptionSettings& ts, const Eigen::VectorXd& z,
-                                               double reach, const std::vector<std::vector<int>>& kept) {
+namespace {
+
+// Every point row's squared distance and required distance (a radius or d, plus the margin) at z,
+// on ts's grid with every row: what the working set is chosen from, computed once per solution.
+struct PointDistances {
+  ConstraintRows rows;
+  std::vector<double> distance2, required;  // at [row − rows.nodes]
+};
+
+PointDistances point_distances(const Problem& p, const TranscriptionSettings& ts, const Eigen::VectorXd& z) {
   const Group& g = p.group;
   const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
   TranscriptionSettings all = ts;
@@ -182,22 +190,38 @@ std::vector<std::vector<int>> hard_working_set(const Problem& p, const Transcrip
   const ShootingTranscription tr(p, all);
   Eigen::VectorXd gv;
   tr.evaluate(z, nullptr, nullptr, &gv, nullptr);
-  const ConstraintRows& rows = tr.rows();
-  std::vector<std::vector<int>> out(2 * tr.intervals() - 1);
+  PointDistances out{tr.rows(), {}, {}};
+  const ConstraintRows& rows = out.rows;
+  for (int r = rows.nodes; r < rows.extras; ++r) {
+    const int c = rows.constraint[r - rows.nodes];
+    const double required = (c < R * O ? g.obstacles()[c % O].radius : g.min_distance()) + ts.margin;
+    out.required.push_back(required);
+    out.distance2.push_back(gv[r] + required * required);  // g = ‖Δ‖² − r²
+  }
+  return out;
+}
+
+// `kept` (empty, or one list per point) with every constraint closer than (1 + reach)·required.
+std::vector<std::vector<int>> within_reach(const PointDistances& d, double reach, const std::vector<std::vector<int>>& kept) {
+  const ConstraintRows& rows = d.rows;
+  std::vector<std::vector<int>> out(2 * rows.intervals - 1);
   for (int q = 0; q < static_cast<int>(out.size()); ++q) {
     if (q < static_cast<int>(kept.size())) out[q] = kept[q];
-    const std::span<const int> at = rows.constraints_at(q);
-    for (std::size_t i = 0; i < at.size(); ++i) {
-      const int c = at[i];
-      const double required = (c < R * O ? g.obstacles()[c % O].radius : g.min_distance()) + ts.margin;
-      const double distance2 = gv[rows.first[q] + static_cast<int>(i)] + required * required;  // g = ‖Δ‖² − r²
-      const double limit = (1.0 + reach) * required;
-      if (!(distance2 >= limit * limit)) out[q].push_back(c);  // a non-finite value is kept
+    for (int r = rows.first[q]; r < rows.first[q + 1]; ++r) {
+      const double limit = (1.0 + reach) * d.required[r - rows.nodes];
+      if (!(d.distance2[r - rows.nodes] >= limit * limit)) out[q].push_back(rows.constraint[r - rows.nodes]);  // a non-finite value is kept
     }
     std::sort(out[q].begin(), out[q].end());
     out[q].erase(std::unique(out[q].begin(), out[q].end()), out[q].end());
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> hard_working_set(const Problem& p, const TranscriptionSettings& ts, const Eigen::VectorXd& z,
+                                               double reach, const std::vector<std::vector<int>>& kept) {
+  return within_reach(point_distances(p, ts, z), reach, kept);
 }
 
 NlpSolution solve_on_working_set(const Problem& p, TranscriptionSettings& ts, const Eigen::VectorXd& z0,
@@ -222,9 +246,10 @@ NlpSolution solve_on_working_set(const Problem& p, TranscriptionSettings& ts, co
     iterations += out.iterations;
     seconds += out.seconds;
     if (!working || solve + 1 >= kSetSolves || (stop && stop()) || out.z.size() != tr.variable_count()) break;
-    if (hard_working_set(p, ts, out.z, kRecheck, ts.point_constraints) == ts.point_constraints) break;
+    const PointDistances at = point_distances(p, ts, out.z);  // one evaluation for the check and the growth
+    if (within_reach(at, kRecheck, ts.point_constraints) == ts.point_constraints) break;
     previous = ts;
-    ts.point_constraints = hard_working_set(p, ts, out.z, kReach, ts.point_constraints);
+    ts.point_constraints = within_reach(at, kReach, ts.point_constraints);
     start = out.z;
   }
   out.iterations = iterations;
