@@ -650,3 +650,27 @@ TEST_CASE("the Hessian keeps only the blocks of robot pairs within reach", "[ref
   INFO("largest dropped entry " << dropped << " of " << scale);
   CHECK(dropped == 0.0);
 }
+
+TEST_CASE("one NLP solved twice in one process gives the same point, bit for bit", "[refine][determinism]") {
+  // MUMPS's automatic ordering picks SCOTCH for a system of this size, and SCOTCH's random
+  // generator carries its state from one ordering to the next: the three repeats of this solve
+  // ended at three J's apart in the 11th digit, and a 16-robot run converged one start in 52–68
+  // iterations from run to run. The solver's fixed ordering (AMF) carries no state.
+  const Problem p = load_problem(test::source_path("data/sixteen_robot_field.yaml"));
+  TranscriptionSettings ts = p.refine.transcription;
+  ts.intervals = 80;
+  const ShootingTranscription tr(p, ts);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(tr.variable_count());
+  const Eigen::VectorXd x0 = p.group.initial_state(), xf = p.group.target_state();
+  const int n = p.group.state_size(), N = tr.intervals();
+  for (int k = 0; k <= N; ++k) z.segment(tr.state_index(k), n) = x0 + (xf - x0) * (static_cast<double>(k) / N);
+  z[tr.time_index()] = 5.0;
+  NlpOptions options;
+  options.max_iterations = 3;
+  const NlpSolution first = solve_transcription(tr, z, options);
+  const NlpSolution second = solve_transcription(tr, z, options);
+  REQUIRE(first.iterations == 3);
+  REQUIRE(first.z.size() == tr.variable_count());
+  CHECK(second.z == first.z);
+  CHECK(second.J == first.J);
+}

@@ -92,14 +92,13 @@ constexpr double kSwitch = 0.1;
 std::vector<char> intervals_to_split(const ShootingTranscription& tr, const Eigen::VectorXd& z) {
   const Group& g = tr.problem().group;
   const int N = tr.intervals(), m = g.control_size();
-  const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
   std::vector<char> split(N, 0);
   Eigen::VectorXd gv;
   tr.evaluate(z, nullptr, nullptr, &gv, nullptr);
   const ConstraintRows& rows = tr.rows();
   const double margin = tr.settings().margin;
   const auto required = [&](int c) {
-    const double r = (c < R * O ? g.obstacles()[c % O].radius : g.min_distance()) + margin;
+    const double r = g.required_distance(c) + margin;
     return r * r;
   };
   const auto near = [&](int row, int c) { return gv.size() > row && gv[row] <= kContact * required(c); };
@@ -182,7 +181,6 @@ struct PointDistances {
 
 PointDistances point_distances(const Problem& p, const TranscriptionSettings& ts, const Eigen::VectorXd& z) {
   const Group& g = p.group;
-  const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
   TranscriptionSettings all = ts;
   all.mode = ConstraintMode::kHard;
   all.point_constraints.clear();
@@ -194,7 +192,7 @@ PointDistances point_distances(const Problem& p, const TranscriptionSettings& ts
   const ConstraintRows& rows = out.rows;
   for (int r = rows.nodes; r < rows.extras; ++r) {
     const int c = rows.constraint[r - rows.nodes];
-    const double required = (c < R * O ? g.obstacles()[c % O].radius : g.min_distance()) + ts.margin;
+    const double required = g.required_distance(c) + ts.margin;
     out.required.push_back(required);
     out.distance2.push_back(gv[r] + required * required);  // g = ‖Δ‖² − r²
   }

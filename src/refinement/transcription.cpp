@@ -262,10 +262,8 @@ void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, 
 }
 
 std::pair<int, int> ShootingTranscription::constraint_robots(int c) const {
-  const Group& g = problem_.group;
-  const int O = static_cast<int>(g.obstacles().size()), RO = g.robot_count() * O;
-  if (c < RO) return {c / O, -1};
-  return g.pairs()[c - RO];
+  const Group::PhaseConstraint pc = problem_.group.phase_constraint(c);
+  return {pc.robot, pc.other};
 }
 
 void ShootingTranscription::probe(const Eigen::VectorXd& z, int k, double theta, StageBuffers& buf, bool sens,
@@ -410,24 +408,25 @@ std::vector<RobotSensitivity> node_states(const ShootingTranscription& tr, const
 void constraint_row(RowWriter& out, int k, const std::vector<RobotSensitivity>& states, int c, bool inside) {
   const ShootingTranscription& tr = out.tr;
   const Group& g = tr.problem().group;
-  const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
   const double margin = tr.settings().margin;
   const int row = out.row;
-  if (c < R * O) {
-    const int j = c / O;
-    const CircularObstacle& o = g.obstacles()[c % O];
+  const Group::PhaseConstraint pc = g.phase_constraint(c);
+  const double r = g.required_distance(c) + margin;
+  if (!pc.is_pair()) {
+    const int j = pc.robot;
+    const CircularObstacle& o = g.obstacles()[pc.obstacle];
     Eigen::RowVectorXd dx, dy;
     const Eigen::Vector2d p = robot_position(g, states[j], j, &dx, &dy);
-    const double ex = p.x() - o.x, ey = p.y() - o.y, r = o.radius + margin;
+    const double ex = p.x() - o.x, ey = p.y() - o.y;
     if (out.gvec) (*out.gvec)[row] = ex * ex + ey * ey - r * r;
     const Eigen::RowVectorXd d = 2.0 * ex * dx + 2.0 * ey * dy;
     out.robot_params(row, k, j, d);
     if (inside) out.entry(row, tr.time_index(), d[d.size() - 1]);
   } else {
-    const auto [j, l] = g.pairs()[c - R * O];
+    const int j = pc.robot, l = pc.other;
     Eigen::RowVectorXd djx, djy, dlx, dly;
     const Eigen::Vector2d pj = robot_position(g, states[j], j, &djx, &djy), pl = robot_position(g, states[l], l, &dlx, &dly);
-    const double ex = pj.x() - pl.x(), ey = pj.y() - pl.y(), r = g.min_distance() + margin;
+    const double ex = pj.x() - pl.x(), ey = pj.y() - pl.y();
     if (out.gvec) (*out.gvec)[row] = ex * ex + ey * ey - r * r;
     const Eigen::RowVectorXd dj = 2.0 * ex * djx + 2.0 * ey * djy;
     const Eigen::RowVectorXd dl = -2.0 * ex * dlx - 2.0 * ey * dly;

@@ -58,19 +58,18 @@ namespace {
 // group state x; row i checks constraint constraints[i] (ConstraintRows' numbering), multiplier λ[i].
 void add_point_rows_gradient(const Group& g, const double* x, const double* lambda, std::span<const int> constraints,
                              double* out) {
-  const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
   const auto ix = [&](int j) { return g.state_offset(j) + g.robot(j).model->position_x_index(); };
   const auto iy = [&](int j) { return g.state_offset(j) + g.robot(j).model->position_y_index(); };
   for (std::size_t i = 0; i < constraints.size(); ++i) {
-    const int c = constraints[i];
-    if (c < R * O) {
-      const int j = c / O, o = c % O;
+    const Group::PhaseConstraint pc = g.phase_constraint(constraints[i]);
+    if (!pc.is_pair()) {
+      const int j = pc.robot;
       const double l = lambda[i];
-      out[ix(j)] += l * 2.0 * (x[ix(j)] - g.obstacles()[o].x);
-      out[iy(j)] += l * 2.0 * (x[iy(j)] - g.obstacles()[o].y);
+      out[ix(j)] += l * 2.0 * (x[ix(j)] - g.obstacles()[pc.obstacle].x);
+      out[iy(j)] += l * 2.0 * (x[iy(j)] - g.obstacles()[pc.obstacle].y);
       continue;
     }
-    const auto [j, l] = g.pairs()[c - R * O];
+    const int j = pc.robot, l = pc.other;
     const double lam = lambda[i];
     const double ex = x[ix(j)] - x[ix(l)], ey = x[iy(j)] - x[iy(l)];
     out[ix(j)] += lam * 2.0 * ex;
@@ -258,7 +257,6 @@ void ShootingTranscription::add_check_point_gradient(const Eigen::VectorXd& z, i
                                                      StageBuffers& buf, std::vector<RobotSensitivity>& states,
                                                      Eigen::VectorXd& out, int only) const {
   const Group& g = problem_.group;
-  const int R = g.robot_count(), O = static_cast<int>(g.obstacles().size());
   const std::vector<CheckPoint>& points = settings_.check_points;
   for (int i : checks_of_[k]) {
     const CheckPoint& cp = points[i];
@@ -280,13 +278,13 @@ void ShootingTranscription::add_check_point_gradient(const Eigen::VectorXd& z, i
       const RobotModel& model = *g.robot(j).model;
       return Eigen::Vector2d(states[j].x[model.position_x_index()], states[j].x[model.position_y_index()]);
     };
-    if (cp.constraint < R * O) {
-      const int j = cp.constraint / O;
-      const CircularObstacle& o = g.obstacles()[cp.constraint % O];
-      const Eigen::Vector2d p = position(j);
-      add(j, 2.0 * (p.x() - o.x), 2.0 * (p.y() - o.y));
+    const Group::PhaseConstraint pc = g.phase_constraint(cp.constraint);
+    if (!pc.is_pair()) {
+      const CircularObstacle& o = g.obstacles()[pc.obstacle];
+      const Eigen::Vector2d p = position(ja);
+      add(ja, 2.0 * (p.x() - o.x), 2.0 * (p.y() - o.y));
     } else {
-      const auto [j, l] = g.pairs()[cp.constraint - R * O];
+      const int j = pc.robot, l = pc.other;
       const Eigen::Vector2d e = position(j) - position(l);
       add(j, 2.0 * e.x(), 2.0 * e.y());
       add(l, -2.0 * e.x(), -2.0 * e.y());

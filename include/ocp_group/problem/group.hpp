@@ -45,6 +45,22 @@ class Group {
   int constraint_count() const {
     return robot_count() * static_cast<int>(obstacles_.size()) + static_cast<int>(pairs_.size());
   }
+  // What constraint c (0 … constraint_count() − 1) keeps apart: robot j from obstacle o (other −1)
+  // or robots j and other (obstacle −1).
+  struct PhaseConstraint {
+    int robot = -1, other = -1, obstacle = -1;
+    bool is_pair() const { return other >= 0; }
+  };
+  PhaseConstraint phase_constraint(int c) const {
+    const int O = static_cast<int>(obstacles_.size()), RO = robot_count() * O;
+    if (c < RO) return {c / O, -1, c % O};
+    return {pairs_[c - RO].first, pairs_[c - RO].second, -1};
+  }
+  // The distance constraint c requires: its obstacle's radius, or d for a pair.
+  double required_distance(int c) const {
+    const PhaseConstraint pc = phase_constraint(c);
+    return pc.is_pair() ? min_distance_ : obstacles_[pc.obstacle].radius;
+  }
   double min_distance() const { return min_distance_; }
   // Where this group's (0, 0) lies in the coordinates the problem was given in (layout_shift.hpp):
   // descriptions add it, so that they speak the user's coordinates. Zero unless shifted.
