@@ -133,8 +133,8 @@ void adopt_refined(const Problem& problem, Solution& s) {
          << soft.verification.constraints.describe(problem.group) << "), so the hard problem was solved from it";
   }
   const ReplayVerdict v =
-      settle_status(problem, w.nlp.converged, what.str(),
-                    w.nlp.converged ? std::string("locally optimal, targets reached") + (hard ? ", clearances kept" : "") +
+      settle_status(problem, w.nlp.converged(), what.str(),
+                    w.nlp.converged() ? std::string("locally optimal, targets reached") + (hard ? ", clearances kept" : "") +
                                           ", independent simulation agrees"
                                     : "not converged to the tolerance, but targets reached and verified",
                     s);

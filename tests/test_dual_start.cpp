@@ -41,7 +41,7 @@ TEST_CASE("a hard solve started at its own solution and multipliers stops at onc
   const ShootingTranscription tr(p, hard_grid(p, 20));
   const NlpSolution first = cold_hard_solve(p, tr);
   INFO(first.message);
-  REQUIRE(first.converged);
+  REQUIRE(first.converged());
   REQUIRE(first.duals.fits(tr));
   // The robot is pushed round the obstacle: some constraint multiplier is active.
   CHECK(first.duals.constraints.tail(tr.inequality_count()).cwiseAbs().maxCoeff() > 1e-3);
@@ -56,7 +56,7 @@ TEST_CASE("a hard solve started at its own solution and multipliers stops at onc
   const NlpSolution hot = solve_transcription(tr, first.z, p.refine.nlp_options(), {}, StartKind::kHot, &same);
   const NlpSolution primal = solve_transcription(tr, first.z, p.refine.nlp_options(), {}, StartKind::kHot);
   INFO(hot.message << " / " << primal.message);
-  REQUIRE(hot.converged);
+  REQUIRE(hot.converged());
   CHECK(hot.iterations <= 5);  // measured: 4 (acceptable), against 9 from the point alone
   CHECK(hot.iterations < primal.iterations);
   CHECK(hot.t_f == Approx(first.t_f).epsilon(1e-6));  // IPOPT's acceptable stop (tolerance 1e-5)
@@ -69,7 +69,7 @@ TEST_CASE("multipliers carried to a split grid: costates at the old nodes, contr
   const ShootingTranscription coarse(p, hard_grid(p, N));
   const NlpSolution sol = cold_hard_solve(p, coarse);
   INFO(sol.message);
-  REQUIRE(sol.converged);
+  REQUIRE(sol.converged());
   // Interval 4 split into quarters, interval 5 into halves: 14 intervals.
   TranscriptionSettings ts = hard_grid(p, 14);
   for (int k = 0; k < N; ++k) {
@@ -127,7 +127,7 @@ TEST_CASE("multipliers carried to a split grid: costates at the old nodes, contr
   // The split grid solves from the prolonged point and these multipliers to the same optimum.
   const NlpSolution next = solve_transcription(fine, prolong_split(coarse, sol.z, fine), p.refine.nlp_options(), {}, StartKind::kHot, &d);
   INFO(next.message);
-  REQUIRE(next.converged);
+  REQUIRE(next.converged());
   CHECK(next.t_f == Approx(sol.t_f).epsilon(2e-3));
   // A grid that does not keep the coarse nodes gets no multipliers.
   CHECK_FALSE(prolong_duals(coarse, sol.duals, ShootingTranscription(p, hard_grid(p, 15))).fits(ShootingTranscription(p, hard_grid(p, 15))));
@@ -140,7 +140,7 @@ TEST_CASE("multipliers carried to more check points: the old points keep theirs,
   ts.check_points = {{5, 0.25, 0}};
   const ShootingTranscription before(p, ts);
   const NlpSolution sol = cold_hard_solve(p, before);
-  REQUIRE(sol.converged);
+  REQUIRE(sol.converged());
   ts.check_points = {{4, 0.3, 0}, {5, 0.25, 0}, {5, 0.75, 0}};
   const ShootingTranscription after(p, ts);
   const NlpDuals d = prolong_duals(before, sol.duals, after);

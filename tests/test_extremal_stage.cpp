@@ -29,7 +29,7 @@ TEST_CASE("double integrator: NLP multipliers are the costates, and the extremal
   StartResult start;
   start.transcription = tr.settings();
   start.nlp = solve_transcription(tr, guess_from_trajectory(tr, line), p.refine.nlp_options());
-  REQUIRE(start.nlp.converged);
+  REQUIRE(start.nlp.converged());
   CHECK(start.nlp.t_f == Approx(2.0).margin(1e-6));
 
   // ψ(t_{k+1}) = +λ_k: the maximum principle's costate, ψ_v ∝ (1 − t) on each axis, ψ_x > 0.

@@ -90,8 +90,8 @@ TEST_CASE("a working set grows to the constraints the solve comes near and ends 
   TranscriptionSettings set = ts;
   const NlpSolution working = solve_on_working_set(p, set, z0, p.refine.nlp_options(), nullptr, {}, StartKind::kCold);
   INFO(every.message << " / " << working.message);
-  REQUIRE(every.converged);
-  REQUIRE(working.converged);
+  REQUIRE(every.converged());
+  REQUIRE(working.converged());
   CHECK(working.t_f == Approx(every.t_f).epsilon(1e-5));
   // Its set: the near obstacle at some points, never a far one.
   REQUIRE(set.point_constraints.size() == 39);

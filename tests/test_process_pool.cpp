@@ -144,7 +144,6 @@ TEST_CASE("records of numbers, strings and vectors read back whole, and a short 
   NlpSolution s;
   s.route = "keep_left";
   s.status = NlpStatus::kOptimal;
-  s.converged = true;
   s.iterations = 13;
   s.J = 1.74491377135;
   s.z = Eigen::VectorXd::LinSpaced(5, 0.0, 1.0);
@@ -155,7 +154,7 @@ TEST_CASE("records of numbers, strings and vectors read back whole, and a short 
   const NlpSolution back = nlp_solution_from_bytes(to_bytes(s));
   CHECK(back.point_constraints == s.point_constraints);
   CHECK(back.route == s.route);
-  CHECK(back.converged);
+  CHECK(back.converged());
   CHECK(back.iterations == 13);
   CHECK(back.J == s.J);
   CHECK(back.z == s.z);

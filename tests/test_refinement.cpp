@@ -383,7 +383,7 @@ TEST_CASE("single robot in free space refines to the rotate-drive-rotate minimum
   }
   const NlpSolution out = solve_transcription(tr, guess_from_trajectory(tr, guess), p.refine.nlp_options());
   INFO(out.message);
-  REQUIRE(out.converged);
+  REQUIRE(out.converged());
   // Piecewise-constant controls on 60 intervals reproduce bang-bang spins and a straight run up to
   // the switching times' placement on the grid: within 1 % of T.
   CHECK(out.t_f == Approx(T).epsilon(0.01));
@@ -408,7 +408,7 @@ TEST_CASE("the paper's direct solution refines into its basin's local optimum, s
       REQUIRE(r.starts.size() == 1);
       const StartResult& s = r.starts[0];
       INFO(s.nlp.message << "; verified J " << s.verification.J << " t_f " << s.verification.t_f);
-      REQUIRE(s.nlp.converged);
+      REQUIRE(s.nlp.converged());
       REQUIRE(s.feasible);
       REQUIRE(r.winner == 0);
       CHECK(s.verification.consistent());
@@ -457,7 +457,7 @@ TEST_CASE("straight-line starts follow their paths and converge on a coarse grid
       ShootingTranscription tr(p, ts);
       const NlpSolution r = solve_transcription(tr, guess_from_trajectory(tr, c.trajectory), p.refine.nlp_options());
       INFO(r.message);
-      REQUIRE(r.converged);
+      REQUIRE(r.converged());
       // The coarse grid's J of the best route (1.7575 measured; 1.7449 at N = 80).
       CHECK(r.J == Approx(1.7575).margin(5e-3));
     }
@@ -503,7 +503,7 @@ TEST_CASE("screening on a coarse grid finds the full grid's best start", "[refin
   const StartResult& a = screened.starts[screened.winner];
   const StartResult& b = full.starts[full.winner];
   // The paper's route (1.9119 at N = 80) is screened out; a straight line's 1.7449 wins both ways.
-  CHECK(screened.starts[0].screen.converged);
+  CHECK(screened.starts[0].screen.converged());
   CHECK(screened.starts[0].screen.J > 1.9);
   CHECK_FALSE(screened.starts[0].finalist);
   CHECK(screened.starts[0].nlp.status == NlpStatus::kNotRun);

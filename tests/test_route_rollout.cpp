@@ -117,8 +117,8 @@ TEST_CASE("On the eight-robot circle the search finds a collision-free rollout w
 
 TEST_CASE("Rollout proposals are the same for the same seed, on any number of threads", "[rollout]") {
   const Problem p = load_problem(test::source_path("data/eight_robot_circle.yaml"));
-  const std::vector<RolloutProposal> a = best_rollouts(p.group, 3, 11, {.threads = 1});
-  const std::vector<RolloutProposal> b = best_rollouts(p.group, 3, 11, {.threads = 2});
+  const std::vector<RolloutProposal> a = best_rollouts(p.group, 3, 11, {.threads = 1, .stop = {}});
+  const std::vector<RolloutProposal> b = best_rollouts(p.group, 3, 11, {.threads = 2, .stop = {}});
   REQUIRE(a.size() == b.size());
   for (std::size_t k = 0; k < a.size(); ++k) {
     CHECK(a[k].keys == b[k].keys);

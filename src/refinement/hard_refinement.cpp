@@ -74,7 +74,7 @@ StartResult solve_hard(const Problem& p, const StartGuess& candidate, const Tran
   const Evaluation nlp_value = reached_evaluation(p, out.nlp.t_f, out.nlp.p_phi, out.nlp.p_chi);
   out.verification = verify_controls(p, *recorded_controls(out.trajectory), nlp_value);
   const Verification& v = out.verification;
-  out.reached = v.simulated && v.terminal_error < p.cost.epsilon && out.nlp.converged;
+  out.reached = v.simulated && v.terminal_error < p.cost.epsilon && out.nlp.converged();
   out.feasible = out.reached && hard_violation(p, v) <= kHardClearanceTolerance;
   return out;
 }
@@ -262,7 +262,7 @@ StartResult refine_mesh(const Problem& p, const StartGuess& candidate, StartResu
   const auto t0 = std::chrono::steady_clock::now();
   const int cap = std::min(limits_of_mesh(out.transcription.intervals), 5000);
   for (int round = 0; round < settings.mesh_rounds && !(stop && stop()); ++round) {
-    if (!(out.reached && out.nlp.converged)) break;
+    if (!(out.reached && out.nlp.converged())) break;
     const ShootingTranscription tr(p, out.transcription);
     const std::vector<char> split = intervals_to_split(tr, out.nlp.z);
     const int added = static_cast<int>(std::count(split.begin(), split.end(), 1)) * (kMeshParts - 1);
@@ -413,7 +413,7 @@ Eigen::VectorXd hard_coarse_start(const Problem& problem, const ShootingTranscri
   const NlpSolution h = solve_on_working_set(problem, hard_coarse, zc, settings.nlp_options(), pool, stop, StartKind::kWarm);
   if (seconds) *seconds += seconds_since(t0);
   if (restoration_failures && h.status == NlpStatus::kRestorationFailure) ++*restoration_failures;
-  return h.converged && h.z.size() == zc.size() ? h.z : zc;
+  return h.converged() && h.z.size() == zc.size() ? h.z : zc;
 }
 
 StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartResult out, const RefineSettings& settings,
@@ -439,7 +439,7 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
   if (!out.transcription.interval_fractions.empty() && settings.margin_rounds > 0) rounds = kCheckRounds;
   while (!(stop && stop())) {
     const Verification& v = out.verification;
-    if (!(v.simulated && v.terminal_error < p.cost.epsilon && out.nlp.converged)) break;
+    if (!(v.simulated && v.terminal_error < p.cost.epsilon && out.nlp.converged())) break;
     TranscriptionSettings ts = out.transcription;
     const std::vector<IntervalDip> dips =
         interval_dips(p, v.trajectory, ts.intervals, v.t_f, ts.margin, 0.5 * kHardClearanceTolerance,

@@ -63,7 +63,7 @@ Eigen::VectorXd as_eigen(const std::vector<double>& v) {
 
 std::string to_bytes(const NlpSolution& s) {
   ByteWriter w;
-  w.put(s.route).put(s.search_value).put(static_cast<long long>(s.status)).put(static_cast<long long>(s.converged));
+  w.put(s.route).put(s.search_value).put(static_cast<long long>(s.status));
   w.put(static_cast<long long>(s.iterations)).put(s.seconds).put(s.margin);
   w.put(s.t_f).put(s.p_phi).put(s.p_chi).put(s.J).put(s.constraint_violation);
   w.put(as_vector(s.z)).put(as_vector(s.duals.constraints)).put(as_vector(s.duals.lower));
@@ -82,7 +82,6 @@ NlpSolution nlp_solution_from_bytes(const std::string& bytes) {
   if (status < 0 || status >= static_cast<long long>(EnumNames<NlpStatus>::table.size()))
     throw std::runtime_error("an NLP solution record has an unknown status");
   s.status = static_cast<NlpStatus>(status);
-  s.converged = r.integer() != 0;
   s.iterations = static_cast<int>(r.integer());
   s.seconds = r.real();
   s.margin = r.real();
@@ -480,7 +479,6 @@ NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::Ve
     app->OptimizeTNLP(nlp);
   }
   out.status = nlp_status_of(nlp->status());
-  out.converged = nlp->status() == Ipopt::SUCCESS || nlp->status() == Ipopt::STOP_AT_ACCEPTABLE_POINT;
   out.iterations = nlp->iterations();
   out.z = nlp->solution();
   out.duals = nlp->duals();

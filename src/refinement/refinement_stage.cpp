@@ -214,7 +214,7 @@ namespace {
 // 155–176 iterations, and without this the screening went past its limit, since nothing had
 // "converged").
 bool usable(const NlpSolution& s) {
-  return s.converged || (at_limit(s.status) && s.constraint_violation <= 1e-3);
+  return s.converged() || (at_limit(s.status) && s.constraint_violation <= 1e-3);
 }
 
 // Starts screened between two looks at the screening's limit: a fixed number, so that which starts

@@ -43,8 +43,9 @@ struct AdjointBuffers {
 // so moving one robot's (X_k, U_k) moves only its own stage states; every other robot's share of
 // the gradient changes only through a pair term with it. With `active` the sweep computes only the
 // active robots' terms: what it leaves out is the same in the +step and −step sweeps and cancels
-// from their difference, so the Hessian column is the same at a fraction of the cost (soft mode,
-// where the pairs' coupling is the penalty; the hard rows couple through their multipliers).
+// from their difference, so the Hessian column is the same at a fraction of the cost. The partners
+// are those of the pair penalties that come near contact (soft mode) or of the pair rows the
+// interval has (hard mode: a row couples two robots through its multiplier, whatever the distance).
 struct TapeUse {
   enum Mode { kAll, kRecord, kReplay } mode = kAll;
   int robot = -1;
@@ -317,6 +318,26 @@ void ShootingTranscription::active_robots(const AdjointBuffers& b, std::vector<s
   }
 }
 
+void ShootingTranscription::hard_partners(int k, const double* lambda, std::vector<std::vector<int>>& active) const {
+  const Group& g = problem_.group;
+  const int R = g.robot_count();
+  for (int j = 0; j < R; ++j) active[j].assign(1, j);
+  // Row `row` checks constraint c; a zero multiplier adds nothing to any gradient.
+  const auto add = [&](int row, int c) {
+    const Group::PhaseConstraint pc = g.phase_constraint(c);
+    if (!pc.is_pair() || lambda[row] == 0.0) return;
+    for (const auto [a, b] : {std::pair{pc.robot, pc.other}, std::pair{pc.other, pc.robot}})
+      if (std::find(active[a].begin(), active[a].end(), b) == active[a].end()) active[a].push_back(b);
+  };
+  const auto add_point = [&](int point) {
+    const std::span<const int> at = rows_.constraints_at(point);
+    for (std::size_t i = 0; i < at.size(); ++i) add(rows_.first[point] + static_cast<int>(i), at[i]);
+  };
+  if (k >= 1 && k <= N_ - 1) add_point(rows_.node_point(k));
+  add_point(rows_.midpoint_point(k));
+  for (const int i : checks_of_[k]) add(rows_.extra_row(i), settings_.check_points[i].constraint);
+}
+
 // The robot a local variable of an interval belongs to (−1 for t_f, which moves every robot).
 std::vector<int> ShootingTranscription::local_owners() const {
   const Group& g = problem_.group;
@@ -455,12 +476,13 @@ void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, cons
     local_lagrangian_gradient(z, k, sigma, lambda, b, gp, {TapeUse::kRecord, -1});
     std::vector<std::vector<int>>& moved = active[worker];
     if (soft) active_robots(b, moved);
+    else hard_partners(k, lambda, moved);
     for (int c = 0; c < P; ++c) {
       if (stopped()) return;
       const int i = local_to_global(k, c);
       const double step = 1e-6 * std::max(scale[c], std::abs(z[i] - from[c]));
       const TapeUse use{owner[c] >= 0 ? TapeUse::kReplay : TapeUse::kAll, owner[c],
-                        soft && owner[c] >= 0 ? &moved[owner[c]] : nullptr};
+                        owner[c] >= 0 ? &moved[owner[c]] : nullptr};
       zp[i] = z[i] + step;
       local_lagrangian_gradient(zp, k, sigma, lambda, b, gp, use);
       zp[i] = z[i] - step;

@@ -45,7 +45,6 @@ struct NlpSolution {
   std::string route;          // the route class of the start (route_class.hpp)
   double search_value = 0.0;  // the search's objective for this start
   NlpStatus status = NlpStatus::kNotRun;
-  bool converged = false;     // IPOPT reports a (locally) optimal point
   int iterations = 0;
   double seconds = 0.0;
   double margin = 0.0;        // hard mode: the margin of the final solve
@@ -58,6 +57,8 @@ struct NlpSolution {
   // every row), which its multipliers' rows follow.
   std::vector<std::vector<int>> point_constraints;
   std::string message;
+  // IPOPT reported a (locally) optimal point: optimal, or acceptable (its status says which).
+  bool converged() const { return status == NlpStatus::kOptimal || status == NlpStatus::kAcceptable; }
 };
 
 // An NlpSolution as bytes and back (for a solve run in a worker process, support/process_pool.hpp).

@@ -141,6 +141,10 @@ class ShootingTranscription {
   // Per robot of the interval whose tape `b` holds: itself and the robots it may touch (soft mode:
   // the partners whose pair term can be non-zero), the robots a Hessian column of it moves.
   void active_robots(const AdjointBuffers& b, std::vector<std::vector<int>>& active) const;
+  // The same for interval k in hard mode: itself and the robots it shares a pair row with (at node
+  // k, at the interval's midpoint or at one of its check points) whose multiplier is not zero, the
+  // only terms through which its variables reach another robot's share of the Lagrangian gradient.
+  void hard_partners(int k, const double* lambda, std::vector<std::vector<int>>& active) const;
   void build_hessian_structure();
   std::vector<int> local_owners() const;  // the robot of each local variable (−1: t_f)
   // The robots' states at fraction θ of interval k with their sensitivities to the interval's
