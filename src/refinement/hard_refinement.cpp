@@ -164,6 +164,7 @@ namespace {
 constexpr double kReach = 2.0;
 constexpr double kRecheck = 1.0;
 constexpr int kSetSolves = 3;     // solves of one working-set solve at most
+constexpr double kLeastSetSeconds = 1.0;  // a growth solve needs this much of the budget left
 constexpr int kWorkingSetRows = 10;
 
 }  // namespace
@@ -240,10 +241,19 @@ NlpSolution solve_on_working_set(const Problem& p, TranscriptionSettings& ts, co
     NlpDuals carried;
     if (solve > 0) carried = prolong_duals(ShootingTranscription(p, previous), out.duals, tr);
     else if (from && duals) carried = prolong_duals(*from, *duals, tr);
-    out = solve_transcription(tr, start, options, stop, solve == 0 ? kind : StartKind::kHot, &carried);
+    // The solves share one time limit: the working set is how one hard solve is done, not a
+    // licence for three (field_32_1's fallback ran 3 × 60 s and ended at the limit still inside
+    // an obstacle).
+    NlpOptions budget = options;
+    budget.max_seconds = options.max_seconds - seconds;
+    out = solve_transcription(tr, start, budget, stop, solve == 0 ? kind : StartKind::kHot, &carried);
     iterations += out.iterations;
     seconds += out.seconds;
-    if (!working || solve + 1 >= kSetSolves || (stop && stop()) || out.z.size() != tr.variable_count()) break;
+    // Only a converged solution says which left-out rows it comes near; one stopped at a limit
+    // has spent the budget.
+    if (!working || solve + 1 >= kSetSolves || (stop && stop()) || out.z.size() != tr.variable_count() ||
+        !out.converged() || seconds >= options.max_seconds - kLeastSetSeconds)
+      break;
     const PointDistances at = point_distances(p, ts, out.z);  // one evaluation for the check and the growth
     if (within_reach(at, kRecheck, ts.point_constraints) == ts.point_constraints) break;
     previous = ts;

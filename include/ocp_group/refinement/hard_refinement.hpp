@@ -69,7 +69,8 @@ std::vector<std::vector<int>> hard_working_set(const Problem& problem, const Tra
 // out; `ts` ends as the settings of the last solve. `from` and `duals` (may be null): the solve z0
 // comes from and its multipliers, carried to ts's grid (dual_start.hpp). `prepare` (may be empty)
 // is called on every solve's transcription with its start (the refinement stage's pair coupling).
-// The iterations and seconds are every solve's; the solution's point_constraints are ts's.
+// The iterations and seconds are every solve's, and they share options.max_seconds; the set grows
+// only after a converged solve. The solution's point_constraints are ts's.
 using PrepareTranscription = std::function<void(ShootingTranscription&, const Eigen::VectorXd&)>;
 NlpSolution solve_on_working_set(const Problem& problem, TranscriptionSettings& ts, const Eigen::VectorXd& z0,
                                  const NlpOptions& options, WorkerPool* pool, const StopRequest& stop, StartKind kind,
