@@ -456,10 +456,11 @@ NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::Ve
     } else {
       opt->SetStringValue("mu_strategy", "adaptive");
     }
-    // MUMPS's automatic ordering picks SCOTCH for the big full-grid systems, and the SCOTCH build
-    // served here seeds its random generator afresh in every process: one screened start converged
-    // in 52–68 iterations from run to run at 16 robots. AMF is deterministic and measured as fast
-    // as or faster than the automatic choice (docs/performance.md, "The linear solver's ordering").
+    // MUMPS's automatic ordering picks SCOTCH for the big full-grid systems, and SCOTCH's random
+    // generator carries its state from one ordering to the next: a solve's result depended on the
+    // orderings its process had made before (one 16-robot start converged in 52–68 iterations from
+    // run to run). AMF carries no state and was measured as fast as the automatic choice or faster
+    // (docs/performance.md, "The linear solver's ordering").
     opt->SetIntegerValue("mumps_pivot_order", 2);
     opt->SetNumericValue("bound_push", 1e-6);  // the guess's controls often sit on their bounds
     opt->SetNumericValue("bound_frac", 1e-6);

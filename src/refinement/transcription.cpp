@@ -261,11 +261,6 @@ void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, 
   w.collision_integral[k] = collision_sum;
 }
 
-std::pair<int, int> ShootingTranscription::constraint_robots(int c) const {
-  const Group::PhaseConstraint pc = problem_.group.phase_constraint(c);
-  return {pc.robot, pc.other};
-}
-
 void ShootingTranscription::probe(const Eigen::VectorXd& z, int k, double theta, StageBuffers& buf, bool sens,
                                   std::vector<RobotSensitivity>& out, int ja, int jb) const {
   const Group& g = problem_.group;
@@ -472,8 +467,8 @@ bool ShootingTranscription::evaluate(const Eigen::VectorXd& z, double* objective
     if (!soft)
       for (int i : checks_of_[k]) {
         // Only the robots of the point's constraint.
-        const auto [ja, jb] = constraint_robots(settings_.check_points[i].constraint);
-        probe(z, k, settings_.check_points[i].fraction, w.buffers[worker], sens, w.extra[i], ja, jb);
+        const Group::PhaseConstraint pc = problem_.group.phase_constraint(settings_.check_points[i].constraint);
+        probe(z, k, settings_.check_points[i].fraction, w.buffers[worker], sens, w.extra[i], pc.robot, pc.other);
       }
   });
   bool finite = w.all_finite();

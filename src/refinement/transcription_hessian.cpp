@@ -261,7 +261,8 @@ void ShootingTranscription::add_check_point_gradient(const Eigen::VectorXd& z, i
   const std::vector<CheckPoint>& points = settings_.check_points;
   for (int i : checks_of_[k]) {
     const CheckPoint& cp = points[i];
-    const auto [ja, jb] = constraint_robots(cp.constraint);
+    const Group::PhaseConstraint pc = g.phase_constraint(cp.constraint);
+    const int ja = pc.robot, jb = pc.other;
     if (only >= 0 && only != ja && only != jb) continue;  // unmoved: the same in both differences
     probe(z, k, cp.fraction, buf, true, states, ja, jb);
     const double lam = lambda[rows_.extra_row(i)];
@@ -279,16 +280,14 @@ void ShootingTranscription::add_check_point_gradient(const Eigen::VectorXd& z, i
       const RobotModel& model = *g.robot(j).model;
       return Eigen::Vector2d(states[j].x[model.position_x_index()], states[j].x[model.position_y_index()]);
     };
-    const Group::PhaseConstraint pc = g.phase_constraint(cp.constraint);
     if (!pc.is_pair()) {
       const CircularObstacle& o = g.obstacles()[pc.obstacle];
       const Eigen::Vector2d p = position(ja);
       add(ja, 2.0 * (p.x() - o.x), 2.0 * (p.y() - o.y));
     } else {
-      const int j = pc.robot, l = pc.other;
-      const Eigen::Vector2d e = position(j) - position(l);
-      add(j, 2.0 * e.x(), 2.0 * e.y());
-      add(l, -2.0 * e.x(), -2.0 * e.y());
+      const Eigen::Vector2d e = position(ja) - position(jb);
+      add(ja, 2.0 * e.x(), 2.0 * e.y());
+      add(jb, -2.0 * e.x(), -2.0 * e.y());
     }
   }
 }

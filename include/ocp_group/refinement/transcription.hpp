@@ -153,8 +153,6 @@ class ShootingTranscription {
   // (both −1: every robot); the other entries of `out` are left as they were.
   void probe(const Eigen::VectorXd& z, int k, double theta, StageBuffers& b, bool sensitivities,
              std::vector<RobotSensitivity>& out, int ja = -1, int jb = -1) const;
-  // The robots check point `constraint` depends on: (j, −1) for robot j's obstacle, (j, l) for a pair.
-  std::pair<int, int> constraint_robots(int constraint) const;
   // out += ∇ over interval k's local variables of Σ λ_i·g_i over its extra check points; `only`
   // ≥ 0: the points of robot `only`'s constraints alone (the others do not move in a Hessian column
   // of that robot's variables, so both differences leave them out).
