@@ -2,6 +2,7 @@
 // points, which check points that calls for, and the hard optimum of the paper's problem.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -106,6 +107,37 @@ TEST_CASE("a working set grows to the constraints the solve comes near and ends 
   Eigen::VectorXd g;
   REQUIRE(full.evaluate(working.z, nullptr, nullptr, &g, nullptr));
   CHECK(g.tail(full.inequality_count()).minCoeff() >= -1e-6);
+}
+
+TEST_CASE("a working set grows only after a converged solve", "[hard]") {
+  // A straight run through the near obstacle on a set that left every row out: a converged solve
+  // there would come near the obstacle and grow the set, but one stopped at its iteration limit
+  // has spent its budget (the working set's solves share one limit) and says nothing.
+  const Problem p = load_problem_from_string(near_and_far_obstacles(), "near-and-far");
+  TranscriptionSettings ts = p.refine.transcription;
+  ts.mode = ConstraintMode::kHard;
+  ts.intervals = 20;
+  ts.point_constraints.assign(39, {});
+  const ShootingTranscription tr(p, ts);
+  Trajectory straight;
+  straight.state_size = 3;
+  straight.control_size = 2;
+  for (int i = 0; i <= 20; ++i) straight.rows.push_back({1.2 * i / 20.0, 0.3 * i, 0.0, 0.0, 5.0, 5.0});
+  const Eigen::VectorXd z0 = guess_from_trajectory(tr, straight);
+  const std::vector<std::vector<int>> near_start = hard_working_set(p, ts, z0, 2.0, {});
+  REQUIRE(std::count(near_start.begin(), near_start.end(), std::vector<int>{0}) > 0);  // the start runs through it
+  NlpOptions cut = p.refine.nlp_options();
+  cut.max_iterations = 3;
+  TranscriptionSettings set = ts;
+  const NlpSolution stopped = solve_on_working_set(p, set, z0, cut, nullptr, {}, StartKind::kCold);
+  CHECK(stopped.status == NlpStatus::kIterationLimit);
+  CHECK(stopped.iterations == 3);
+  CHECK(set.point_constraints == ts.point_constraints);
+  // Converged, the same start grows the set to the near obstacle.
+  TranscriptionSettings grown = ts;
+  const NlpSolution solved = solve_on_working_set(p, grown, z0, p.refine.nlp_options(), nullptr, {}, StartKind::kCold);
+  INFO(solved.message);
+  CHECK(grown.point_constraints != ts.point_constraints);
 }
 
 TEST_CASE("interval_dips finds a constraint's minimum inside its interval", "[hard]") {
