@@ -30,15 +30,16 @@ std::string near_and_far_obstacles() {
   return file;
 }
 
-// A start that detours 2 m below the near obstacle (distance 2.29 from its centre, beyond the
-// working set's reach of 3 radii), with the controls of a straight run.
-Eigen::VectorXd detour_start(const ShootingTranscription& tr) {
-  Trajectory detour;
-  detour.state_size = 3;
-  detour.control_size = 2;
+// A start that bends `depth` m below the straight run past the near obstacle, with the controls of
+// the straight run. Depth 2 keeps 2.29 from its centre, beyond the working set's reach of 3 radii;
+// depth 0 runs through it.
+Eigen::VectorXd run_start(const ShootingTranscription& tr, double depth) {
+  Trajectory run;
+  run.state_size = 3;
+  run.control_size = 2;
   for (int i = 0; i <= 20; ++i)
-    detour.rows.push_back({1.2 * i / 20.0, 0.3 * i, -2.0 * std::sin(std::numbers::pi * i / 20.0), 0.0, 5.0, 5.0});
-  return guess_from_trajectory(tr, detour);
+    run.rows.push_back({1.2 * i / 20.0, 0.3 * i, -depth * std::sin(std::numbers::pi * i / 20.0), 0.0, 5.0, 5.0});
+  return guess_from_trajectory(tr, run);
 }
 
 }  // namespace
@@ -85,7 +86,7 @@ TEST_CASE("a working set grows to the constraints the solve comes near and ends 
   ts.mode = ConstraintMode::kHard;
   ts.intervals = 20;
   const ShootingTranscription full(p, ts);
-  const Eigen::VectorXd z0 = detour_start(full);
+  const Eigen::VectorXd z0 = run_start(full, 2.0);
   REQUIRE(hard_working_set(p, ts, z0, 2.0, {}) == std::vector<std::vector<int>>(39));  // nothing near
   const NlpSolution every = solve_transcription(full, z0, p.refine.nlp_options());
   TranscriptionSettings set = ts;
@@ -119,11 +120,7 @@ TEST_CASE("a working set grows only after a converged solve", "[hard]") {
   ts.intervals = 20;
   ts.point_constraints.assign(39, {});
   const ShootingTranscription tr(p, ts);
-  Trajectory straight;
-  straight.state_size = 3;
-  straight.control_size = 2;
-  for (int i = 0; i <= 20; ++i) straight.rows.push_back({1.2 * i / 20.0, 0.3 * i, 0.0, 0.0, 5.0, 5.0});
-  const Eigen::VectorXd z0 = guess_from_trajectory(tr, straight);
+  const Eigen::VectorXd z0 = run_start(tr, 0.0);
   const std::vector<std::vector<int>> near_start = hard_working_set(p, ts, z0, 2.0, {});
   REQUIRE(std::count(near_start.begin(), near_start.end(), std::vector<int>{0}) > 0);  // the start runs through it
   NlpOptions cut = p.refine.nlp_options();
