@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "ocp_group/evaluation/direct_evaluator.hpp"
+#include "ocp_group/evaluation/indirect_evaluator.hpp"
 #include "ocp_group/problem/example_problems.hpp"
 #include "ocp_group/problem/problem_loader.hpp"
 #include "test_helpers.hpp"
@@ -119,4 +120,33 @@ TEST_CASE("the direct search vector has K values per control and a time shift", 
   REQUIRE(ev.search_space().lower[44] == -0.8);
   REQUIRE(ev.search_space().upper[44] == 0.8);
   REQUIRE(ev.parameter_names()[11] == "r1.u2[0]");
+}
+
+TEST_CASE("the search layout says where the evaluators read each component", "[direct][indirect]") {
+  const Problem p = paper_problem();  // 2 robots, n = 6, m = 4, K = 11
+  const DirectEvaluator direct(p);
+  const SearchLayout dl = direct.layout();
+  REQUIRE(dl.dimension() == direct.dimension());
+  REQUIRE(dl.time_index() == 44);
+  const std::vector<std::string> dn = direct.parameter_names();
+  REQUIRE(dn[dl.time_index()] == "q_T");
+  REQUIRE(dn[dl.node_index(0, 3)] == "r1.u1[3]");
+  REQUIRE(dn[dl.node_index(3, 10)] == "r2.u2[10]");
+  REQUIRE(direct.search_space().lower[dl.time_index()] == p.direct.shift_lower);
+  // The control reads component c's node k where the layout puts it: one value set, one control moves.
+  std::vector<double> q(dl.dimension(), 0.0);
+  q[dl.node_index(2, 0)] = 3.5;
+  std::vector<double> u(4);
+  direct.control_at(q, 0.0, u.data());
+  REQUIRE(u == std::vector<double>{0.0, 0.0, 3.5, 0.0});
+
+  const IndirectEvaluator pmp(p);
+  const SearchLayout pl = pmp.layout();
+  REQUIRE(pl.dimension() == pmp.dimension());
+  const std::vector<std::string> pn = pmp.parameter_names();
+  REQUIRE(pn[pl.costate_index(4)] == "r2.psi_y(0)");
+  REQUIRE(pn[pl.time_index()] == "q_T");
+  REQUIRE(pn[pl.special_index(1)] == "r1.special_u2");
+  REQUIRE(pmp.search_space().sphere_begin == pl.costate_index(0));
+  REQUIRE(pmp.search_space().upper[pl.special_index(3)] == p.group.control_upper()[3]);
 }

@@ -126,7 +126,11 @@ class HeadingKernel final : public BatchKernel {
     p.robots = g.robot_count();
     p.n = g.state_size();
     p.m = g.control_size();
-    p.dimension = evaluator.dimension();
+    const SearchLayout layout = evaluator.layout();
+    p.dimension = layout.dimension();
+    p.time_index = layout.time_index();
+    p.costate_begin = pmp ? layout.costate_index(0) : 0;
+    p.special_begin = pmp ? layout.special_index(0) : 0;
     p.x0 = x0_.data();
     p.target = target_.data();
     p.lower = lower_.data();
@@ -212,7 +216,7 @@ class HeadingKernel final : public BatchKernel {
   static bool next_ready(void* context, const double** q, int* tag) {
     auto& c = *static_cast<Context*>(context);
     const HeadingKernel& k = *c.kernel;
-    const std::size_t t_index = k.problem_.scheme == lanes::Scheme::kPmp ? k.problem_.n : k.problem_.dimension - 1;
+    const std::size_t t_index = k.problem_.time_index;
     std::span<const double> v;
     int t;
     while (c.feed->next(v, t)) {

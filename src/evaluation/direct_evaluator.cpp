@@ -23,13 +23,12 @@ class DirectScratch final : public EvaluatorScratch {
 }  // namespace
 
 DirectEvaluator::DirectEvaluator(const Problem& problem)
-    : ShootingEvaluator(problem), nodes_(problem.direct.node_count()) {
-  const int m = problem.group.control_size();
-  const int d = nodes_ * m + 1;
+    : ShootingEvaluator(problem), nodes_(problem.direct.node_count()), layout_(SearchLayout::of(problem, Method::kDirect)) {
+  const int d = layout_.dimension(), t = layout_.time_index();
   space_.lower.setConstant(d, problem.direct.node_lower);
   space_.upper.setConstant(d, problem.direct.node_upper);
-  space_.lower[d - 1] = problem.direct.shift_lower;
-  space_.upper[d - 1] = problem.direct.shift_upper;
+  space_.lower[t] = problem.direct.shift_lower;
+  space_.upper[t] = problem.direct.shift_upper;
   for (int k = 1; k < nodes_; ++k) node_times_.push_back(k * problem.direct.dt);
   enable_batch_kernel();
 }
@@ -50,7 +49,7 @@ void DirectEvaluator::control_at(std::span<const double> q, double t, double* u)
   for (int j = 0; j < g.robot_count(); ++j) {
     const Robot& r = g.robot(j);
     for (int i = 0; i < r.model->control_size(); ++i, ++c) {
-      const double* nodes = q.data() + c * nodes_;
+      const double* nodes = q.data() + layout_.node_index(c, 0);
       const double raw = s == 0.0 ? nodes[k] : nodes[k] + (nodes[k + 1] - nodes[k]) * s;
       u[c] = std::clamp(raw, r.control_lower[i], r.control_upper[i]);
     }
@@ -60,11 +59,15 @@ void DirectEvaluator::control_at(std::span<const double> q, double t, double* u)
 std::span<const double> NodeControl::breakpoints() const { return evaluator_.node_times(); }
 
 std::vector<std::string> DirectEvaluator::parameter_names() const {
-  std::vector<std::string> names;
+  std::vector<std::string> names(layout_.dimension());
+  int component = 0;
   for (const Robot& r : problem().group.robots())
-    for (const std::string& c : r.model->control_names())
-      for (int k = 0; k < nodes_; ++k) names.push_back(r.name + "." + c + "[" + std::to_string(k) + "]");
-  names.push_back("q_T");
+    for (const std::string& c : r.model->control_names()) {
+      for (int k = 0; k < nodes_; ++k)
+        names[layout_.node_index(component, k)] = r.name + "." + c + "[" + std::to_string(k) + "]";
+      ++component;
+    }
+  names[layout_.time_index()] = "q_T";
   return names;
 }
 
@@ -96,7 +99,7 @@ Evaluation DirectEvaluator::evaluate(std::span<const double> q, EvaluatorScratch
   s.z[n] = 0.0;
   s.z[n + 1] = 0.0;
   s.control.set_vector(q);
-  const double t_lim = problem().direct.t_plus + q[q.size() - 1];
+  const double t_lim = problem().direct.t_plus + q[layout_.time_index()];
   if (trajectory) {
     trajectory->state_size = n;
     trajectory->control_size = g.control_size();

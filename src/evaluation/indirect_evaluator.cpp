@@ -109,28 +109,31 @@ IndirectEvaluator::IndirectEvaluator(const Problem& problem)
     if (!r.model->control_affine())
       throw std::invalid_argument("the indirect method needs control-affine models; '" +
                                   std::string(r.model->name()) + "' is not");
-  const int n = g.state_size(), m = g.control_size();
-  space_.lower.resize(n + 1 + m);
-  space_.upper.resize(n + 1 + m);
-  space_.lower.head(n).setConstant(problem.pmp.psi_lower);
-  space_.upper.head(n).setConstant(problem.pmp.psi_upper);
-  space_.lower[n] = problem.pmp.shift_lower;
-  space_.upper[n] = problem.pmp.shift_upper;
-  space_.lower.tail(m) = g.control_lower();
-  space_.upper.tail(m) = g.control_upper();
-  space_.sphere_begin = 0;
+  const SearchLayout l = SearchLayout::of(problem, Method::kPmp);
+  const int n = l.states, m = l.controls;
+  space_.lower.resize(l.dimension());
+  space_.upper.resize(l.dimension());
+  space_.lower.segment(l.costate_index(0), n).setConstant(problem.pmp.psi_lower);
+  space_.upper.segment(l.costate_index(0), n).setConstant(problem.pmp.psi_upper);
+  space_.lower[l.time_index()] = problem.pmp.shift_lower;
+  space_.upper[l.time_index()] = problem.pmp.shift_upper;
+  space_.lower.segment(l.special_index(0), m) = g.control_lower();
+  space_.upper.segment(l.special_index(0), m) = g.control_upper();
+  space_.sphere_begin = l.costate_index(0);
   space_.sphere_size = n;
   enable_batch_kernel();
 }
 
 std::vector<std::string> IndirectEvaluator::parameter_names() const {
   const Group& g = problem().group;
-  std::vector<std::string> names;
+  const SearchLayout l = layout();
+  std::vector<std::string> names(l.dimension());
+  int i = 0, c = 0;
   for (const Robot& r : g.robots())
-    for (const std::string& s : r.model->state_names()) names.push_back(r.name + ".psi_" + s + "(0)");
-  names.push_back("q_T");
+    for (const std::string& s : r.model->state_names()) names[l.costate_index(i++)] = r.name + ".psi_" + s + "(0)";
+  names[l.time_index()] = "q_T";
   for (const Robot& r : g.robots())
-    for (const std::string& c : r.model->control_names()) names.push_back(r.name + ".special_" + c);
+    for (const std::string& u : r.model->control_names()) names[l.special_index(c++)] = r.name + ".special_" + u;
   return names;
 }
 
@@ -158,22 +161,24 @@ Evaluation IndirectEvaluator::evaluate(std::span<const double> q, EvaluatorScrat
                                        Trajectory* trajectory) const {
   auto& s = dynamic_cast<IndirectScratch&>(scratch_base);
   const Group& g = problem().group;
-  const int n = g.state_size(), m = g.control_size();
-  if (static_cast<int>(q.size()) != n + 1 + m)
+  const SearchLayout l = layout();
+  const int n = l.states, m = l.controls;
+  if (static_cast<int>(q.size()) != l.dimension())
     throw std::invalid_argument("IndirectEvaluator: search vector has " + std::to_string(q.size()) +
-                                " components, expected " + std::to_string(n + 1 + m));
+                                " components, expected " + std::to_string(l.dimension()));
   const Eigen::VectorXd x0 = g.initial_state();
+  const double* psi0 = q.data() + l.costate_index(0);
   double norm2 = 0.0;
-  for (int i = 0; i < n; ++i) norm2 += q[i] * q[i];
+  for (int i = 0; i < n; ++i) norm2 += psi0[i] * psi0[i];
   const double inv = norm2 > 0.0 ? 1.0 / std::sqrt(norm2) : 0.0;  // (16): ψ(0) on the unit sphere
   for (int i = 0; i < n; ++i) {
     s.z[i] = x0[i];
-    s.z[n + i] = q[i] * inv;
+    s.z[n + i] = psi0[i] * inv;
   }
   s.z[2 * n] = 0.0;
   s.z[2 * n + 1] = 0.0;
-  s.system.set_special(q.data() + n + 1);
-  const double t_lim = problem().pmp.t_plus + q[n];
+  s.system.set_special(q.data() + l.special_index(0));
+  const double t_lim = problem().pmp.t_plus + q[l.time_index()];
   if (trajectory) {
     trajectory->state_size = n;
     trajectory->control_size = m;

@@ -1,5 +1,6 @@
 #pragma once
-// The direct method (SPEC §4): q = [K node values per control component (component-major), q_T].
+// The direct method (SPEC §4): q = [K node values per control component (component-major), q_T]
+// (search_layout.hpp).
 // Each control is linear between nodes t_k = kΔt, clipped to its bounds, held after the last node.
 #include "ocp_group/evaluation/controlled_state_system.hpp"
 #include "ocp_group/evaluation/shooting_evaluator.hpp"
@@ -26,6 +27,7 @@ class DirectEvaluator final : public ShootingEvaluator {
 
  private:
   int nodes_;
+  SearchLayout layout_;
   SearchSpace space_;
   std::vector<double> node_times_;
 };

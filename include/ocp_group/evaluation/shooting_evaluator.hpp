@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ocp_group/evaluation/batch_kernel.hpp"
+#include "ocp_group/evaluation/search_layout.hpp"
 #include "ocp_group/problem/evaluation.hpp"
 #include "ocp_group/problem/integrator_settings.hpp"
 #include "ocp_group/problem/problem.hpp"
@@ -45,6 +46,8 @@ class ShootingEvaluator {
   virtual std::vector<std::string> trajectory_columns() const = 0;
 
   int dimension() const { return search_space().dimension(); }
+  // Where each component of q sits (search_layout.hpp).
+  SearchLayout layout() const { return SearchLayout::of(*problem_, method()); }
   // A vector given from outside (--evaluate): the right length, finite, inside the search box. The
   // message names the first bad component by its parameter name.
   bool IsAdmissible(std::span<const double> q, std::string* why) const;

@@ -57,7 +57,7 @@ struct DirectLanes {
     for (int i = 0; i < n; ++i) z[i] = put(z[i], l, p.x0[i]);
     z[n] = put(z[n], l, 0.0);
     z[n + 1] = put(z[n + 1], l, 0.0);
-    return p.t_plus + vec[p.dimension - 1];
+    return p.t_plus + vec[p.time_index];
   }
 
   // The node index and fraction of time ts as DirectEvaluator::control_at computes them.

@@ -32,8 +32,9 @@ struct PmpLanes {
   int integrals() const { return 6 * robots(); }
 
   // Writes z(0) of vector q into lane l; returns t_lim.
-  OCP_INLINE double load(int l, const double* q, V* z) {
+  OCP_INLINE double load(int l, const double* vec, V* z) {
     const int n = 3 * robots();
+    const double* q = vec + p.costate_begin;
     double norm2 = 0.0;
     for (int i = 0; i < n; ++i) norm2 += q[i] * q[i];
     const double inv = norm2 > 0.0 ? 1.0 / __builtin_sqrt(norm2) : 0.0;  // (16): ψ(0) on the unit sphere
@@ -44,14 +45,14 @@ struct PmpLanes {
     z[2 * n] = put(z[2 * n], l, 0.0);
     z[2 * n + 1] = put(z[2 * n + 1], l, 0.0);
     for (int i = 0; i < 2 * robots(); ++i) {
-      const double s = q[n + 1 + i];
+      const double s = vec[p.special_begin + i];
       special[i] = put(special[i], l, s < p.lower[i] ? p.lower[i] : (p.upper[i] < s ? p.upper[i] : s));
     }
     for (int j = 0; j < robots(); ++j) {
       cos0[j] = put(cos0[j], l, __builtin_cos(p.x0[3 * j + 2]));
       sin0[j] = put(sin0[j], l, __builtin_sin(p.x0[3 * j + 2]));
     }
-    return p.t_plus + q[n];
+    return p.t_plus + vec[p.time_index];
   }
 
   // Sample and hold: the modes from the state at the step start, then the stage angles' sines.

@@ -20,7 +20,13 @@ struct LaneProblem {
   int robots = 0;
   int n = 0;          // state size, 3 per robot
   int m = 0;          // control size, 2 per robot
-  int dimension = 0;  // of a search vector
+  // A search vector's layout (SearchLayout, search_layout.hpp): its length, where q_T sits, where
+  // the PMP costates and special values begin; the direct node values of control component c are
+  // q[c·nodes + k].
+  int dimension = 0;
+  int time_index = 0;
+  int costate_begin = 0;  // PMP
+  int special_begin = 0;  // PMP
   const double* x0 = nullptr;      // n
   const double* target = nullptr;  // n
   const double* lower = nullptr;   // m control bounds
