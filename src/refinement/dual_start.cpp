@@ -35,46 +35,47 @@ double check_point_time(const ShootingTranscription& tr, const CheckPoint& c) {
   return tr.node_time(1.0, c.interval) + c.fraction * tr.interval_share(c.interval);
 }
 
-}  // namespace
+// parent[f]: the coarse interval fine interval f lies in; empty unless every coarse node is a fine node.
+std::vector<int> coarse_parents(const ShootingTranscription& coarse, const ShootingTranscription& fine) {
+  const int Nc = coarse.intervals(), Nf = fine.intervals();
+  std::vector<int> parent(Nf);
+  int kc = 0;
+  for (int f = 0; f < Nf; ++f) {
+    const double t0 = fine.node_time(1.0, f);
+    while (kc + 1 < Nc && coarse.node_time(1.0, kc + 1) <= t0 + kSameTime) ++kc;
+    parent[f] = kc;
+    const bool starts_coarse = f == 0 || parent[f - 1] != kc;
+    if (starts_coarse && std::abs(coarse.node_time(1.0, kc) - t0) > kSameTime) return {};
+  }
+  if (parent.back() != Nc - 1) return {};
+  return parent;
+}
 
-NlpDuals prolong_duals(const ShootingTranscription& coarse, const NlpDuals& duals, const ShootingTranscription& fine) {
+// Variables: X_0 (fixed) and t_f keep theirs; a control's is shared by length.
+void prolong_bounds(const ShootingTranscription& coarse, const NlpDuals& duals, const ShootingTranscription& fine,
+                    const std::vector<int>& parent, NlpDuals& out) {
   const Group& g = coarse.problem().group;
   const int n = g.state_size(), m = g.control_size();
-  const int Nc = coarse.intervals(), Nf = fine.intervals();
-  if (!duals.fits(coarse) || coarse.settings().mode != fine.settings().mode || Nf < Nc) return {};
-  // parent[f]: the coarse interval fine interval f lies in; every coarse node must be a fine node.
-  std::vector<int> parent(Nf);
-  {
-    int kc = 0;
-    for (int f = 0; f < Nf; ++f) {
-      const double t0 = fine.node_time(1.0, f);
-      while (kc + 1 < Nc && coarse.node_time(1.0, kc + 1) <= t0 + kSameTime) ++kc;
-      parent[f] = kc;
-      const bool starts_coarse = f == 0 || parent[f - 1] != kc;
-      if (starts_coarse && std::abs(coarse.node_time(1.0, kc) - t0) > kSameTime) return {};
-    }
-    if (parent.back() != Nc - 1) return {};
-  }
-  NlpDuals out;
-  out.constraints = Eigen::VectorXd::Zero(fine.constraint_count());
-  out.lower = Eigen::VectorXd::Zero(fine.variable_count());
-  out.upper = Eigen::VectorXd::Zero(fine.variable_count());
-  // Variables: X_0 (fixed) and t_f keep theirs; a control's is shared by length.
   out.lower.segment(fine.state_index(0), n) = duals.lower.segment(coarse.state_index(0), n);
   out.upper.segment(fine.state_index(0), n) = duals.upper.segment(coarse.state_index(0), n);
   out.lower[fine.time_index()] = duals.lower[coarse.time_index()];
   out.upper[fine.time_index()] = duals.upper[coarse.time_index()];
-  for (int f = 0; f < Nf; ++f) {
+  for (int f = 0; f < fine.intervals(); ++f) {
     const int k = parent[f];
     const double share = fine.interval_share(f) / coarse.interval_share(k);
     out.lower.segment(fine.control_index(f), m) = share * duals.lower.segment(coarse.control_index(k), m);
     out.upper.segment(fine.control_index(f), m) = share * duals.upper.segment(coarse.control_index(k), m);
   }
-  // Defects: the costate at the end node, interpolated inside a coarse interval between its ends'
-  // (interval 0's start has no defect before it: its end's costate stands for it).
+}
+
+// Defects: the costate at the end node, interpolated inside a coarse interval between its ends'
+// (interval 0's start has no defect before it: its end's costate stands for it).
+void prolong_defects(const ShootingTranscription& coarse, const NlpDuals& duals, const ShootingTranscription& fine,
+                     const std::vector<int>& parent, NlpDuals& out) {
+  const int n = coarse.problem().group.state_size();
   const ConstraintRows& cr = coarse.rows();
   const ConstraintRows& fr = fine.rows();
-  for (int f = 0; f < Nf; ++f) {
+  for (int f = 0; f < fine.intervals(); ++f) {
     const int k = parent[f];
     const double t0 = coarse.node_time(1.0, k), h = coarse.interval_share(k);
     const auto end = duals.constraints.segment(cr.defects + k * n, n);
@@ -88,8 +89,13 @@ NlpDuals prolong_duals(const ShootingTranscription& coarse, const NlpDuals& dual
     out.constraints.segment(fr.defects + f * n, n) = (1.0 - theta) * begin + theta * end;
   }
   out.constraints.segment(fr.terminal, n) = duals.constraints.segment(cr.terminal, n);
-  if (fine.settings().mode != ConstraintMode::kHard || cr.per_point == 0) return out;
-  // Node and midpoint rows: density from the nearest coarse point, times the fine point's weight.
+}
+
+// Node and midpoint rows: density from the nearest coarse point, times the fine point's weight.
+void prolong_point_rows(const ShootingTranscription& coarse, const NlpDuals& duals, const ShootingTranscription& fine,
+                        NlpDuals& out) {
+  const ConstraintRows& cr = coarse.rows();
+  const ConstraintRows& fr = fine.rows();
   const std::vector<GridPoint> from = grid_points(coarse), to = grid_points(fine);
   for (const GridPoint& q : to) {
     const auto after = std::lower_bound(from.begin(), from.end(), q.time,
@@ -108,7 +114,11 @@ NlpDuals prolong_duals(const ShootingTranscription& coarse, const NlpDuals& dual
             scale * duals.constraints[cr.first[near->point] + static_cast<int>(a)];
     }
   }
-  // Check points: the same point keeps its multiplier; a new one starts at 0.
+}
+
+// Check points: the same point keeps its multiplier; a new one starts at 0.
+void prolong_check_points(const ShootingTranscription& coarse, const NlpDuals& duals,
+                          const ShootingTranscription& fine, NlpDuals& out) {
   const std::vector<CheckPoint>& old_points = coarse.settings().check_points;
   const std::vector<CheckPoint>& new_points = fine.settings().check_points;
   struct Timed {
@@ -128,8 +138,26 @@ NlpDuals prolong_duals(const ShootingTranscription& coarse, const NlpDuals& dual
     const Timed key{new_points[i].constraint, check_point_time(fine, new_points[i]) - kSameTime, 0};
     const auto at = std::lower_bound(old_timed.begin(), old_timed.end(), key, before);
     if (at != old_timed.end() && at->constraint == key.constraint && at->time <= key.time + 2.0 * kSameTime)
-      out.constraints[fr.extra_row(static_cast<int>(i))] = duals.constraints[cr.extra_row(at->index)];
+      out.constraints[fine.rows().extra_row(static_cast<int>(i))] = duals.constraints[coarse.rows().extra_row(at->index)];
   }
+}
+
+}  // namespace
+
+NlpDuals prolong_duals(const ShootingTranscription& coarse, const NlpDuals& duals, const ShootingTranscription& fine) {
+  if (!duals.fits(coarse) || coarse.settings().mode != fine.settings().mode || fine.intervals() < coarse.intervals())
+    return {};
+  const std::vector<int> parent = coarse_parents(coarse, fine);
+  if (parent.empty()) return {};
+  NlpDuals out;
+  out.constraints = Eigen::VectorXd::Zero(fine.constraint_count());
+  out.lower = Eigen::VectorXd::Zero(fine.variable_count());
+  out.upper = Eigen::VectorXd::Zero(fine.variable_count());
+  prolong_bounds(coarse, duals, fine, parent, out);
+  prolong_defects(coarse, duals, fine, parent, out);
+  if (fine.settings().mode != ConstraintMode::kHard || coarse.rows().per_point == 0) return out;
+  prolong_point_rows(coarse, duals, fine, out);
+  prolong_check_points(coarse, duals, fine, out);
   return out;
 }
 
