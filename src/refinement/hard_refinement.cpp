@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <string>
@@ -53,18 +54,21 @@ void say_solve(const Problem& p, const RefineProgress& progress, const std::stri
 
 // The verified full-grid solve of `ts` from z0 (hot unless `kind` says), on a working set of the
 // hard rows for a big group (solve_on_working_set), as the refinement stage's own. `from` (may be
-// null): the solve z0 comes from, whose multipliers are carried to ts's grid (dual_start.hpp).
+// null): the solve z0 comes from, whose multipliers are carried to ts's grid (dual_start.hpp);
+// `from_grid` (may be null): its transcription, when the caller holds one.
 StartResult solve_hard(const Problem& p, const StartGuess& candidate, const TranscriptionSettings& ts,
-                       const Eigen::VectorXd& z0, const RefineSettings& settings, WorkerPool* pool,
-                       const StopRequest& stop, StartKind kind = StartKind::kHot, const StartResult* from = nullptr) {
+                       const Eigen::VectorXd& z0, const HardOptions& options, WorkerPool* pool,
+                       const StopRequest& stop, StartKind kind = StartKind::kHot, const StartResult* from = nullptr,
+                       const ShootingTranscription* from_grid = nullptr) {
   StartResult out;
   out.transcription = ts;
   if (from) {
-    const ShootingTranscription before(p, from->transcription);
-    out.nlp = solve_on_working_set(p, out.transcription, z0, settings.nlp_options(), pool, stop, kind, &before,
+    std::optional<ShootingTranscription> built;
+    if (!from_grid) from_grid = &built.emplace(p, from->transcription);
+    out.nlp = solve_on_working_set(p, out.transcription, z0, options.nlp, pool, stop, kind, from_grid,
                                    &from->nlp.duals);
   } else {
-    out.nlp = solve_on_working_set(p, out.transcription, z0, settings.nlp_options(), pool, stop, kind);
+    out.nlp = solve_on_working_set(p, out.transcription, z0, options.nlp, pool, stop, kind);
   }
   out.nlp.route = candidate.route;
   out.nlp.search_value = candidate.search_value;
@@ -266,12 +270,12 @@ NlpSolution solve_on_working_set(const Problem& p, TranscriptionSettings& ts, co
   return out;
 }
 
-StartResult refine_mesh(const Problem& p, const StartGuess& candidate, StartResult out, const RefineSettings& settings,
+StartResult refine_mesh(const Problem& p, const StartGuess& candidate, StartResult out, const HardOptions& options,
                         WorkerPool* pool, const StopRequest& stop, int* restoration_failures,
                         const RefineProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   const int cap = std::min(limits_of_mesh(out.transcription.intervals), 5000);
-  for (int round = 0; round < settings.mesh_rounds && !(stop && stop()); ++round) {
+  for (int round = 0; round < options.mesh_rounds && !(stop && stop()); ++round) {
     if (!(out.reached && out.nlp.converged())) break;
     const ShootingTranscription tr(p, out.transcription);
     const std::vector<char> split = intervals_to_split(tr, out.nlp.z);
@@ -281,7 +285,7 @@ StartResult refine_mesh(const Problem& p, const StartGuess& candidate, StartResu
     ShootingTranscription fine(p, ts);
     fine.use_pool(pool);
     const Eigen::VectorXd z0 = prolong_split(tr, out.nlp.z, fine);
-    StartResult next = solve_hard(p, candidate, ts, z0, settings, pool, stop, StartKind::kHot, &out);
+    StartResult next = solve_hard(p, candidate, ts, z0, options, pool, stop, StartKind::kHot, &out, &tr);
     ++out.mesh_rounds;
     say_solve(p, progress, "mesh round " + std::to_string(round + 1) + " on " + std::to_string(ts.intervals) + " intervals", next);
     if (restoration_failures) *restoration_failures += next.nlp.status == NlpStatus::kRestorationFailure;
@@ -413,27 +417,27 @@ std::vector<CheckPoint> densified(const std::vector<CheckPoint>& current, const 
 }
 
 Eigen::VectorXd hard_coarse_start(const Problem& problem, const ShootingTranscription& coarse, const Eigen::VectorXd& zc,
-                                  const RefineSettings& settings, WorkerPool* pool, const StopRequest& stop,
+                                  const HardOptions& options, WorkerPool* pool, const StopRequest& stop,
                                   double* seconds, int* restoration_failures) {
   const auto t0 = std::chrono::steady_clock::now();
   TranscriptionSettings hard_coarse = coarse.settings();
   hard_coarse.mode = ConstraintMode::kHard;
-  hard_coarse.margin = settings.transcription.margin;
+  hard_coarse.margin = options.margin;
   hard_coarse.check_points.clear();
-  const NlpSolution h = solve_on_working_set(problem, hard_coarse, zc, settings.nlp_options(), pool, stop, StartKind::kWarm);
+  const NlpSolution h = solve_on_working_set(problem, hard_coarse, zc, options.nlp, pool, stop, StartKind::kWarm);
   if (seconds) *seconds += seconds_since(t0);
   if (restoration_failures && h.status == NlpStatus::kRestorationFailure) ++*restoration_failures;
   return h.converged() && h.z.size() == zc.size() ? h.z : zc;
 }
 
-StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartResult out, const RefineSettings& settings,
+StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartResult out, const HardOptions& options,
                          WorkerPool* pool, const StopRequest& stop, const RefineProgress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   const double first_seconds = out.nlp.seconds;
   int rounds = 0, solves = 0, failures = out.restoration_failures + (out.nlp.status == NlpStatus::kRestorationFailure);
   const double hard_before = out.hard_seconds;
   // First the grid: intervals split where constraints are active or the control switches.
-  out = refine_mesh(p, candidate, std::move(out), settings, pool, stop, &failures, progress);
+  out = refine_mesh(p, candidate, std::move(out), options, pool, stop, &failures, progress);
   out.feasible = out.reached && hard_violation(p, out.verification) <= kHardClearanceTolerance;
   // Round 1 checks every constraint that comes near its bound at 4 times the density (the sagitta,
   // ∝ spacing², falls 16-fold), round 2 the ones still dipping at 16 times; a dip left after them
@@ -446,7 +450,7 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
   // smaller (paper's problem: 7.7e-4 → 4.6e-5): a margin of 1.1× the dip costs t_f 2e-4 there, where
   // check points at 4 and 16 times the density cost the Hessian a probe per point and column
   // (hundreds of points: 4.5 s of the paper's run against 2.1 s for the margin's solve).
-  if (!out.transcription.interval_fractions.empty() && settings.margin_rounds > 0) rounds = kCheckRounds;
+  if (!out.transcription.interval_fractions.empty() && options.margin_rounds > 0) rounds = kCheckRounds;
   while (!(stop && stop())) {
     const Verification& v = out.verification;
     if (!(v.simulated && v.terminal_error < p.cost.epsilon && out.nlp.converged())) break;
@@ -464,14 +468,14 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
                       : dips;
       ts.check_points = densified(ts.check_points, near, kDensities[rounds], ts.intervals);
     } else {
-      if (out.feasible || margin_rounds >= settings.margin_rounds) break;
+      if (out.feasible || margin_rounds >= options.margin_rounds) break;
       ++margin_rounds;
       ts.margin += 1.1 * worst;
     }
     ++rounds;
     ++solves;
     const Eigen::VectorXd last = out.nlp.z;
-    StartResult next = solve_hard(p, candidate, ts, last, settings, pool, stop, StartKind::kHot, &out);
+    StartResult next = solve_hard(p, candidate, ts, last, options, pool, stop, StartKind::kHot, &out);
     failures += next.nlp.status == NlpStatus::kRestorationFailure;
     say_solve(p, progress,
               rounds <= kCheckRounds ? "check-point round " + std::to_string(rounds) + " (" +
@@ -538,8 +542,8 @@ bool hard_from_soft(const Problem& p, RefinementReport& report, const StopReques
   // The fallback is there to keep the constraints, not to win the last 0.1 % of t_f: it stays on
   // the soft solution's grid (check points where the replay dips) and skips the mesh refinement,
   // which costs a solve on a grid about twice as fine (the paper's problem: 80 -> 161 intervals).
-  RefineSettings settings = p.refine;
-  settings.mesh_rounds = 0;
+  HardOptions options = p.refine.hard_options();
+  options.mesh_rounds = 0;
   if (progress)
     progress(beside ? "the soft optimum of " + soft.nlp.route + " (J = " + number_text(soft.verification.J) +
                           ") beats the winner that keeps the constraints (J = " +
@@ -551,10 +555,10 @@ bool hard_from_soft(const Problem& p, RefinementReport& report, const StopReques
   // Hot: the soft optimum of this grid lies within the penalties' cut of the hard one. A barrier
   // starting at 1e-3 over 10^4 inequality rows pushed field_08_2's t_f from 3.04 to 4.30 before
   // it came back: 115 iterations, against 30 from 1e-6 (the same t_f to 1e-5).
-  StartResult r = solve_hard(p, candidate, ts, soft.nlp.z, settings, &pool, stop, StartKind::kHot);
+  StartResult r = solve_hard(p, candidate, ts, soft.nlp.z, options, &pool, stop, StartKind::kHot);
   say_solve(p, progress, "hard solve from the soft optimum", r);
   r.hard_seconds = 0.0;
-  r = tighten_hard(p, candidate, std::move(r), settings, &pool, stop, progress);
+  r = tighten_hard(p, candidate, std::move(r), options, &pool, stop, progress);
   r.hard_seconds = seconds_since(t0);
   r.finalist = true;
   r.screen.status = NlpStatus::kNotRun;

@@ -470,7 +470,7 @@ std::string converge_task(const StageContext& ctx, const Shortlist& list, int i,
   if (usable(screened)) {
     const ShootingTranscription& coarse = *list.screened_on[i];
     Eigen::VectorXd zc = screened.z;
-    if (ctx.hard) zc = hard_coarse_start(ctx.problem, coarse, zc, settings, use, ctx.task_stop, &hard_seconds, &restoration_failures);
+    if (ctx.hard) zc = hard_coarse_start(ctx.problem, coarse, zc, settings.hard_options(), use, ctx.task_stop, &hard_seconds, &restoration_failures);
     warm = [&coarse, zc](const ShootingTranscription& fine) { return prolong(coarse, zc, fine); };
   }
   ByteWriter w;  // the full grid's solution, then the hard coarse solve's cost
@@ -495,7 +495,7 @@ void record_finalist(StageContext& ctx, const Shortlist& list, int i, const std:
     // Check points where the replay dips, solved again warm (hard_refinement.hpp).
     r.hard_seconds = hard_seconds;
     r.restoration_failures = restoration_failures;
-    r = tighten_hard(ctx.problem, list.from[i], std::move(r), ctx.settings, &ctx.pool, ctx.stop, ctx.progress);
+    r = tighten_hard(ctx.problem, list.from[i], std::move(r), ctx.settings.hard_options(), &ctx.pool, ctx.stop, ctx.progress);
   }
   r.screen = std::move(report.starts[i].screen);
   r.estimate = report.starts[i].estimate;

@@ -82,6 +82,15 @@ struct NlpOptions {
   double max_seconds = 60.0;
 };
 
+// What the hard stages (refinement/hard_refinement.hpp) read: their own options, taken from
+// RefineSettings, which owns them (hard_options()); the field comments there say what each does.
+struct HardOptions {
+  NlpOptions nlp;
+  double margin = 0.0;    // the required clearance beyond r_i and d (TranscriptionSettings::margin)
+  int margin_rounds = 3;
+  int mesh_rounds = 1;
+};
+
 struct RefineSettings {
   bool enabled = true;          // false: the paper's pure search (--refine none)
   int starts = 8;               // distinct routes of the search refined, best first
@@ -151,6 +160,7 @@ struct RefineSettings {
   NlpOptions nlp_options() const {
     return {max_iterations, tolerance, acceptable_tolerance, acceptable_iterations, max_seconds};
   }
+  HardOptions hard_options() const { return {nlp_options(), transcription.margin, margin_rounds, mesh_rounds}; }
 };
 
 // The search's generations before the refinement when the problem file does not say: 48, or 16 for

@@ -44,7 +44,7 @@ std::vector<CheckPoint> densified(const std::vector<CheckPoint>& current, const 
 // warm solve), so the full grid starts inside the hard problem's basin; zc itself if that fails.
 // `seconds` and `restoration_failures` (may be null) accumulate its cost.
 Eigen::VectorXd hard_coarse_start(const Problem& problem, const ShootingTranscription& coarse, const Eigen::VectorXd& zc,
-                                  const RefineSettings& settings, WorkerPool* pool, const StopRequest& stop,
+                                  const HardOptions& options, WorkerPool* pool, const StopRequest& stop,
                                   double* seconds = nullptr, int* restoration_failures = nullptr);
 
 // The hard rows' working set (TranscriptionSettings::point_constraints). A point of a group has
@@ -77,7 +77,7 @@ NlpSolution solve_on_working_set(const Problem& problem, TranscriptionSettings& 
                                  const ShootingTranscription* from = nullptr, const NlpDuals* duals = nullptr,
                                  const PrepareTranscription& prepare = {});
 
-// Mesh refinement of a verified hard solve `out`: at most settings.mesh_rounds rounds, each
+// Mesh refinement of a verified hard solve `out`: at most options.mesh_rounds rounds, each
 // splitting into quarters the intervals where a constraint row is within 1e-4·r² of its bound (a
 // node marks both intervals beside it) or a control component jumps by more than a tenth of its
 // range (both intervals), the solution prolonged onto the split grid (the same controls in every
@@ -86,7 +86,7 @@ NlpSolution solve_on_working_set(const Problem& problem, TranscriptionSettings& 
 // does not reach the targets (the last one that did is kept). out.mesh_rounds counts the solves;
 // `restoration_failures` (may be null) the ones that ended in IPOPT's restoration failure.
 StartResult refine_mesh(const Problem& problem, const StartGuess& candidate, StartResult out,
-                        const RefineSettings& settings, WorkerPool* pool, const StopRequest& stop,
+                        const HardOptions& options, WorkerPool* pool, const StopRequest& stop,
                         int* restoration_failures = nullptr, const RefineProgress& progress = {});
 
 // A verified full-grid hard solve `out`, its mesh refined first (refine_mesh; on a refined mesh a
@@ -96,7 +96,7 @@ StartResult refine_mesh(const Problem& problem, const StartGuess& candidate, Sta
 // dipping at 16 times; a dip left after them becomes a margin of 1.1× the dip (at most
 // `margin_rounds` more solves). `feasible` then means every verified clearance ≥ −1e-5.
 StartResult tighten_hard(const Problem& problem, const StartGuess& candidate, StartResult out,
-                         const RefineSettings& settings, WorkerPool* pool, const StopRequest& stop,
+                         const HardOptions& options, WorkerPool* pool, const StopRequest& stop,
                          const RefineProgress& progress = {});
 
 }  // namespace ocp_group
