@@ -300,11 +300,11 @@ TEST_CASE("eight robots in hard mode: every constraint kept, within 3 % of the s
   const Solution s = solve(p, Method::kDirect);
   INFO(s.FullReport());
   REQUIRE((s.status == SolutionStatus::kLocallyOptimal || s.status == SolutionStatus::kSolved));
-  // The soft optimum of this file: t_f = 2.23688, J = 2.23921 (seed 1, defaults). Hard mode
-  // measured t_f = 2.25851 (+1.0 %): the robots keep d and the radii exactly, where the penalties
-  // let them cut both by a little.
-  CHECK(s.verification.t_f <= 1.03 * 2.23688);
-  CHECK(s.verification.t_f >= 2.23688);
+  // The soft optimum of this file: t_f = 2.15170, J = 2.15284 (seed 1, defaults; 2.23688 before
+  // the eased path guesses). Hard mode measured t_f = 2.15533 (+0.17 %; 2.25851 before): the robots
+  // keep d and the radii exactly, where the penalties let them cut both by a little.
+  CHECK(s.verification.t_f <= 1.03 * 2.15170);
+  CHECK(s.verification.t_f >= 2.15170);
   CHECK(s.verification.min_obstacle_clearance >= -kHardClearanceTolerance);
   CHECK(s.verification.min_robot_distance >= p.group.min_distance() - kHardClearanceTolerance);
   const StartResult& w = s.refinement.starts[s.refinement.winner];
@@ -313,8 +313,10 @@ TEST_CASE("eight robots in hard mode: every constraint kept, within 3 % of the s
 }
 
 // The reference value of an irregular field (data/irregular_field_06.yaml, docs/results.md): the
-// default run, seed 1, found t_f = 1.90769 by the hard fallback from a soft optimum 0.145 inside an
-// obstacle, with every build since the fallback went hot (and with and without the working set).
+// default run, seed 1, finds t_f = 1.69435 by the hard fallback from keep_right's soft optimum
+// (t_f 1.68841, 0.073 inside an obstacle). Before the path guesses kept their heading branch
+// through a bend (path_trajectory.hpp) every build found 1.90769, 12.6 % slower, from a soft
+// optimum 0.145 inside.
 TEST_CASE("an irregular field's default run keeps every constraint at its reference t_f", "[hard][irregular]") {
   if (test::sanitized()) {  // about 10 s in Release
     WARN("skipped under the sanitizers");
@@ -328,7 +330,7 @@ TEST_CASE("an irregular field's default run keeps every constraint at its refere
   CHECK(s.refinement.hard_fallback);
   CHECK(s.verification.min_obstacle_clearance >= -kHardClearanceTolerance);
   CHECK(s.verification.min_robot_distance >= p.group.min_distance() - kHardClearanceTolerance);
-  // IPOPT's tolerance moves t_f by ~1e-6; another basin would move it by 1e-3 or more (field06's
-  // soft optimum 1.887 lies 1.1 % below, through the obstacle).
-  CHECK(s.verification.t_f == Approx(1.90769).epsilon(2e-4));
+  // IPOPT's tolerance moves t_f by ~1e-6; another basin would move it by 1e-3 or more (the soft
+  // optimum lies 0.35 % below, through the obstacle).
+  CHECK(s.verification.t_f == Approx(1.69435).epsilon(2e-4));
 }

@@ -11,6 +11,7 @@
 #include "ocp_group/problem/problem_loader.hpp"
 #include "ocp_group/problem/time_scale.hpp"
 #include "ocp_group/refinement/geometric_starts.hpp"
+#include "ocp_group/refinement/path_trajectory.hpp"
 #include "ocp_group/refinement/rollout_starts.hpp"
 #include "ocp_group/refinement/route_rollout.hpp"
 #include "test_helpers.hpp"
@@ -201,4 +202,45 @@ TEST_CASE("A stop ends the rollout search after its generation, with the proposa
   CHECK(polls == 2);
   REQUIRE_FALSE(stopped.empty());  // the initial population's patterns at least
   for (const RolloutProposal& r : stopped) CHECK(ends_at_targets(p.group, r.plan));
+}
+
+TEST_CASE("A path guess turns in gently at both ends and follows a bend without flipping", "[rollout]") {
+  // One wheeled robot facing north whose path runs east 6 m, then bends north-west (more than 90°
+  // from its start heading, so a heading taken nearest the start's would flip by π), and whose
+  // target heading is east again. Before, the guess turned at once: π/2 in the first sample step,
+  // π at the bend and about 3π/4 in the last.
+  std::string yaml = test::one_robot_past_obstacle("[30, 30]", 1.0);
+  yaml.replace(yaml.find("initial: [0, 0, 0]"), 18, "initial: [0, 0, 1.5707963267948966]");
+  yaml.replace(yaml.find("target: [6, 0, 0]"), 17, "target: [3, 3, 0]");
+  const Group& g = load_problem_from_string(yaml).group;
+  const int samples = 40;
+  const GroupPaths path = [](int, double s) {
+    PathPoint p;
+    if (s <= 0.5) {  // east
+      p.x = 12.0 * s;
+      p.vx = 1.0;
+    } else {  // north-west to (3, 3)
+      p.x = 6.0 - 6.0 * (s - 0.5);
+      p.y = 6.0 * (s - 0.5);
+      p.vx = -1.0;
+      p.vy = 1.0;
+    }
+    p.at_target = s >= 1.0;
+    return p;
+  };
+  const Trajectory t = trajectory_along_paths(g, 4.0, samples, path, 0.35);
+  REQUIRE(t.rows.size() == samples + 1);
+  CHECK(t.rows.front()[3] == 1.5707963267948966);
+  CHECK(t.rows.back()[3] == 0.0);
+  double largest_turn = 0.0;
+  for (int i = 0; i < samples; ++i) largest_turn = std::max(largest_turn, std::abs(t.rows[i + 1][3] - t.rows[i][3]));
+  // Driven backwards after the bend (the nearer branch), the path's own bend is π/4 in one sample;
+  // the ends' turns, π/2 and π/4, are spread over 14 samples each. Nothing may ask for more.
+  CHECK(largest_turn <= 0.786);
+  // Positions stay on the path.
+  for (int i = 1; i < samples; ++i) {
+    const PathPoint p = path(0, static_cast<double>(i) / samples);
+    CHECK(t.rows[i][1] == p.x);
+    CHECK(t.rows[i][2] == p.y);
+  }
 }

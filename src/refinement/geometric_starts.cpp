@@ -47,7 +47,7 @@ std::vector<StartGuess> straight_line_candidates(const Problem& p, double t_f, b
       return PathPoint{ax + s * dx + nx * bend, ay + s * dy + ny * bend, (dx + nx * dbend) * ds,
                        (dy + ny * dbend) * ds, s >= 1.0};
     };
-    out.push_back({pattern.name, std::numeric_limits<double>::quiet_NaN(), trajectory_along_paths(g, t_f, samples, bent)});
+    out.push_back({pattern.name, std::numeric_limits<double>::quiet_NaN(), trajectory_along_paths(g, t_f, samples, bent, default_path_ease(R))});
   }
   return out;
 }

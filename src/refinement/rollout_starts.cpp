@@ -135,7 +135,7 @@ StartGuess rollout_start(const Group& g, const RolloutPlan& plan, const std::str
     const bool parked = last.x == r.target[r.model->position_x_index()] && last.y == r.target[r.model->position_y_index()];
     return PathPoint{p.x, p.y, vx, vy, parked && t >= plan.arrival[j]};
   };
-  return {name, std::numeric_limits<double>::quiet_NaN(), trajectory_along_paths(g, t_f, samples, paths)};
+  return {name, std::numeric_limits<double>::quiet_NaN(), trajectory_along_paths(g, t_f, samples, paths, default_path_ease(g.robot_count()))};
 }
 
 std::vector<StartGuess> rollout_candidates(const Problem& p, int count, std::uint64_t seed,

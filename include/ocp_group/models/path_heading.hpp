@@ -1,7 +1,8 @@
 #pragma once
 // The heading of a wheeled robot that follows a path with velocity (vx, vy): along +v or −v
-// (driving backwards), whichever is nearer `start` (radians, not wrapped), and unwrapped next to
-// it, so a guess never asks for a needless half turn.
+// (driving backwards), whichever is nearer `start` (radians, not wrapped; a guess passes the
+// previous sample's heading), and unwrapped next to it, so a guess never asks for a needless half
+// turn.
 #include <cmath>
 #include <numbers>
 

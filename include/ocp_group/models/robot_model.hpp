@@ -49,12 +49,13 @@ class RobotModel {
   virtual void hamiltonian_second_order(const double* x, const double* u, const double* psi,
                                         ModelSecondOrder& out) const = 0;
 
-  // A state at position (px, py) moving with planar velocity (vx, vy), as close to `start` as the
-  // model allows: how a geometric guess (a path, no controls) becomes states the dynamics can
-  // follow. A heading points along ±v, whichever is nearer the start's; velocity states take v.
-  // The default keeps every other state of `start`.
-  virtual void path_state(const double* start, double px, double py, double vx, double vy, double* x) const {
-    for (int i = 0; i < state_size(); ++i) x[i] = start[i];
+  // A state at position (px, py) moving with planar velocity (vx, vy), as close to `previous` (the
+  // path's state one sample before) as the model allows: how a geometric guess (a path, no
+  // controls) becomes states the dynamics can follow. A heading points along ±v, whichever is
+  // nearer the previous one's; velocity states take v. The default keeps every other state of
+  // `previous`. (The guess then eases the ends in: refinement/path_trajectory.hpp.)
+  virtual void path_state(const double* previous, double px, double py, double vx, double vy, double* x) const {
+    for (int i = 0; i < state_size(); ++i) x[i] = previous[i];
     x[position_x_index()] = px;
     x[position_y_index()] = py;
     (void)vx;
