@@ -64,8 +64,8 @@ def best(runs):
 
 def main(root, doc, fig_dir, quick):
     quick = quick == "1"
-    names = ["pmp-rk4", "pmp-classical", "pmp-restart", "direct-rk4", "direct-classical", "direct-restart",
-             "pmp-rk4-quarter", "pmp-cvode-quarter", "direct-rk4-quarter", "direct-cvode-quarter"]
+    names = ["pmp-rk4", "pmp-classical", "pmp-restart", "pmp-rk4-10x", "direct-rk4", "direct-classical",
+             "direct-restart", "pmp-rk4-quarter", "pmp-cvode-quarter", "direct-rk4-quarter", "direct-cvode-quarter"]
     series = {n: load_series(root, n) for n in names}
     os.makedirs(fig_dir, exist_ok=True)
     lines = ["# Results: the paper's experiments on this machine", ""]
@@ -73,8 +73,11 @@ def main(root, doc, fig_dir, quick):
                  "(2 cores; every run verified independently by CVODE at rtol 1e-10). "
                  + ("**Quick mode: 1/8 of the paper's generations and 2–3 runs per series.**" if quick else
                     "The paper's budgets: PMP 256 generations (294,944 evaluations), direct 1024 "
-                    "(1,179,680); 10 runs per series (5 with restarts); the `-quarter` series compare the "
-                    "search integrators at a quarter of the budget, 3 runs each."))
+                    "(1,179,680); 10 runs per series (5 with restarts); `pmp-rk4-10x` gives the PMP search 10 times "
+                    "the paper's generations; the `-quarter` series compare the "
+                    "search integrators at a quarter of the budget, 3 runs each. `solved` counts the runs "
+                    "that reach the targets and keep the constraints within the tolerance (5 % of a radius "
+                    "and of d), verified."))
     lines.append("")
     lines.append("Columns give best / median / worst over the runs. J is the search's value, verified J the "
                  "independent re-simulation's; clearance is the smallest distance to an obstacle edge over "

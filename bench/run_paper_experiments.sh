@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Reruns the paper's experiments (pure SOMA, --refine none) and writes docs/paper-experiments.md.
 #
-#   bench/run_paper_experiments.sh            # the paper's budgets (about an hour on 2 cores)
+#   bench/run_paper_experiments.sh            # the paper's budgets (about 20 minutes on 2 cores)
 #   bench/run_paper_experiments.sh --quick    # 1/8 of the generations, 3 runs each: a few minutes
 #
 # Series (seeds 1..N, all threads; every run verified independently by CVODE at rtol 1e-10):
 #   pmp-rk4, direct-rk4              the paper's settings; RK4 (dt 0.01, sample and hold) searches
 #   pmp-classical, direct-classical  the same with beta = 0 (classical SOMA)
 #   pmp-restart, direct-restart      the same with our stagnation restarts (optimizer.restart_generations)
+#   pmp-rk4-10x                      the PMP search with 10 times the paper's generations: does more
+#                                    budget reach the paper's J = 2.113?
 #   {pmp,direct}-{cvode,rk4}-quarter CVODE against RK4 as search integrator at a quarter of the budget
 #                                    (CVODE costs ~10x more per evaluation)
 set -euo pipefail
@@ -46,6 +48,7 @@ series direct-rk4 direct rk4 "$problem" $runs $direct_gen
 series pmp-classical pmp rk4 "$out/classical.yaml" $runs $pmp_gen
 series direct-classical direct rk4 "$out/classical.yaml" $runs $direct_gen
 series pmp-restart pmp rk4 "$problem" $restart_runs $pmp_gen --restart-generations $((24 / div + 1))
+series pmp-rk4-10x pmp rk4 "$problem" $runs $((pmp_gen * 10))
 series direct-restart direct rk4 "$problem" $restart_runs $direct_gen --restart-generations $((96 / div + 1))
 series pmp-rk4-quarter pmp rk4 "$problem" $quarter_runs $((pmp_gen / 4))
 series pmp-cvode-quarter pmp cvode "$problem" $quarter_runs $((pmp_gen / 4))
