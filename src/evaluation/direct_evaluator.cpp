@@ -23,13 +23,13 @@ class DirectScratch final : public EvaluatorScratch {
 }  // namespace
 
 DirectEvaluator::DirectEvaluator(const Problem& problem)
-    : ShootingEvaluator(problem), nodes_(problem.direct.node_count()), layout_(SearchLayout::of(problem, Method::kDirect)) {
+    : ShootingEvaluator(problem), layout_(SearchLayout::of(problem, Method::kDirect)) {
   const int d = layout_.dimension(), t = layout_.time_index();
   space_.lower.setConstant(d, problem.direct.node_lower);
   space_.upper.setConstant(d, problem.direct.node_upper);
   space_.lower[t] = problem.direct.shift_lower;
   space_.upper[t] = problem.direct.shift_upper;
-  for (int k = 1; k < nodes_; ++k) node_times_.push_back(k * problem.direct.dt);
+  for (int k = 1; k < layout_.nodes; ++k) node_times_.push_back(k * problem.direct.dt);
   enable_batch_kernel();
 }
 
@@ -38,8 +38,8 @@ void DirectEvaluator::control_at(std::span<const double> q, double t, double* u)
   const double dt = problem().direct.dt;
   int k = static_cast<int>(std::floor(t / dt));
   double s = t / dt - k;
-  if (k >= nodes_ - 1) {  // after the last node the control holds its value
-    k = nodes_ - 1;
+  if (k >= layout_.nodes - 1) {  // after the last node the control holds its value
+    k = layout_.nodes - 1;
     s = 0.0;
   } else if (k < 0) {
     k = 0;
@@ -63,7 +63,7 @@ std::vector<std::string> DirectEvaluator::parameter_names() const {
   int component = 0;
   for (const Robot& r : problem().group.robots())
     for (const std::string& c : r.model->control_names()) {
-      for (int k = 0; k < nodes_; ++k)
+      for (int k = 0; k < layout_.nodes; ++k)
         names[layout_.node_index(component, k)] = r.name + "." + c + "[" + std::to_string(k) + "]";
       ++component;
     }

@@ -19,14 +19,13 @@ class DirectEvaluator final : public ShootingEvaluator {
                       Trajectory* trajectory = nullptr) const override;
   std::vector<std::string> trajectory_columns() const override;
 
-  int node_count() const { return nodes_; }
+  int node_count() const { return layout_.nodes; }
   // The group's control vector at time t for search vector q.
   void control_at(std::span<const double> q, double t, double* u) const;
   // Interior node times Δt, 2Δt, …, (K−1)Δt: where the control has a kink.
   std::span<const double> node_times() const { return node_times_; }
 
  private:
-  int nodes_;
   SearchLayout layout_;
   SearchSpace space_;
   std::vector<double> node_times_;
