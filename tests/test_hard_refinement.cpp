@@ -301,7 +301,7 @@ TEST_CASE("eight robots in hard mode: every constraint kept, within 3 % of the s
   INFO(s.FullReport());
   REQUIRE((s.status == SolutionStatus::kLocallyOptimal || s.status == SolutionStatus::kSolved));
   // The soft optimum of this file: t_f = 2.15170, J = 2.15284 (seed 1, defaults; 2.23688 before
-  // the eased path guesses). Hard mode measured t_f = 2.15533 (+0.17 %; 2.25851 before): the robots
+  // the eased path guesses). Hard mode measured t_f = 2.15457 (+0.13 %; 2.25851 before): the robots
   // keep d and the radii exactly, where the penalties let them cut both by a little.
   CHECK(s.verification.t_f <= 1.03 * 2.15170);
   CHECK(s.verification.t_f >= 2.15170);
@@ -310,6 +310,10 @@ TEST_CASE("eight robots in hard mode: every constraint kept, within 3 % of the s
   const StartResult& w = s.refinement.starts[s.refinement.winner];
   CHECK(w.mesh_rounds == 0);  // default_mesh_rounds(8)
   CHECK(w.check_points > 0);
+  // A second pair dips where the first met: a third check-point round holds it, with no margin
+  // (a margin on every row for it cost two more solves and ended at t_f 2.15533).
+  CHECK(w.transcription.margin == 0.0);
+  CHECK(w.hard_rounds == 3);
 }
 
 // The reference value of an irregular field (data/irregular_field_06.yaml, docs/results.md): the

@@ -396,6 +396,12 @@ std::vector<IntervalDip> interval_dips(const Problem& p, const Trajectory& repla
   return out;
 }
 
+int points_of(const std::vector<CheckPoint>& points, int interval, int constraint) {
+  int n = 0;
+  for (const CheckPoint& c : points) n += c.interval == interval && c.constraint == constraint;
+  return n;
+}
+
 std::vector<CheckPoint> densified(const std::vector<CheckPoint>& current, const std::vector<IntervalDip>& near,
                                   int density, int intervals) {
   std::vector<CheckPoint> out = current;
@@ -440,11 +446,15 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
   out = refine_mesh(p, candidate, std::move(out), options, pool, stop, &failures, progress);
   out.feasible = out.reached && hard_violation(p, out.verification) <= kHardClearanceTolerance;
   // Round 1 checks every constraint that comes near its bound at 4 times the density (the sagitta,
-  // ∝ spacing², falls 16-fold), round 2 the ones still dipping at 16 times; a dip left after them
-  // becomes the margin. (Measured on the paper's problem, N = 80: density 8 at once ends the
-  // first re-solve 0.3 s of t_f away, in another basin; 2 then 4 leaves 2e-4 for the margin.)
+  // ∝ spacing², falls 16-fold); later rounds check the dips left at 16 times, and a dip left where
+  // its constraint already has the finest density becomes the margin. (Measured on the paper's
+  // problem, N = 80: density 8 at once ends the first re-solve 0.3 s of t_f away, in another basin;
+  // 2 then 4 leaves 2e-4 for the margin. On the eight-robot circle a second pair dips where the
+  // first met (3.2e-5 at density 4): a margin on every row for it cost two solves and 27 s, where a
+  // third check round costs one.)
   constexpr int kDensities[] = {4, 16};
-  constexpr int kCheckRounds = 2;
+  constexpr int kFinestPoints = 2 * 16 - 2;  // an interval's points of one constraint at density 16
+  constexpr int kCheckRounds = 3;
   int margin_rounds = 0;
   // On a refined mesh the contact arcs' intervals are a quarter as long, their dips 16 times
   // smaller (paper's problem: 7.7e-4 → 4.6e-5): a margin of 1.1× the dip costs t_f 2e-4 there, where
@@ -461,15 +471,20 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
     if (dips.empty()) break;
     double worst = 0.0;
     for (const IntervalDip& d : dips) worst = std::max(worst, d.violation);
-    if (rounds < kCheckRounds) {
+    std::vector<IntervalDip> coarse;  // the dips whose constraint is not at the finest density there
+    for (const IntervalDip& d : dips)
+      if (points_of(ts.check_points, d.interval, d.constraint) < kFinestPoints) coarse.push_back(d);
+    const bool check = rounds == 0 || (rounds < kCheckRounds && !coarse.empty());
+    if (check) {
       // Near its bound: within twice the worst dip (the contact arcs, where the next dips appear).
       const std::vector<IntervalDip> near =
           rounds == 0 ? interval_dips(p, v.trajectory, ts.intervals, v.t_f, ts.margin, -2.0 * worst, ts.interval_fractions)
-                      : dips;
-      ts.check_points = densified(ts.check_points, near, kDensities[rounds], ts.intervals);
+                      : coarse;
+      ts.check_points = densified(ts.check_points, near, kDensities[rounds == 0 ? 0 : 1], ts.intervals);
     } else {
       if (out.feasible || margin_rounds >= options.margin_rounds) break;
       ++margin_rounds;
+      rounds = std::max(rounds, kCheckRounds);
       ts.margin += 1.1 * worst;
     }
     ++rounds;
@@ -478,7 +493,7 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
     StartResult next = solve_hard(p, candidate, ts, last, options, pool, stop, StartKind::kHot, &out);
     failures += next.nlp.status == NlpStatus::kRestorationFailure;
     say_solve(p, progress,
-              rounds <= kCheckRounds ? "check-point round " + std::to_string(rounds) + " (" +
+              check ? "check-point round " + std::to_string(rounds) + " (" +
                                            std::to_string(ts.check_points.size()) + " points)"
                                      : "margin " + number_text(ts.margin),
               next);
