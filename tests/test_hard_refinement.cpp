@@ -228,7 +228,8 @@ TEST_CASE("the paper's problem: hard constraints kept in continuous time at the 
   // The reference: IPOPT with the constraints at the nodes and 3 points an interval on N = 400,
   // 1.7790. The uniform N = 80 grid with check points where the replay dips gave 1.78179 (seed 1;
   // with a blanket margin instead 1.78937); its mesh refined at the contacts and switches (the
-  // intervals there in quarters), 1.7794, as N = 320 uniform (1.77929) does.
+  // intervals there in quarters) and checked where the replay dips, 1.77929, as N = 320 uniform
+  // (1.77929) does (1.77942 with a margin on the refined mesh instead).
   CHECK(s.verification.t_f <= 1.7808);
   CHECK(s.verification.t_f >= 1.7770);
   CHECK(s.verification.min_obstacle_clearance >= -kHardClearanceTolerance);
@@ -236,7 +237,8 @@ TEST_CASE("the paper's problem: hard constraints kept in continuous time at the 
   const StartResult& w = s.refinement.starts[s.refinement.winner];
   CHECK(w.mesh_rounds >= 1);
   CHECK(w.transcription.intervals > p.refine.transcription.intervals);
-  CHECK(w.transcription.margin < 1e-4);  // the refined mesh's dips only, no blanket margin
+  CHECK(w.transcription.margin == 0.0);  // check points where the refined mesh dips, no margin
+  CHECK(w.check_points > 0);
 }
 
 TEST_CASE("without mesh refinement the paper's hard problem keeps its uniform grid and check points", "[hard][paper]") {
@@ -337,4 +339,29 @@ TEST_CASE("an irregular field's default run keeps every constraint at its refere
   // IPOPT's tolerance moves t_f by ~1e-6; another basin would move it by 1e-3 or more (the soft
   // optimum lies 0.35 % below, through the obstacle).
   CHECK(s.verification.t_f == Approx(1.69435).epsilon(2e-4));
+}
+
+// A four-robot swap through a gap exactly d wide (data/four_robot_gap_swap.yaml). Its best known
+// hard optimum, t_f = 1.83379 (docs/results.md: the uniform N = 400 grid with check points where
+// the replay dips), sends the robots through the gap in two head-on pairs. Keep-left/right at the
+// layout's pace converge to 1.84830 instead (two robots round the obstacles' outer sides), so
+// before the extra paces (solve.cpp) seeds 2-4 ended 0.4 % above it; now seeds 1-3 end within 0.01 %.
+TEST_CASE("a four-robot swap through a narrow gap: hard mode within 0.2 % of its best known optimum", "[hard][gap]") {
+  if (test::sanitized()) {  // about 10 s a seed in Release
+    WARN("skipped under the sanitizers");
+    return;
+  }
+  Problem p = load_problem(test::source_path("data/four_robot_gap_swap.yaml"));
+  p.optimizer.threads = 2;
+  p.refine.transcription.mode = ConstraintMode::kHard;
+  for (const std::uint64_t seed : {1u, 2u}) {
+    p.optimizer.seed = seed;
+    const Solution s = solve(p, Method::kDirect);
+    INFO("seed " << seed << "\n" << s.FullReport());
+    REQUIRE(s.status == SolutionStatus::kLocallyOptimal);
+    CHECK(s.verification.t_f <= 1.002 * 1.83379);
+    CHECK(s.verification.t_f >= 0.999 * 1.83379);
+    CHECK(s.verification.min_obstacle_clearance >= -kHardClearanceTolerance);
+    CHECK(s.verification.min_robot_distance >= p.group.min_distance() - kHardClearanceTolerance);
+  }
 }

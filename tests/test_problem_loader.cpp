@@ -208,11 +208,11 @@ TEST_CASE("the hard mode's mesh rounds follow the group's size unless the file s
 }
 
 TEST_CASE("the starts screened follow the group's size unless the file says", "[problem]") {
-  CHECK(default_screen_limit(7) == 8);
+  CHECK(default_screen_limit(7) == 12);
   CHECK(default_screen_limit(8) == 6);
   CHECK(default_screen_limit(15) == 6);
   CHECK(default_screen_limit(16) == 4);
-  CHECK(load_problem(test::source_path("data/four_robot_swap.yaml")).refine.screen_limit == 8);
+  CHECK(load_problem(test::source_path("data/four_robot_swap.yaml")).refine.screen_limit == 12);
   const Problem eight = load_problem(test::source_path("data/eight_robot_circle.yaml"));
   CHECK(eight.refine.screen_limit == 6);
   CHECK(eight.refine.screen_iterations == 150);

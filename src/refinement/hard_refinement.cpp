@@ -456,11 +456,11 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
   constexpr int kFinestPoints = 2 * 16 - 2;  // an interval's points of one constraint at density 16
   constexpr int kCheckRounds = 3;
   int margin_rounds = 0;
-  // On a refined mesh the contact arcs' intervals are a quarter as long, their dips 16 times
-  // smaller (paper's problem: 7.7e-4 → 4.6e-5): a margin of 1.1× the dip costs t_f 2e-4 there, where
-  // check points at 4 and 16 times the density cost the Hessian a probe per point and column
-  // (hundreds of points: 4.5 s of the paper's run against 2.1 s for the margin's solve).
-  if (!out.transcription.interval_fractions.empty() && options.margin_rounds > 0) rounds = kCheckRounds;
+  // A refined mesh goes through the same rounds. Its margin used to come at once (the dips there
+  // are 16 times smaller: the paper's problem 4.6e-5, a margin of 1.1× that cost t_f 1.3e-4), but
+  // where two robots pass a gap exactly d wide side by side, a margin on every row pushes them
+  // apart: the four-robot gap swap ended at t_f 1.84079 after two margins, 0.38 % above the
+  // N = 400 reference, and at 1.83375 after check-point rounds (docs/results.md).
   while (!(stop && stop())) {
     const Verification& v = out.verification;
     if (!(v.simulated && v.terminal_error < p.cost.epsilon && out.nlp.converged())) break;

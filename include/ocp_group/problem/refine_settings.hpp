@@ -169,10 +169,14 @@ struct RefineSettings {
 // the benchmark set, the search's 3.5–5.9 s down to 1.0–2.9 s.
 inline int default_search_generations(int robots) { return robots >= 8 ? 16 : 48; }
 
-// The starts screened when the problem file does not say: 8 below 8 robots; 6 from 8 on, where no
-// winner of the benchmark set ranked below 5th by its estimate (docs/performance.md); 4 from 16 on,
-// where one screening solve costs 10-40 s and the winners ranked in the first 2.
-inline int default_screen_limit(int robots) { return robots >= 16 ? 4 : robots >= 8 ? 6 : 8; }
+// Below this many robots the keep-left/right starts come at three paces, not one (solve.cpp).
+inline constexpr int kPacedGroup = 8;
+
+// The starts screened when the problem file does not say: 12 below 8 robots (8, and the 4 starts
+// of the extra paces); 6 from 8 on, where no winner of the benchmark set ranked below 5th by its
+// estimate (docs/performance.md); 4 from 16 on, where one screening solve costs 10-40 s and the
+// winners ranked in the first 2.
+inline int default_screen_limit(int robots) { return robots >= 16 ? 4 : robots >= kPacedGroup ? 6 : 12; }
 
 // The hard mode's mesh-refinement rounds when the problem file does not say: 1 below 8 robots, 0
 // from 8 on. At eight robots (the eight-robot circle) the split grid of 227 intervals stopped at
