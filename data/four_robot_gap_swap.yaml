@@ -1,8 +1,9 @@
 # Four differential-drive robots at the corners of a square swap diagonally through the gap between
 # two obstacles. The gap is exactly d wide: two robots fit through it side by side only touching,
 # and the roundabout the robots would drive in the open (radius d/sqrt(2) round the centre) does
-# not fit in it. The best known hard optimum (docs/results.md): t_f = 1.8402, the four robots
-# through the gap in two head-on pairs; two of them round the obstacles' outer sides costs 0.4 %.
+# not fit in it. Best known hard optimum (docs/results.md): t_f = 1.83379 on a uniform grid of
+# N = 400 with check points where the replay dips, the four robots through the gap in two head-on
+# pairs; two of them round the obstacles' outer sides ends at 1.848 (+0.8 %).
 robots:
   - name: r1
     model: differential_drive

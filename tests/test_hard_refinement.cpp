@@ -343,9 +343,12 @@ TEST_CASE("an irregular field's default run keeps every constraint at its refere
 
 // A four-robot swap through a gap exactly d wide (data/four_robot_gap_swap.yaml). Its best known
 // hard optimum, t_f = 1.83379 (docs/results.md: the uniform N = 400 grid with check points where
-// the replay dips), sends the robots through the gap in two head-on pairs. Keep-left/right at the
-// layout's pace converge to 1.84830 instead (two robots round the obstacles' outer sides), so
-// before the extra paces (solve.cpp) seeds 2-4 ended 0.4 % above it; now seeds 1-3 end within 0.01 %.
+// the replay dips), sends the robots through the gap in two head-on pairs. Two things kept the
+// defaults from it: keep-left/right at the layout's pace converge to 1.84830 (two robots round the
+// obstacles' outer sides; seeds 2-4 ended there, +0.79 %), and a margin on every row of the refined
+// mesh pushes the pairs apart in the gap (seed 1: 1.84079, +0.38 %). With the extra paces
+// (solve.cpp) and check points on the refined mesh seeds 1-4 end at 1.83375 (-0.002 %: the refined
+// mesh is finer than N = 400 at the contacts).
 TEST_CASE("a four-robot swap through a narrow gap: hard mode within 0.2 % of its best known optimum", "[hard][gap]") {
   if (test::sanitized()) {  // about 10 s a seed in Release
     WARN("skipped under the sanitizers");
