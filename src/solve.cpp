@@ -237,10 +237,10 @@ std::vector<StartGuess> refinement_starts(const Problem& problem, const Shooting
       candidates.push_back(std::move(c));
     }
   // Where the robots meet depends on their pace, and so does the optimum the NLP finds from there:
-  // on a four-robot swap through a narrow gap, keep-right at 1.25·T converges to t_f = 1.84830
-  // (two robots round the obstacles' outer sides), the same line at 1.0·T to 1.84080 (all four
-  // through the gap, in pairs; docs/results.md). Small groups screen a start in 0.1–0.5 s, so they
-  // also try a brisk and a slow pace.
+  // on a four-robot swap through a gap d wide, keep-left/right at 1.25·T converge to t_f = 1.84830
+  // (two robots round the obstacles' outer sides), at 1.5·T to 1.83375 (all four through the gap,
+  // in pairs); on irregular fields the brisk pace found optima 0.5–7.8 % lower on 3 of 10
+  // (docs/results.md). Small groups screen a start in 0.1–0.5 s, so they try both.
   if (problem.group.robot_count() < kPacedGroup)
     for (const auto& [factor, name] : {std::pair{1.0, "_brisk_pace"}, std::pair{1.5, "_slow_pace"}})
       for (auto& c : straight_line_candidates(problem, factor * layout_travel_time(problem.group), false)) {

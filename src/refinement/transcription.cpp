@@ -159,40 +159,50 @@ void ShootingTranscription::bounds(Eigen::VectorXd& zl, Eigen::VectorXd& zu, Eig
 
 namespace {
 
-// Stage s's states ξ_s = x + c_s·h·k_{s−1} of every robot (and their sensitivities), gathered into
-// the group state the stage's penalty is evaluated at.
-void stage_states(const Group& g, StageBuffers& buf, int s, double c, double h, double dh, bool sens) {
-  for (int j = 0; j < g.robot_count(); ++j) {
-    RobotSensitivity& st = buf.stage[j];
-    st.x = buf.cur[j].x;
-    if (sens) st.D = buf.cur[j].D;
-    if (s > 0) {
-      st.x += c * h * buf.k_prev[j];
-      if (sens) {
-        st.D += c * h * buf.dk_prev[j];
-        st.D.col(st.D.cols() - 1) += c * dh * buf.k_prev[j];
-      }
+// RK4's stage offsets c_s and weights w_s (the step is x + h/6·Σ w_s k_s).
+constexpr double kStageC[4] = {0.0, 0.5, 0.5, 1.0};
+constexpr double kStageW[4] = {1.0, 2.0, 2.0, 1.0};
+
+// The variational RK4 substep of one robot, in three parts that propagate() interleaves with the
+// group's penalties at each stage (they couple the robots) and probe() runs robot by robot: the
+// state x and its sensitivity D = ∂x/∂(x_k, u_k, t_f) are carried together, h = t_f·dh.
+
+// Stage s's state ξ_s = x + c_s·h·k_{s−1} of robot j (and its sensitivity), from the substep's start.
+void robot_stage_state(const RobotSensitivity& from, StageBuffers& buf, int j, int s, double h, double dh, bool sens) {
+  RobotSensitivity& st = buf.stage[j];
+  st.x = from.x;
+  if (sens) st.D = from.D;
+  if (s > 0) {
+    const double c = kStageC[s];
+    st.x += c * h * buf.k_prev[j];
+    if (sens) {
+      st.D += c * h * buf.dk_prev[j];
+      st.D.col(st.D.cols() - 1) += c * dh * buf.k_prev[j];
     }
-    buf.group_state.segment(g.state_offset(j), st.x.size()) = st.x;
   }
 }
 
-// Stage derivatives k_s = f(ξ_s, u) and their sensitivities A dξ + B du, robot by robot, added to
-// the substep's sums with RK4's weight w; u_k: the interval's controls U_k.
-void stage_derivatives(const Group& g, const double* u_k, StageBuffers& buf, double w, bool sens) {
-  for (int j = 0; j < g.robot_count(); ++j) {
-    const RobotModel& model = *g.robot(j).model;
-    const int nj = model.state_size(), mj = model.control_size();
-    const double* u = u_k + g.control_offset(j);
-    buf.k_prev[j].resize(nj);
-    model.dynamics(buf.stage[j].x.data(), u, buf.k_prev[j].data());
-    if (sens) {
-      model.jacobians(buf.stage[j].x.data(), u, buf.A, buf.B);
-      buf.dk_prev[j].noalias() = buf.A * buf.stage[j].D;
-      buf.dk_prev[j].middleCols(nj, mj) += buf.B;
-    }
-    buf.k_sum[j] += w * buf.k_prev[j];
-    if (sens) buf.dk_sum[j] += w * buf.dk_prev[j];
+// Stage s's derivative k_s = f(ξ_s, u) of robot j and its sensitivity A dξ + B du, added to the
+// substep's sums with RK4's weight w_s; u: the robot's controls.
+void robot_stage_derivative(const RobotModel& model, const double* u, StageBuffers& buf, int j, int s, bool sens) {
+  const int nj = model.state_size(), mj = model.control_size();
+  buf.k_prev[j].resize(nj);
+  model.dynamics(buf.stage[j].x.data(), u, buf.k_prev[j].data());
+  if (sens) {
+    model.jacobians(buf.stage[j].x.data(), u, buf.A, buf.B);
+    buf.dk_prev[j].noalias() = buf.A * buf.stage[j].D;
+    buf.dk_prev[j].middleCols(nj, mj) += buf.B;
+  }
+  buf.k_sum[j] += kStageW[s] * buf.k_prev[j];
+  if (sens) buf.dk_sum[j] += kStageW[s] * buf.dk_prev[j];
+}
+
+// The substep's end: x += h/6·Σ w_s k_s, and D with it (h's own share, dh/6·Σ, in t_f's column).
+void robot_substep_end(RobotSensitivity& x, const StageBuffers& buf, int j, double h, double dh, bool sens) {
+  x.x += (h / 6.0) * buf.k_sum[j];
+  if (sens) {
+    x.D += (h / 6.0) * buf.dk_sum[j];
+    x.D.col(x.D.cols() - 1) += (dh / 6.0) * buf.k_sum[j];
   }
 }
 
@@ -205,9 +215,6 @@ void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, 
   const double dh = step_share(k);  // ∂h/∂t_f
   const double h = t_f * dh;
   const double a = problem_.cost.a, b = problem_.cost.b;
-  const double stage_c[4] = {0.0, 0.5, 0.5, 1.0};
-  const double stage_w[4] = {1.0, 2.0, 2.0, 1.0};
-
   double obstacle_sum = 0.0, collision_sum = 0.0;
   Eigen::VectorXd& dL = w.penalty_gradient[k];
   dL.setZero(n_ + m_ + 1);
@@ -224,11 +231,14 @@ void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, 
     }
     for (int s = 0; s < 4; ++s) {
       // Stage states of every robot, then the penalty at the stage (it couples the robots).
-      stage_states(g, buf, s, stage_c[s], h, dh, sens);
+      for (int j = 0; j < R; ++j) {
+        robot_stage_state(buf.cur[j], buf, j, s, h, dh, sens);
+        buf.group_state.segment(g.state_offset(j), buf.stage[j].x.size()) = buf.stage[j].x;
+      }
       double obs = 0.0, col = 0.0;
       buf.penalty_grad.setZero(n_);
       g.penalties(buf.group_state.data(), a, b, sens ? buf.penalty_grad.data() : nullptr, &obs, &col);
-      const double weight = stage_w[s] / 6.0;
+      const double weight = kStageW[s] / 6.0;
       obstacle_sum += weight * h * obs;
       collision_sum += weight * h * col;
       if (sens) {
@@ -243,15 +253,11 @@ void ShootingTranscription::propagate(const Eigen::VectorXd& z, int k, Work& w, 
           dL[n_ + m_] += gj[nj + mj];
         }
       }
-      // Stage derivatives k_s = f(ξ_s, u) and their sensitivities A dξ + B du.
-      stage_derivatives(g, z.data() + control_index(k), buf, stage_w[s], sens);
+      for (int j = 0; j < R; ++j)
+        robot_stage_derivative(*g.robot(j).model, z.data() + control_index(k) + g.control_offset(j), buf, j, s, sens);
     }
     for (int j = 0; j < R; ++j) {
-      buf.cur[j].x += (h / 6.0) * buf.k_sum[j];
-      if (sens) {
-        buf.cur[j].D += (h / 6.0) * buf.dk_sum[j];
-        buf.cur[j].D.col(buf.cur[j].D.cols() - 1) += (dh / 6.0) * buf.k_sum[j];
-      }
+      robot_substep_end(buf.cur[j], buf, j, h, dh, sens);
       if (!buf.cur[j].x.allFinite()) w.finite[k] = 0;
     }
     if (sub == S / 2 - 1) w.mid[k] = buf.cur;
@@ -267,8 +273,6 @@ void ShootingTranscription::probe(const Eigen::VectorXd& z, int k, double theta,
   const int R = g.robot_count(), S = settings_.substeps;
   const double dh = uniform() ? theta / (N_ * S) : theta * settings_.interval_fractions[k] / S;  // ∂h/∂t_f
   const double h = z[time_index()] * dh;
-  const double stage_c[4] = {0.0, 0.5, 0.5, 1.0};
-  const double stage_w[4] = {1.0, 2.0, 2.0, 1.0};
   if (static_cast<int>(out.size()) != R) out.resize(R);
   const auto wanted = [&](int j) { return (ja < 0 && jb < 0) || j == ja || j == jb; };
   for (int j = 0; j < R; ++j) {
@@ -288,31 +292,10 @@ void ShootingTranscription::probe(const Eigen::VectorXd& z, int k, double theta,
       buf.k_sum[j].setZero(nj);
       if (sens) buf.dk_sum[j].setZero(nj, nj + mj + 1);
       for (int s = 0; s < 4; ++s) {
-        RobotSensitivity& st = buf.stage[j];
-        st.x = out[j].x;
-        if (sens) st.D = out[j].D;
-        if (s > 0) {
-          st.x += stage_c[s] * h * buf.k_prev[j];
-          if (sens) {
-            st.D += stage_c[s] * h * buf.dk_prev[j];
-            st.D.col(st.D.cols() - 1) += stage_c[s] * dh * buf.k_prev[j];
-          }
-        }
-        buf.k_prev[j].resize(nj);
-        model.dynamics(st.x.data(), u, buf.k_prev[j].data());
-        if (sens) {
-          model.jacobians(st.x.data(), u, buf.A, buf.B);
-          buf.dk_prev[j].noalias() = buf.A * st.D;
-          buf.dk_prev[j].middleCols(nj, mj) += buf.B;
-        }
-        buf.k_sum[j] += stage_w[s] * buf.k_prev[j];
-        if (sens) buf.dk_sum[j] += stage_w[s] * buf.dk_prev[j];
+        robot_stage_state(out[j], buf, j, s, h, dh, sens);
+        robot_stage_derivative(model, u, buf, j, s, sens);
       }
-      out[j].x += (h / 6.0) * buf.k_sum[j];
-      if (sens) {
-        out[j].D += (h / 6.0) * buf.dk_sum[j];
-        out[j].D.col(out[j].D.cols() - 1) += (dh / 6.0) * buf.k_sum[j];
-      }
+      robot_substep_end(out[j], buf, j, h, dh, sens);
     }
 }
 

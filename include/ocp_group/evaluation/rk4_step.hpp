@@ -2,9 +2,11 @@
 // The classical fourth-order Runge–Kutta step of a state alone: the sample-and-hold RK4 of
 // integrator.hpp and the arcs of the extremal's indirect shooting (extremal/shooting_system.hpp)
 // take it. The search's lane kernels (src/evaluation/lanes/) have their own, SIMD, copy; the
-// variational steps that carry a Jacobian with the state (the shooting arcs' sensitivity, the
-// refinement's transcription) have theirs. The operations, and their order, are those both callers
-// took before, so that their results stay bit-identical.
+// variational steps that carry a Jacobian with the state have theirs: the refinement's
+// transcription one per-robot substep (robot_stage_state, robot_stage_derivative,
+// robot_substep_end in transcription.cpp) that its interval propagation and its check-point probes
+// share, its taped Hessian interval and the shooting arcs' sensitivity their own. The operations,
+// and their order, are those both callers took before, so that their results stay bit-identical.
 namespace ocp_group {
 
 // The stage derivatives and the stage state of one step, sized once and reused.

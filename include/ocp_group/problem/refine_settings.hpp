@@ -169,11 +169,11 @@ struct RefineSettings {
 // the benchmark set, the search's 3.5–5.9 s down to 1.0–2.9 s.
 inline int default_search_generations(int robots) { return robots >= 8 ? 16 : 48; }
 
-// Below this many robots the keep-left/right starts come at three paces, not one (solve.cpp).
+// Below this many robots the keep-left/right starts also come at a brisk and a slow pace (solve.cpp).
 inline constexpr int kPacedGroup = 8;
 
 // The starts screened when the problem file does not say: 12 below 8 robots (8, and the 4 starts
-// of the extra paces); 6 from 8 on, where no winner of the benchmark set ranked below 5th by its
+// of the two paces); 6 from 8 on, where no winner of the benchmark set ranked below 5th by its
 // estimate (docs/performance.md); 4 from 16 on, where one screening solve costs 10-40 s and the
 // winners ranked in the first 2.
 inline int default_screen_limit(int robots) { return robots >= 16 ? 4 : robots >= kPacedGroup ? 6 : 12; }
