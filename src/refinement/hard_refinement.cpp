@@ -396,11 +396,16 @@ std::vector<IntervalDip> interval_dips(const Problem& p, const Trajectory& repla
   return out;
 }
 
+namespace {
+
+// The check points of `constraint` in `interval`.
 int points_of(const std::vector<CheckPoint>& points, int interval, int constraint) {
   int n = 0;
   for (const CheckPoint& c : points) n += c.interval == interval && c.constraint == constraint;
   return n;
 }
+
+}  // namespace
 
 std::vector<CheckPoint> densified(const std::vector<CheckPoint>& current, const std::vector<IntervalDip>& near,
                                   int density, int intervals) {
@@ -453,7 +458,7 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
   // first met (3.2e-5 at density 4): a margin on every row for it cost two solves and 27 s, where a
   // third check round costs one.)
   constexpr int kDensities[] = {4, 16};
-  constexpr int kFinestPoints = 2 * 16 - 2;  // an interval's points of one constraint at density 16
+  constexpr int kFinestPoints = 2 * kDensities[1] - 2;  // an interval's points of one constraint at the finest
   constexpr int kCheckRounds = 3;
   int margin_rounds = 0;
   // A refined mesh goes through the same rounds. Its margin used to come at once (the dips there
@@ -493,9 +498,8 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
     StartResult next = solve_hard(p, candidate, ts, last, options, pool, stop, StartKind::kHot, &out);
     failures += next.nlp.status == NlpStatus::kRestorationFailure;
     say_solve(p, progress,
-              check ? "check-point round " + std::to_string(rounds) + " (" +
-                                           std::to_string(ts.check_points.size()) + " points)"
-                                     : "margin " + number_text(ts.margin),
+              check ? "check-point round " + std::to_string(rounds) + " (" + std::to_string(ts.check_points.size()) + " points)"
+                    : "margin " + number_text(ts.margin),
               next);
     if (!next.reached && out.reached) break;  // keep the last that reached the targets
     next.mesh_rounds = out.mesh_rounds;
