@@ -228,25 +228,30 @@ std::vector<StartGuess> refinement_starts(const Problem& problem, const Shooting
   std::vector<StartGuess> rollouts =
       rollout_candidates(problem, problem.refine.rollout_starts, problem.optimizer.seed, rollout_search);
   candidates.insert(candidates.begin(), std::make_move_iterator(rollouts.begin()), std::make_move_iterator(rollouts.end()));
-  // Timed by the layout and by the search's best: which pace suits a crowded layout differs.
-  const double paced = 1.25 * layout_travel_time(problem.group), searched = s.evaluation.t_f;
-  const bool distinct = std::abs(searched - paced) >= 0.05 * paced;
-  for (int pace = 0; pace < (distinct ? 2 : 1); ++pace)
-    for (auto& c : straight_line_candidates(problem, pace == 0 ? paced : searched, pace == 0)) {
-      if (pace == 1) c.route += "_searched_pace";
+  // Timed by the layout (1.25·T, with the priority starts) and by the search's best: which pace
+  // suits a crowded layout differs. Where the robots meet depends on their pace, and so does the
+  // optimum the NLP finds from there: on a four-robot swap through a gap d wide, keep-left/right at
+  // 1.25·T converge to t_f = 1.84830 (two robots round the obstacles' outer sides), at 1.5·T to
+  // 1.83375 (all four through the gap, in pairs); on irregular fields the brisk pace found optima
+  // 0.5–7.8 % lower on 3 of 10 (docs/results.md). Small groups screen a start in 0.1–0.5 s, so
+  // they also try a brisk and a slow pace.
+  struct Pace {
+    double t_f;
+    const char* suffix;
+    bool priorities;
+  };
+  const double travel = layout_travel_time(problem.group), paced = 1.25 * travel, searched = s.evaluation.t_f;
+  std::vector<Pace> paces = {{paced, "", true}};
+  if (std::abs(searched - paced) >= 0.05 * paced) paces.push_back({searched, "_searched_pace", false});
+  if (problem.group.robot_count() < kPacedGroup) {
+    paces.push_back({1.0 * travel, "_brisk_pace", false});
+    paces.push_back({1.5 * travel, "_slow_pace", false});
+  }
+  for (const Pace& pace : paces)
+    for (auto& c : straight_line_candidates(problem, pace.t_f, pace.priorities)) {
+      c.route += pace.suffix;
       candidates.push_back(std::move(c));
     }
-  // Where the robots meet depends on their pace, and so does the optimum the NLP finds from there:
-  // on a four-robot swap through a gap d wide, keep-left/right at 1.25·T converge to t_f = 1.84830
-  // (two robots round the obstacles' outer sides), at 1.5·T to 1.83375 (all four through the gap,
-  // in pairs); on irregular fields the brisk pace found optima 0.5–7.8 % lower on 3 of 10
-  // (docs/results.md). Small groups screen a start in 0.1–0.5 s, so they try both.
-  if (problem.group.robot_count() < kPacedGroup)
-    for (const auto& [factor, name] : {std::pair{1.0, "_brisk_pace"}, std::pair{1.5, "_slow_pace"}})
-      for (auto& c : straight_line_candidates(problem, factor * layout_travel_time(problem.group), false)) {
-        c.route += name;
-        candidates.push_back(std::move(c));
-      }
   return candidates;
 }
 
