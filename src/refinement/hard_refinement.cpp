@@ -479,7 +479,8 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
     std::vector<IntervalDip> coarse;  // the dips whose constraint is not at the finest density there
     for (const IntervalDip& d : dips)
       if (points_of(ts.check_points, d.interval, d.constraint) < kFinestPoints) coarse.push_back(d);
-    const bool check = rounds == 0 || (rounds < kCheckRounds && !coarse.empty());
+    // Check rounds first; once a margin has come, only margins.
+    const bool check = margin_rounds == 0 && (rounds == 0 || (rounds < kCheckRounds && !coarse.empty()));
     if (check) {
       // Near its bound: within twice the worst dip (the contact arcs, where the next dips appear).
       const std::vector<IntervalDip> near =
@@ -489,7 +490,6 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
     } else {
       if (out.feasible || margin_rounds >= options.margin_rounds) break;
       ++margin_rounds;
-      rounds = std::max(rounds, kCheckRounds);
       ts.margin += 1.1 * worst;
     }
     ++rounds;
