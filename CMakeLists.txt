@@ -144,7 +144,7 @@ target_compile_options(ocp_group PRIVATE ${OCP_WARNINGS})
 target_link_libraries(ocp_group PRIVATE ocp_group_app)
 
 if(OCP_GROUP_BUILD_BENCH)
-  foreach(b bench_evaluator bench_soma bench_fma_limit)
+  foreach(b bench_evaluator bench_soma bench_fma_limit bench_transcription)
     add_executable(${b} bench/${b}.cpp)
     target_compile_options(${b} PRIVATE ${OCP_WARNINGS})
     target_link_libraries(${b} PRIVATE ocp_group_lib fmt::fmt)

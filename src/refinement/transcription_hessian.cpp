@@ -19,6 +19,9 @@ struct AdjointBuffers {
   std::vector<Eigen::VectorXd> xi, k;  // ξ_s and k_s of substep i at [4i + s]
   std::vector<Eigen::VectorXd> grad;   // ∇P(ξ_s) (soft)
   std::vector<double> P;               // P(ξ_s) (soft)
+  // A replay's share of P(ξ_s) and of ∂/∂t_f per moved robot (its terms, its partners' dot
+  // products), at [t·R + j] and [j]: each moved robot's Hessian entry of t_f as its own sweep's.
+  std::vector<double> P_robot, t_robot;
   Eigen::VectorXd x_bar, sub_bar, xi_bar, u_bar;
   std::vector<Eigen::VectorXd> k_bar;  // 4 stages
   // Every robot's k_s, A_s, B_s of a recorded run, at [(4i + s)·R + j]: a run in which only one
@@ -30,27 +33,34 @@ struct AdjointBuffers {
   std::vector<RobotSensitivity> probe_states;
   AdjointBuffers(int n, int m, int substeps, int robots)
       : x(substeps + 1, Eigen::VectorXd(n)), xi(4 * substeps, Eigen::VectorXd(n)), k(4 * substeps, Eigen::VectorXd(n)),
-        grad(4 * substeps, Eigen::VectorXd(n)), P(4 * substeps, 0.0), x_bar(n), sub_bar(n), xi_bar(n), u_bar(m),
+        grad(4 * substeps, Eigen::VectorXd(n)), P(4 * substeps, 0.0),
+        P_robot(4 * substeps * robots, 0.0), t_robot(robots, 0.0), x_bar(n), sub_bar(n), xi_bar(n), u_bar(m),
         k_bar(4, Eigen::VectorXd(n)), k_tape(4 * substeps * robots), A_tape(4 * substeps * robots),
         B_tape(4 * substeps * robots), probe(robots, n) {}
 };
 
-// Which model calls a local gradient makes: all (kAll), all and taped (kRecord), or only
-// `robot`'s, the others' from the tape (kReplay).
+// Which model calls a local gradient makes: all (kAll), all and taped (kRecord), or only the moved
+// robots', the others' from the tape (kReplay).
 //
-// A replay may also name the robots its column can move (`active`: the robot itself and the
-// partners of its pairs that come near contact in the interval). The dynamics are robot by robot,
-// so moving one robot's (X_k, U_k) moves only its own stage states; every other robot's share of
-// the gradient changes only through a pair term with it. With `active` the sweep computes only the
-// active robots' terms: what it leaves out is the same in the +step and −step sweeps and cancels
-// from their difference, so the Hessian column is the same at a fraction of the cost. The partners
-// are those of the pair penalties that come near contact (soft mode) or of the pair rows the
-// interval has (hard mode: a row couples two robots through its multiplier, whatever the distance).
+// A replay names the robots whose (X_k, U_k) moved (`moved`) and, for each robot, the robots a
+// column of it can move (`partners[j]`: itself and the partners of its pairs that come near contact
+// in the interval). The dynamics are robot by robot, so moving one robot's variables moves only its
+// own stage states; every other robot's share of the gradient changes only through a pair term with
+// it. The sweep computes only the moved robots' terms and their partners' (`active`): what it leaves
+// out is the same in the +step and −step sweeps and cancels from their difference. The partners are
+// those of the pair penalties that come near contact (soft mode) or of the pair rows the interval has
+// (hard mode: a row couples two robots through its multiplier, whatever the distance).
+//
+// Robots that share no partner move disjoint rows of the gradient (but for t_f's), so one pair of
+// sweeps gives a column of each of them at once (the Hessian's columns grouped as by Curtis, Powell
+// and Reid): an interval whose robots are far apart pays five pairs of sweeps, not five per robot.
 struct TapeUse {
   enum Mode { kAll, kRecord, kReplay } mode = kAll;
-  int robot = -1;
-  const std::vector<int>* active = nullptr;  // kReplay: the robots the sweep computes; null: all
-  bool computes(int j) const { return mode != kReplay || j == robot; }
+  const std::vector<char>* moved = nullptr;                 // kReplay: per robot, whether it moved
+  const std::vector<int>* moved_list = nullptr;             // kReplay: those robots
+  const std::vector<std::vector<int>>* partners = nullptr;  // kReplay: per robot, itself and its partners
+  const std::vector<int>* active = nullptr;                 // kReplay: the moved robots' partners together
+  bool computes(int j) const { return mode != kReplay || (*moved)[j]; }
 };
 
 namespace {
@@ -128,10 +138,17 @@ void forward_sweep(const IntervalSweep& p, AdjointBuffers& b) {
       if (p.soft) {
         double obs = 0.0, col = 0.0;
         b.grad[t].setZero();
-        if (p.tape.active)
-          g.robot_penalties(p.tape.robot, *p.tape.active, b.xi[t].data(), p.a, p.bw, b.grad[t].data(), &obs, &col);
-        else
+        if (p.tape.mode == TapeUse::kReplay) {
+          for (const int j : *p.tape.moved_list) {
+            double o = 0.0, c = 0.0;
+            g.robot_penalties(j, (*p.tape.partners)[j], b.xi[t].data(), p.a, p.bw, b.grad[t].data(), &o, &c);
+            b.P_robot[t * p.R + j] = p.a * o + p.bw * c;
+            obs += o;
+            col += c;
+          }
+        } else {
           g.penalties(b.xi[t].data(), p.a, p.bw, b.grad[t].data(), &obs, &col);
+        }
         b.P[t] = p.a * obs + p.bw * col;
       }
       b.x[i + 1] += (h / 6.0) * kStageW[s] * b.k[t];
@@ -182,6 +199,9 @@ double reverse_sweep(const IntervalSweep& p, double sigma, const double* midpoin
   const double h = p.h;
   b.u_bar.setZero();
   double h_bar = 0.0;
+  const bool replay = p.tape.mode == TapeUse::kReplay;
+  if (replay)
+    for (const int j : *p.tape.moved_list) b.t_robot[j] = 0.0;
   // The robots the reverse sweep runs for, and x̄·k over their state blocks only.
   std::vector<int> all_robots;
   if (!p.tape.active) {
@@ -199,12 +219,17 @@ double reverse_sweep(const IntervalSweep& p, double sigma, const double* midpoin
     for (int s = 0; s < 4; ++s) {
       b.k_bar[s] = (h / 6.0) * kStageW[s] * b.x_bar;
       h_bar += kStageW[s] / 6.0 * robots_dot(p, robots, b.x_bar, b.k[4 * i + s]);
+      if (replay)
+        for (const int j : *p.tape.moved_list)
+          b.t_robot[j] += kStageW[s] / 6.0 * robots_dot(p, (*p.tape.partners)[j], b.x_bar, b.k[4 * i + s]);
     }
     for (int s = 3; s >= 0; --s) {
       const int t = 4 * i + s;
       if (p.soft) {
         b.xi_bar = (sigma * kStageW[s] / 6.0 * h) * b.grad[t];
         h_bar += sigma * kStageW[s] / 6.0 * b.P[t];
+        if (replay)
+          for (const int j : *p.tape.moved_list) b.t_robot[j] += sigma * kStageW[s] / 6.0 * b.P_robot[t * p.R + j];
       } else {
         b.xi_bar.setZero();
       }
@@ -215,6 +240,9 @@ double reverse_sweep(const IntervalSweep& p, double sigma, const double* midpoin
       if (s > 0) {
         b.k_bar[s - 1] += (kStageC[s] * h) * b.xi_bar;
         h_bar += kStageC[s] * robots_dot(p, robots, b.xi_bar, b.k[t - 1]);
+        if (replay)
+          for (const int j : *p.tape.moved_list)
+            b.t_robot[j] += kStageC[s] * robots_dot(p, (*p.tape.partners)[j], b.xi_bar, b.k[t - 1]);
       }
     }
     b.x_bar = b.sub_bar;
@@ -246,26 +274,32 @@ void ShootingTranscription::local_lagrangian_gradient(const Eigen::VectorXd& z, 
   out.head(n_) = b.x_bar;
   out.segment(n_, m_) = b.u_bar;
   out[n_ + m_] = h_bar * dh;
+  const bool replay = tape.mode == TapeUse::kReplay;
+  if (replay)
+    for (const int j : *tape.moved_list) b.t_robot[j] *= dh;
   if (soft) return;
   // Node rows of node k (interior nodes only): functions of X_k.
   if (k >= 1 && k <= N_ - 1)
     add_point_rows_gradient(g, z.data() + state_index(k), lambda + rows_.node_row(k),
                             rows_.constraints_at(rows_.node_point(k)), out.data());
-  add_check_point_gradient(z, k, lambda, b.probe, b.probe_states, out, tape.mode == TapeUse::kReplay ? tape.robot : -1);
+  add_check_point_gradient(z, k, lambda, b.probe, b.probe_states, out, replay ? tape.moved : nullptr,
+                           replay ? b.t_robot.data() : nullptr);
 }
 
 void ShootingTranscription::add_check_point_gradient(const Eigen::VectorXd& z, int k, const double* lambda,
                                                      StageBuffers& buf, std::vector<RobotSensitivity>& states,
-                                                     Eigen::VectorXd& out, int only) const {
+                                                     Eigen::VectorXd& out, const std::vector<char>* moved,
+                                                     double* t_robot) const {
   const Group& g = problem_.group;
   const std::vector<CheckPoint>& points = settings_.check_points;
   for (int i : checks_of_[k]) {
     const CheckPoint& cp = points[i];
     const Group::PhaseConstraint pc = g.phase_constraint(cp.constraint);
     const int ja = pc.robot, jb = pc.other;
-    if (only >= 0 && only != ja && only != jb) continue;  // unmoved: the same in both differences
+    if (moved && !(*moved)[ja] && !(jb >= 0 && (*moved)[jb])) continue;  // unmoved: the same in both differences
     probe(z, k, cp.fraction, buf, true, states, ja, jb);
     const double lam = lambda[rows_.extra_row(i)];
+    const int owner = moved && (*moved)[ja] ? ja : jb;  // the moved robot whose t_f entry this is
     // λ·∂g/∂(p_x, p_y) of robot j through its sensitivities to the interval's parameters.
     auto add = [&](int j, double gx, double gy) {
       const RobotModel& model = *g.robot(j).model;
@@ -275,6 +309,7 @@ void ShootingTranscription::add_check_point_gradient(const Eigen::VectorXd& z, i
       out.segment(g.state_offset(j), nj) += d.head(nj).transpose();
       out.segment(n_ + g.control_offset(j), mj) += d.segment(nj, mj).transpose();
       out[n_ + m_] += d[nj + mj];
+      if (t_robot) t_robot[owner] += d[nj + mj];
     };
     auto position = [&](int j) {
       const RobotModel& model = *g.robot(j).model;
@@ -445,6 +480,26 @@ Eigen::VectorXd difference_scales(const Group& g, int n, int m) {
   return scale;
 }
 
+// Robots in groups of which no two share a partner (greedy, in robot order): their Hessian
+// columns come from one pair of sweeps (TapeUse). partners[j] holds j itself.
+void group_robots(const std::vector<std::vector<int>>& partners, std::vector<std::vector<int>>& groups,
+                  std::vector<int>& mark) {
+  const int R = static_cast<int>(partners.size());
+  groups.clear();
+  mark.assign(static_cast<std::size_t>(R) * R, 0);  // mark[g·R + l]: robot l is a partner of group g's
+  for (int j = 0; j < R; ++j) {
+    std::size_t g = 0;
+    for (; g < groups.size(); ++g) {
+      bool clash = false;
+      for (const int l : partners[j]) clash = clash || mark[g * R + l];
+      if (!clash) break;
+    }
+    if (g == groups.size()) groups.emplace_back();
+    groups[g].push_back(j);
+    for (const int l : partners[j]) mark[g * R + l] = 1;
+  }
+}
+
 }  // namespace
 
 void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, const double* lambda,
@@ -455,9 +510,11 @@ void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, cons
   const Group& g = problem_.group;
   const int R = g.robot_count();
   std::vector<AdjointBuffers> buffers(workers(), AdjointBuffers(n_, m_, settings_.substeps, R));
-  const std::vector<int> owner = local_owners();
   const bool soft = settings_.mode == ConstraintMode::kSoft;
   std::vector<std::vector<std::vector<int>>> active(workers(), std::vector<std::vector<int>>(R));
+  std::vector<std::vector<std::vector<int>>> groups(workers());
+  std::vector<std::vector<int>> marks(workers()), unions(workers());
+  std::vector<std::vector<char>> moved_masks(workers(), std::vector<char>(R, 0));
   const Eigen::VectorXd scale = difference_scales(g, n_, m_);
   const Eigen::VectorXd x0 = g.initial_state();
   const Eigen::VectorXd centre = 0.5 * (g.control_upper() + g.control_lower());
@@ -465,29 +522,79 @@ void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, cons
   std::vector<double> from(P, 0.0);
   for (int i = 0; i < n_; ++i) from[i] = x0[i];
   for (int c = 0; c < m_; ++c) from[n_ + c] = centre[c];
+  // Robot j's local variable number s (its states, then its controls; −1 past them).
+  const auto local_of = [&](int j, int s) {
+    const RobotModel& model = *g.robot(j).model;
+    if (s < model.state_size()) return g.state_offset(j) + s;
+    if (s < model.state_size() + model.control_size()) return n_ + g.control_offset(j) + s - model.state_size();
+    return -1;
+  };
   const auto stopped = [stop] { return stop && *stop && (*stop)(); };
   for_each_interval([&](int k, int worker) {
     Eigen::VectorXd& zp = points[worker];
     Eigen::VectorXd gp, gm;
-    blocks[k].setZero();
+    std::vector<double> t_plus;
+    Eigen::MatrixXd& H = blocks[k];
+    H.setZero();
     if (stopped()) return;
     AdjointBuffers& b = buffers[worker];
-    local_lagrangian_gradient(z, k, sigma, lambda, b, gp, {TapeUse::kRecord, -1});
-    std::vector<std::vector<int>>& moved = active[worker];
-    if (soft) active_robots(b, moved);
-    else hard_partners(k, lambda, moved);
-    for (int c = 0; c < P; ++c) {
-      if (stopped()) return;
+    local_lagrangian_gradient(z, k, sigma, lambda, b, gp, {TapeUse::kRecord});
+    std::vector<std::vector<int>>& partners = active[worker];
+    if (soft) active_robots(b, partners);
+    else hard_partners(k, lambda, partners);
+    const auto step = [&](int c) {
       const int i = local_to_global(k, c);
-      const double step = 1e-6 * std::max(scale[c], std::abs(z[i] - from[c]));
-      const TapeUse use{owner[c] >= 0 ? TapeUse::kReplay : TapeUse::kAll, owner[c],
-                        owner[c] >= 0 ? &moved[owner[c]] : nullptr};
-      zp[i] = z[i] + step;
-      local_lagrangian_gradient(zp, k, sigma, lambda, b, gp, use);
-      zp[i] = z[i] - step;
-      local_lagrangian_gradient(zp, k, sigma, lambda, b, gm, use);
+      return 1e-6 * std::max(scale[c], std::abs(z[i] - from[c]));
+    };
+    // t_f's column: every robot moves.
+    {
+      const int c = P - 1, i = local_to_global(k, c);
+      const double h = step(c);
+      zp[i] = z[i] + h;
+      local_lagrangian_gradient(zp, k, sigma, lambda, b, gp, {TapeUse::kAll});
+      zp[i] = z[i] - h;
+      local_lagrangian_gradient(zp, k, sigma, lambda, b, gm, {TapeUse::kAll});
       zp[i] = z[i];
-      blocks[k].col(c) = (gp - gm) / (2.0 * step);
+      H.col(c) = (gp - gm) / (2.0 * h);
+    }
+    group_robots(partners, groups[worker], marks[worker]);
+    std::vector<char>& moved = moved_masks[worker];
+    std::vector<int>& together = unions[worker];
+    for (const std::vector<int>& group : groups[worker]) {
+      together.clear();
+      int slots = 0;
+      for (const int j : group) {
+        moved[j] = 1;
+        together.insert(together.end(), partners[j].begin(), partners[j].end());
+        slots = std::max(slots, g.robot(j).model->state_size() + g.robot(j).model->control_size());
+      }
+      std::sort(together.begin(), together.end());
+      const TapeUse use{TapeUse::kReplay, &moved, &group, &partners, &together};
+      for (int s = 0; s < slots; ++s) {
+        if (stopped()) return;
+        for (const int sign : {1, -1}) {
+          for (const int j : group)
+            if (const int c = local_of(j, s); c >= 0) zp[local_to_global(k, c)] = z[local_to_global(k, c)] + sign * step(c);
+          local_lagrangian_gradient(zp, k, sigma, lambda, b, sign > 0 ? gp : gm, use);
+          if (sign > 0) t_plus = b.t_robot;
+        }
+        for (const int j : group) {
+          const int c = local_of(j, s);
+          if (c < 0) continue;
+          zp[local_to_global(k, c)] = z[local_to_global(k, c)];
+          const double h2 = 2.0 * step(c);
+          // Robot j's column: the rows of its partners (the others' are zero) and t_f's, its own share.
+          for (const int l : partners[j]) {
+            const RobotModel& model = *g.robot(l).model;
+            for (int s2 = 0; s2 < model.state_size() + model.control_size(); ++s2) {
+              const int r = local_of(l, s2);
+              H(r, c) = (gp[r] - gm[r]) / h2;
+            }
+          }
+          H(P - 1, c) = (t_plus[j] - b.t_robot[j]) / h2;
+        }
+      }
+      for (const int j : group) moved[j] = 0;
     }
   });
   // Summed in interval order on this thread: the t_f entries are shared by every interval.

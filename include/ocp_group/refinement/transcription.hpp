@@ -153,11 +153,13 @@ class ShootingTranscription {
   // (both −1: every robot); the other entries of `out` are left as they were.
   void probe(const Eigen::VectorXd& z, int k, double theta, StageBuffers& b, bool sensitivities,
              std::vector<RobotSensitivity>& out, int ja = -1, int jb = -1) const;
-  // out += ∇ over interval k's local variables of Σ λ_i·g_i over its extra check points; `only`
-  // ≥ 0: the points of robot `only`'s constraints alone (the others do not move in a Hessian column
-  // of that robot's variables, so both differences leave them out).
+  // out += ∇ over interval k's local variables of Σ λ_i·g_i over its extra check points; `moved`
+  // not null: the points of the marked robots' constraints alone (the others do not move in a
+  // Hessian column of those robots' variables, so both differences leave them out), each point's
+  // share of ∂/∂t_f also added to t_robot[its moved robot].
   void add_check_point_gradient(const Eigen::VectorXd& z, int k, const double* lambda, StageBuffers& b,
-                                std::vector<RobotSensitivity>& states, Eigen::VectorXd& out, int only) const;
+                                std::vector<RobotSensitivity>& states, Eigen::VectorXd& out,
+                                const std::vector<char>* moved, double* t_robot) const;
 
   const Problem& problem_;
   TranscriptionSettings settings_;
