@@ -184,8 +184,19 @@ void reverse_dynamics(const IntervalSweep& p, const std::vector<int>& robots, in
     }
     const Eigen::MatrixXd& A = p.tape.computes(j) ? b.A : b.A_tape[slot];
     const Eigen::MatrixXd& B = p.tape.computes(j) ? b.B : b.B_tape[slot];
-    b.xi_bar.segment(off, nj).noalias() += A.transpose() * b.k_bar[s].segment(off, nj);
-    b.u_bar.segment(cu, mj).noalias() += B.transpose() * b.k_bar[s].segment(off, nj);
+    // Aᵀk̄ and Bᵀk̄ as plain loops: a general matrix-vector product's dispatch costs more than the
+    // few multiply-adds of one robot's blocks (the sum runs in the same order).
+    const double* kb = b.k_bar[s].data() + off;
+    for (int c = 0; c < nj; ++c) {
+      double sum = A(0, c) * kb[0];
+      for (int r = 1; r < nj; ++r) sum += A(r, c) * kb[r];
+      b.xi_bar[off + c] += sum;
+    }
+    for (int c = 0; c < mj; ++c) {
+      double sum = B(0, c) * kb[0];
+      for (int r = 1; r < nj; ++r) sum += B(r, c) * kb[r];
+      b.u_bar[cu + c] += sum;
+    }
   }
 }
 

@@ -53,9 +53,21 @@ class ModelAdapter final : public RobotModel {
     Eigen::Map<StateVec>{dx} = out;
   }
 
+  // Both in one pass of the dynamics (one sin/cos where two passes took two).
   void jacobians(const double* x, const double* u, Eigen::MatrixXd& A, Eigen::MatrixXd& B) const override {
-    A = state_jacobian(x, u);
-    B = control_jacobian(x, u);
+    constexpr int K = N + C;
+    using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, K, 1>>;
+    Eigen::Matrix<AD, N, 1> xa, fa;
+    Eigen::Matrix<AD, C, 1> ua;
+    for (int i = 0; i < N; ++i) xa[i] = AD(x[i], K, i);
+    for (int i = 0; i < C; ++i) ua[i] = AD(u[i], K, N + i);
+    M::dynamics(xa, ua, fa);
+    A.resize(N, N);
+    B.resize(N, C);
+    for (int r = 0; r < N; ++r) {
+      A.row(r) = fa[r].derivatives().template head<N>().transpose();
+      B.row(r) = fa[r].derivatives().template tail<C>().transpose();
+    }
   }
 
   void state_costate(const double* x, const double* u, const double* psi, double* dx,
