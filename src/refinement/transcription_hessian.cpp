@@ -200,7 +200,8 @@ void reverse_dynamics(const IntervalSweep& p, const std::vector<int>& robots, in
   }
 }
 
-// Reverse, from x̄ = ∂/∂x^S in b.x_bar back to x̄ = ∂/∂X_k, with ū in b.u_bar; returns h̄.
+// Reverse, from x̄ = ∂/∂x^S in b.x_bar back to x̄ = ∂/∂X_k, with ū in b.u_bar; returns h̄ (a
+// replay: 0, and each moved robot's own share of it in b.t_robot).
 // midpoint_lambda: the multipliers of the interval's midpoint rows (hard mode), which check
 // midpoint_constraints.
 double reverse_sweep(const IntervalSweep& p, double sigma, const double* midpoint_lambda,
@@ -229,8 +230,9 @@ double reverse_sweep(const IntervalSweep& p, double sigma, const double* midpoin
     b.sub_bar = b.x_bar;
     for (int s = 0; s < 4; ++s) {
       b.k_bar[s] = (h / 6.0) * kStageW[s] * b.x_bar;
-      h_bar += kStageW[s] / 6.0 * robots_dot(p, robots, b.x_bar, b.k[4 * i + s]);
-      if (replay)
+      if (!replay)
+        h_bar += kStageW[s] / 6.0 * robots_dot(p, robots, b.x_bar, b.k[4 * i + s]);
+      else
         for (const int j : *p.tape.moved_list)
           b.t_robot[j] += kStageW[s] / 6.0 * robots_dot(p, (*p.tape.partners)[j], b.x_bar, b.k[4 * i + s]);
     }
@@ -238,8 +240,9 @@ double reverse_sweep(const IntervalSweep& p, double sigma, const double* midpoin
       const int t = 4 * i + s;
       if (p.soft) {
         b.xi_bar = (sigma * kStageW[s] / 6.0 * h) * b.grad[t];
-        h_bar += sigma * kStageW[s] / 6.0 * b.P[t];
-        if (replay)
+        if (!replay)
+          h_bar += sigma * kStageW[s] / 6.0 * b.P[t];
+        else
           for (const int j : *p.tape.moved_list) b.t_robot[j] += sigma * kStageW[s] / 6.0 * b.P_robot[t * p.R + j];
       } else {
         b.xi_bar.setZero();
@@ -250,8 +253,9 @@ double reverse_sweep(const IntervalSweep& p, double sigma, const double* midpoin
       b.sub_bar += b.xi_bar;
       if (s > 0) {
         b.k_bar[s - 1] += (kStageC[s] * h) * b.xi_bar;
-        h_bar += kStageC[s] * robots_dot(p, robots, b.xi_bar, b.k[t - 1]);
-        if (replay)
+        if (!replay)
+          h_bar += kStageC[s] * robots_dot(p, robots, b.xi_bar, b.k[t - 1]);
+        else
           for (const int j : *p.tape.moved_list)
             b.t_robot[j] += kStageC[s] * robots_dot(p, (*p.tape.partners)[j], b.xi_bar, b.k[t - 1]);
       }
