@@ -375,7 +375,7 @@ void ShootingTranscription::hard_partners(int k, const double* lambda, std::vect
   const auto add = [&](int row, int c) {
     const Group::PhaseConstraint pc = g.phase_constraint(c);
     if (!pc.is_pair() || lambda[row] == 0.0) return;
-    for (const auto [a, b] : {std::pair{pc.robot, pc.other}, std::pair{pc.other, pc.robot}})
+    for (const auto& [a, b] : {std::pair{pc.robot, pc.other}, std::pair{pc.other, pc.robot}})
       if (std::find(active[a].begin(), active[a].end(), b) == active[a].end()) active[a].push_back(b);
   };
   const auto add_point = [&](int point) {
@@ -517,101 +517,116 @@ void group_robots(const std::vector<std::vector<int>>& partners, std::vector<std
 
 }  // namespace
 
+// One thread's buffers for the Hessian's interval blocks.
+struct HessianWork {
+  AdjointBuffers b;
+  Eigen::VectorXd zp, gp, gm;  // the stepped point and the gradients at its ±steps
+  std::vector<double> t_plus;  // each moved robot's t_f share at the +step
+  std::vector<double> step;    // the interval's difference step of each local variable
+  std::vector<std::vector<int>> partners, groups;
+  std::vector<int> mark, together;
+  std::vector<char> moved;
+  HessianWork(const Eigen::VectorXd& z, int n, int m, int substeps, int robots)
+      : b(n, m, substeps, robots), zp(z), partners(robots), moved(robots, 0) {}
+};
+
+// A local variable's difference step: 1e-6 of its scale or of its distance from its start (its
+// box's centre for a control, 0 for t_f), whichever is larger (difference_scales).
+struct DifferenceSteps {
+  Eigen::VectorXd scale;
+  std::vector<double> from;
+};
+
+int ShootingTranscription::robot_local(int j, int s) const {
+  const RobotModel& model = *problem_.group.robot(j).model;
+  if (s < model.state_size()) return problem_.group.state_offset(j) + s;
+  if (s < model.state_size() + model.control_size()) return n_ + problem_.group.control_offset(j) + s - model.state_size();
+  return -1;
+}
+
+void ShootingTranscription::hessian_block(const Eigen::VectorXd& z, int k, double sigma, const double* lambda,
+                                          const DifferenceSteps& steps, HessianWork& w, Eigen::MatrixXd& H,
+                                          const StopRequest* stop) const {
+  const int P = local_size();
+  H.setZero();
+  if (stop && *stop && (*stop)()) return;
+  local_lagrangian_gradient(z, k, sigma, lambda, w.b, w.gp, {TapeUse::kRecord});
+  if (settings_.mode == ConstraintMode::kSoft) active_robots(w.b, w.partners);
+  else hard_partners(k, lambda, w.partners);
+  w.step.resize(P);
+  for (int c = 0; c < P; ++c) w.step[c] = difference_step(z, k, c, steps);
+  // t_f's column: every robot moves.
+  const int i = local_to_global(k, P - 1);
+  const double h = w.step[P - 1];
+  w.zp[i] = z[i] + h;
+  local_lagrangian_gradient(w.zp, k, sigma, lambda, w.b, w.gp, {TapeUse::kAll});
+  w.zp[i] = z[i] - h;
+  local_lagrangian_gradient(w.zp, k, sigma, lambda, w.b, w.gm, {TapeUse::kAll});
+  w.zp[i] = z[i];
+  H.col(P - 1) = (w.gp - w.gm) / (2.0 * h);
+  group_robots(w.partners, w.groups, w.mark);
+  for (const std::vector<int>& group : w.groups) {
+    if (stop && *stop && (*stop)()) return;
+    group_columns(z, k, sigma, lambda, group, w, H);
+  }
+}
+
+double ShootingTranscription::difference_step(const Eigen::VectorXd& z, int k, int c, const DifferenceSteps& steps) const {
+  return 1e-6 * std::max(steps.scale[c], std::abs(z[local_to_global(k, c)] - steps.from[c]));
+}
+
+void ShootingTranscription::group_columns(const Eigen::VectorXd& z, int k, double sigma, const double* lambda,
+                                          const std::vector<int>& group, HessianWork& w, Eigen::MatrixXd& H) const {
+  const Group& g = problem_.group;
+  const int P = local_size();
+  w.together.clear();
+  int slots = 0;
+  for (const int j : group) {
+    w.moved[j] = 1;
+    w.together.insert(w.together.end(), w.partners[j].begin(), w.partners[j].end());
+    slots = std::max(slots, g.robot(j).model->state_size() + g.robot(j).model->control_size());
+  }
+  std::sort(w.together.begin(), w.together.end());
+  const TapeUse use{TapeUse::kReplay, &w.moved, &group, &w.partners, &w.together};
+  for (int s = 0; s < slots; ++s) {
+    for (const int sign : {1, -1}) {
+      for (const int j : group)
+        if (const int c = robot_local(j, s); c >= 0)
+          w.zp[local_to_global(k, c)] = z[local_to_global(k, c)] + sign * w.step[c];
+      local_lagrangian_gradient(w.zp, k, sigma, lambda, w.b, sign > 0 ? w.gp : w.gm, use);
+      if (sign > 0) w.t_plus = w.b.t_robot;
+    }
+    for (const int j : group) {
+      const int c = robot_local(j, s);
+      if (c < 0) continue;
+      w.zp[local_to_global(k, c)] = z[local_to_global(k, c)];
+      const double h2 = 2.0 * w.step[c];
+      // Robot j's column: the rows of its partners (the others' are zero) and t_f's, its own share.
+      for (const int l : w.partners[j]) {
+        const RobotModel& model = *g.robot(l).model;
+        for (int s2 = 0; s2 < model.state_size() + model.control_size(); ++s2) {
+          const int r = robot_local(l, s2);
+          H(r, c) = (w.gp[r] - w.gm[r]) / h2;
+        }
+      }
+      H(P - 1, c) = (w.t_plus[j] - w.b.t_robot[j]) / h2;
+    }
+  }
+  for (const int j : group) w.moved[j] = 0;
+}
+
 void ShootingTranscription::hessian(const Eigen::VectorXd& z, double sigma, const double* lambda,
                                     std::vector<double>& values, const StopRequest* stop) const {
   const int P = local_size();
   std::vector<Eigen::MatrixXd> blocks(N_, Eigen::MatrixXd(P, P));
-  std::vector<Eigen::VectorXd> points(workers(), z);
   const Group& g = problem_.group;
-  const int R = g.robot_count();
-  std::vector<AdjointBuffers> buffers(workers(), AdjointBuffers(n_, m_, settings_.substeps, R));
-  const bool soft = settings_.mode == ConstraintMode::kSoft;
-  std::vector<std::vector<std::vector<int>>> active(workers(), std::vector<std::vector<int>>(R));
-  std::vector<std::vector<std::vector<int>>> groups(workers());
-  std::vector<std::vector<int>> marks(workers()), unions(workers());
-  std::vector<std::vector<char>> moved_masks(workers(), std::vector<char>(R, 0));
-  const Eigen::VectorXd scale = difference_scales(g, n_, m_);
+  std::vector<HessianWork> work(workers(), HessianWork(z, n_, m_, settings_.substeps, g.robot_count()));
+  DifferenceSteps steps{difference_scales(g, n_, m_), std::vector<double>(P, 0.0)};
   const Eigen::VectorXd x0 = g.initial_state();
   const Eigen::VectorXd centre = 0.5 * (g.control_upper() + g.control_lower());
-  // Where a local variable's distance is measured from: its start, its box's centre, 0 for t_f.
-  std::vector<double> from(P, 0.0);
-  for (int i = 0; i < n_; ++i) from[i] = x0[i];
-  for (int c = 0; c < m_; ++c) from[n_ + c] = centre[c];
-  // Robot j's local variable number s (its states, then its controls; −1 past them).
-  const auto local_of = [&](int j, int s) {
-    const RobotModel& model = *g.robot(j).model;
-    if (s < model.state_size()) return g.state_offset(j) + s;
-    if (s < model.state_size() + model.control_size()) return n_ + g.control_offset(j) + s - model.state_size();
-    return -1;
-  };
-  const auto stopped = [stop] { return stop && *stop && (*stop)(); };
-  for_each_interval([&](int k, int worker) {
-    Eigen::VectorXd& zp = points[worker];
-    Eigen::VectorXd gp, gm;
-    std::vector<double> t_plus;
-    Eigen::MatrixXd& H = blocks[k];
-    H.setZero();
-    if (stopped()) return;
-    AdjointBuffers& b = buffers[worker];
-    local_lagrangian_gradient(z, k, sigma, lambda, b, gp, {TapeUse::kRecord});
-    std::vector<std::vector<int>>& partners = active[worker];
-    if (soft) active_robots(b, partners);
-    else hard_partners(k, lambda, partners);
-    const auto step = [&](int c) {
-      const int i = local_to_global(k, c);
-      return 1e-6 * std::max(scale[c], std::abs(z[i] - from[c]));
-    };
-    // t_f's column: every robot moves.
-    {
-      const int c = P - 1, i = local_to_global(k, c);
-      const double h = step(c);
-      zp[i] = z[i] + h;
-      local_lagrangian_gradient(zp, k, sigma, lambda, b, gp, {TapeUse::kAll});
-      zp[i] = z[i] - h;
-      local_lagrangian_gradient(zp, k, sigma, lambda, b, gm, {TapeUse::kAll});
-      zp[i] = z[i];
-      H.col(c) = (gp - gm) / (2.0 * h);
-    }
-    group_robots(partners, groups[worker], marks[worker]);
-    std::vector<char>& moved = moved_masks[worker];
-    std::vector<int>& together = unions[worker];
-    for (const std::vector<int>& group : groups[worker]) {
-      together.clear();
-      int slots = 0;
-      for (const int j : group) {
-        moved[j] = 1;
-        together.insert(together.end(), partners[j].begin(), partners[j].end());
-        slots = std::max(slots, g.robot(j).model->state_size() + g.robot(j).model->control_size());
-      }
-      std::sort(together.begin(), together.end());
-      const TapeUse use{TapeUse::kReplay, &moved, &group, &partners, &together};
-      for (int s = 0; s < slots; ++s) {
-        if (stopped()) return;
-        for (const int sign : {1, -1}) {
-          for (const int j : group)
-            if (const int c = local_of(j, s); c >= 0) zp[local_to_global(k, c)] = z[local_to_global(k, c)] + sign * step(c);
-          local_lagrangian_gradient(zp, k, sigma, lambda, b, sign > 0 ? gp : gm, use);
-          if (sign > 0) t_plus = b.t_robot;
-        }
-        for (const int j : group) {
-          const int c = local_of(j, s);
-          if (c < 0) continue;
-          zp[local_to_global(k, c)] = z[local_to_global(k, c)];
-          const double h2 = 2.0 * step(c);
-          // Robot j's column: the rows of its partners (the others' are zero) and t_f's, its own share.
-          for (const int l : partners[j]) {
-            const RobotModel& model = *g.robot(l).model;
-            for (int s2 = 0; s2 < model.state_size() + model.control_size(); ++s2) {
-              const int r = local_of(l, s2);
-              H(r, c) = (gp[r] - gm[r]) / h2;
-            }
-          }
-          H(P - 1, c) = (t_plus[j] - b.t_robot[j]) / h2;
-        }
-      }
-      for (const int j : group) moved[j] = 0;
-    }
-  });
+  for (int i = 0; i < n_; ++i) steps.from[i] = x0[i];
+  for (int c = 0; c < m_; ++c) steps.from[n_ + c] = centre[c];
+  for_each_interval([&](int k, int worker) { hessian_block(z, k, sigma, lambda, steps, work[worker], blocks[k], stop); });
   // Summed in interval order on this thread: the t_f entries are shared by every interval.
   values.assign(hessian_structure_.size(), 0.0);
   for (int k = 0; k < N_; ++k) {

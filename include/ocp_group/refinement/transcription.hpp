@@ -25,6 +25,8 @@ namespace ocp_group {
 
 struct StageBuffers;
 struct AdjointBuffers;
+struct HessianWork;
+struct DifferenceSteps;
 struct TapeUse;
 struct RobotSensitivity;
 
@@ -145,6 +147,14 @@ class ShootingTranscription {
   // k, at the interval's midpoint or at one of its check points) whose multiplier is not zero, the
   // only terms through which its variables reach another robot's share of the Lagrangian gradient.
   void hard_partners(int k, const double* lambda, std::vector<std::vector<int>>& active) const;
+  // Interval k's Hessian block H (local variables × local variables): t_f's column by full
+  // sweeps, the robots' columns a group of robots at a time (group_columns; TapeUse).
+  void hessian_block(const Eigen::VectorXd& z, int k, double sigma, const double* lambda, const DifferenceSteps& steps,
+                     HessianWork& w, Eigen::MatrixXd& H, const StopRequest* stop) const;
+  void group_columns(const Eigen::VectorXd& z, int k, double sigma, const double* lambda, const std::vector<int>& group,
+                     HessianWork& w, Eigen::MatrixXd& H) const;
+  double difference_step(const Eigen::VectorXd& z, int k, int c, const DifferenceSteps& steps) const;
+  int robot_local(int j, int s) const;  // robot j's local variable s (its states, then controls; −1 past them)
   void build_hessian_structure();
   std::vector<int> local_owners() const;  // the robot of each local variable (−1: t_f)
   // The robots' states at fraction θ of interval k with their sensitivities to the interval's
