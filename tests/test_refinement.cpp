@@ -144,6 +144,44 @@ TEST_CASE("transcription gradient and Jacobian match central differences", "[ref
   }
 }
 
+// The transcription's Hessian at z, random multipliers, against central differences of the
+// Lagrangian gradient built from the forward-sensitivity gradient and Jacobian.
+void check_hessian_against_differences(const ShootingTranscription& tr, const Eigen::VectorXd& z) {
+  Eigen::VectorXd lambda = Eigen::VectorXd::Random(tr.constraint_count());
+  const double sigma = 0.7;
+  std::vector<double> h;
+  tr.hessian(z, sigma, lambda.data(), h);
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(tr.variable_count(), tr.variable_count());
+  for (std::size_t e = 0; e < h.size(); ++e) {
+    const auto [r, c] = tr.hessian_structure()[e];
+    REQUIRE(r >= c);  // lower triangle
+    H(r, c) += h[e];
+    if (r != c) H(c, r) += h[e];
+  }
+  auto lagrangian_gradient = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd grad;
+    std::vector<double> jac;
+    tr.evaluate(x, nullptr, &grad, nullptr, &jac);
+    Eigen::VectorXd out = sigma * grad;
+    for (std::size_t e = 0; e < jac.size(); ++e)
+      out[tr.jacobian_structure()[e].col] += lambda[tr.jacobian_structure()[e].row] * jac[e];
+    return out;
+  };
+  double worst = 0.0, scale = 0.0;
+  for (int i = 0; i < tr.variable_count(); ++i) {
+    const double step = 1e-5 * std::max(1.0, std::abs(z[i]));
+    Eigen::VectorXd zp = z, zm = z;
+    zp[i] += step;
+    zm[i] -= step;
+    const Eigen::VectorXd column = (lagrangian_gradient(zp) - lagrangian_gradient(zm)) / (2 * step);
+    worst = std::max(worst, (column - H.col(i)).cwiseAbs().maxCoeff());
+    scale = std::max(scale, column.cwiseAbs().maxCoeff());
+  }
+  INFO("worst " << worst << " of " << scale);
+  CHECK(worst < 1e-4 * scale);
+  CHECK(scale > 1.0);  // the point is one where the terms are active
+}
+
 // The Hessian's per-interval gradients come from the adjoint sweep, the gradient and Jacobian here
 // from forward sensitivities: two independent derivations of the same derivatives.
 // The five-robot circle swap meets in the middle: some intervals have every pair in contact,
@@ -180,40 +218,31 @@ TEST_CASE("transcription Hessian matches differences of the Lagrangian gradient"
     REQUIRE(near > 0);
     REQUIRE(far > 0);
   }
-  Eigen::VectorXd lambda = Eigen::VectorXd::Random(tr.constraint_count());
-  const double sigma = 0.7;
-  std::vector<double> h;
-  tr.hessian(z, sigma, lambda.data(), h);
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(tr.variable_count(), tr.variable_count());
-  for (std::size_t e = 0; e < h.size(); ++e) {
-    const auto [r, c] = tr.hessian_structure()[e];
-    REQUIRE(r >= c);  // lower triangle
-    H(r, c) += h[e];
-    if (r != c) H(c, r) += h[e];
+  check_hessian_against_differences(tr, z);
   }
-  auto lagrangian_gradient = [&](const Eigen::VectorXd& x) {
-    Eigen::VectorXd grad;
-    std::vector<double> jac;
-    tr.evaluate(x, nullptr, &grad, nullptr, &jac);
-    Eigen::VectorXd out = sigma * grad;
-    for (std::size_t e = 0; e < jac.size(); ++e)
-      out[tr.jacobian_structure()[e].col] += lambda[tr.jacobian_structure()[e].row] * jac[e];
-    return out;
-  };
-  double worst = 0.0, scale = 0.0;
-  for (int i = 0; i < tr.variable_count(); ++i) {
-    const double step = 1e-5 * std::max(1.0, std::abs(z[i]));
-    Eigen::VectorXd zp = z, zm = z;
-    zp[i] += step;
-    zm[i] -= step;
-    const Eigen::VectorXd column = (lagrangian_gradient(zp) - lagrangian_gradient(zm)) / (2 * step);
-    worst = std::max(worst, (column - H.col(i)).cwiseAbs().maxCoeff());
-    scale = std::max(scale, column.cwiseAbs().maxCoeff());
   }
-  INFO("worst " << worst << " of " << scale);
-  CHECK(worst < 1e-4 * scale);
-  CHECK(scale > 1.0);  // the point is one where the terms are active
-  }
+}
+
+// Robots of two models (3 and 4 states) in one group, crossing at the centre: the Hessian's columns
+// stepped a group of robots at a time (robots that share no partner) step each robot's own
+// variables only, whatever its size.
+TEST_CASE("transcription Hessian of a group of two models matches differences", "[refine]") {
+  const auto model = [](const char* name) { return ModelRegistry::instance().find(name); };
+  const Eigen::Vector2d lo(-5, -5), hi(5, 5);
+  const Group mixed({{"a", model("differential_drive"), Eigen::Vector3d(0, 0, 0.7), Eigen::Vector3d(6, 6, 0.7), lo, hi},
+                     {"b", model("double_integrator"), Eigen::Vector4d(6, 0, 0, 0), Eigen::Vector4d(0, 6, 0, 0), lo, hi},
+                     {"c", model("double_integrator"), Eigen::Vector4d(0, 6, 0, 0), Eigen::Vector4d(6, 0, 0, 0), lo, hi},
+                     {"d", model("differential_drive"), Eigen::Vector3d(6, 6, 3.9), Eigen::Vector3d(0, 0, 3.9), lo, hi}},
+                    {{3.0, 1.0, 0.8}}, 1.5);
+  for (const ConstraintMode mode : {ConstraintMode::kSoft, ConstraintMode::kHard}) {
+    DYNAMIC_SECTION((mode == ConstraintMode::kSoft ? "soft" : "hard")) {
+      Problem p = circle_swap_problem(4);
+      p.group = mixed;
+      p.refine.transcription.mode = mode;
+      p.refine.transcription.intervals = 6;
+      const ShootingTranscription tr(p, p.refine.transcription);
+      check_hessian_against_differences(tr, active_point(tr, 11));
+    }
   }
 }
 
