@@ -138,18 +138,15 @@ void forward_sweep(const IntervalSweep& p, AdjointBuffers& b) {
       if (p.soft) {
         double obs = 0.0, col = 0.0;
         b.grad[t].setZero();
-        if (p.tape.mode == TapeUse::kReplay) {
+        if (p.tape.mode == TapeUse::kReplay) {  // each moved robot's terms, its P apart (reverse_sweep)
           for (const int j : *p.tape.moved_list) {
-            double o = 0.0, c = 0.0;
-            g.robot_penalties(j, (*p.tape.partners)[j], b.xi[t].data(), p.a, p.bw, b.grad[t].data(), &o, &c);
-            b.P_robot[t * p.R + j] = p.a * o + p.bw * c;
-            obs += o;
-            col += c;
+            g.robot_penalties(j, (*p.tape.partners)[j], b.xi[t].data(), p.a, p.bw, b.grad[t].data(), &obs, &col);
+            b.P_robot[t * p.R + j] = p.a * obs + p.bw * col;
           }
         } else {
           g.penalties(b.xi[t].data(), p.a, p.bw, b.grad[t].data(), &obs, &col);
+          b.P[t] = p.a * obs + p.bw * col;
         }
-        b.P[t] = p.a * obs + p.bw * col;
       }
       b.x[i + 1] += (h / 6.0) * kStageW[s] * b.k[t];
     }
