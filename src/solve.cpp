@@ -388,12 +388,16 @@ std::string Solution::FullReport() const {
     << (extremal_adopted ? "  extremal: " : refined ? "  nlp:      " : "  search:   ") << "t_f " << evaluation.t_f
     << ", sum_delta " << evaluation.sum_delta << ", P_phi " << evaluation.p_phi << ", P_chi " << evaluation.p_chi
     << ", F " << evaluation.F << ", J " << evaluation.J;
-  if (refined || extremal_adopted)
+  if (refined || extremal_adopted) {
+    // The winner's own grid: the mesh refinement may have split the requested one.
+    const bool won = refinement.winner >= 0 && refinement.winner < static_cast<int>(refinement.starts.size());
+    const int grid = won ? refinement.starts[refinement.winner].transcription.intervals : refinement.intervals;
     o << " (" << (extremal_adopted ? "indirect multiple shooting" : "multiple shooting, ")
-      << (extremal_adopted ? "" : std::to_string(refinement.intervals) + " intervals") << ")\n";
-  else
+      << (extremal_adopted ? "" : std::to_string(grid) + " intervals") << ")\n";
+  } else {
     o << " (" << to_string(evaluation.status) << ", " << evaluation.stats.steps << " steps, " << evaluation.stats.events
       << " events)\n";
+  }
   if (verification.simulated)
     o << "  verified: t_f " << verification.t_f << ", sum_delta " << verification.terminal_error << ", P_phi "
       << verification.p_phi << ", P_chi " << verification.p_chi << ", F " << verification.F << ", J "

@@ -3,7 +3,11 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <span>
+
+#include <stdlib.h>
 
 #include "ocp_group/problem/problem_loader.hpp"
 #include "ocp_group/refinement/dual_start.hpp"
@@ -190,4 +194,36 @@ TEST_CASE("multipliers carried between working sets follow their constraints", "
       CHECK(up.constraints[ar.first[q] + c] == (had ? d.constraints[ar.first[q] + c] : 0.0));
     }
   CHECK(up.constraints.head(ar.nodes) == d.constraints.head(ar.nodes));  // defects and terminal rows
+}
+
+TEST_CASE("an ipopt.opt in the working directory changes no solve", "[refine][options]") {
+  // IPOPT reads ./ipopt.opt by default; the solver's options must be NlpOptions' alone, or a file
+  // left in a user's directory would change every result without a word.
+  const Problem p = load_problem_from_string(kPass, "pass");
+  const ShootingTranscription tr(p, hard_grid(p, 20));
+  const NlpSolution reference = cold_hard_solve(p, tr);
+  REQUIRE(reference.converged());
+  REQUIRE(reference.iterations > 3);
+
+  char dir_template[] = "/tmp/ocp_group_ipopt_opt_XXXXXX";
+  REQUIRE(::mkdtemp(dir_template) != nullptr);
+  const std::filesystem::path dir(dir_template), before = std::filesystem::current_path();
+  {
+    std::ofstream opt(dir / "ipopt.opt");
+    opt << "max_iter 1\nprint_level 0\n";
+  }
+  std::filesystem::current_path(dir);
+  NlpSolution beside;
+  try {
+    beside = cold_hard_solve(p, tr);
+  } catch (...) {
+    std::filesystem::current_path(before);
+    std::filesystem::remove_all(dir);
+    throw;
+  }
+  std::filesystem::current_path(before);
+  std::filesystem::remove_all(dir);
+  INFO(beside.message);
+  CHECK(beside.iterations == reference.iterations);
+  CHECK(beside.z == reference.z);
 }

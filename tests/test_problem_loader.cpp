@@ -185,9 +185,9 @@ TEST_CASE("the search's generations before the refinement follow the group's siz
   CHECK(load_problem(test::source_path("data/paper_two_robots.yaml")).refine.search_generations == 48);
   CHECK(load_problem(test::source_path("data/four_robot_swap.yaml")).refine.search_generations == 48);
   const Problem eight = load_problem(test::source_path("data/eight_robot_circle.yaml"));
-  CHECK(eight.refine.search_generations == 16);
+  CHECK(eight.refine.search_generations == 4);
   CHECK(default_search_generations(7) == 48);
-  CHECK(default_search_generations(8) == 16);
+  CHECK(default_search_generations(8) == 4);
   // Said in the file: kept, whatever the group.
   Problem asked = eight;
   asked.refine.search_generations = 40;

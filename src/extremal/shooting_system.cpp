@@ -59,43 +59,27 @@ void MultipleShooting::integrate_arc(Eigen::VectorXd& z, double final_time, ArcS
 }
 
 void MultipleShooting::integrate_arc_sensitivity(Eigen::VectorXd& z, double final_time, Eigen::MatrixXd& Y) const {
-  // RK4 applied to (z, Y) with dY/ds = t_f·DF(z)·Y + [0 | F(z)] is exactly the derivative of the RK4 map.
+  // RK4 applied to (z, Y) with dY/ds = t_f·DF(z)·Y + [0 | F(z)] is exactly the derivative of the RK4
+  // map: the state-only step of rk4_step.hpp on the pair, stored as one vector [z, Y column by column].
   const double h = 1.0 / (intervals_ * substeps_);
-  const int d = 2 * n_;
-  Y.setZero(d, d + 1);
-  Y.leftCols(d).setIdentity();
-  Eigen::VectorXd f(d), zs(d), dz(d);
-  Eigen::MatrixXd jac(d, d), Ys(d, d + 1), dY(d, d + 1), K(d, d + 1);
-  const auto stage = [&](const Eigen::VectorXd& zi, const Eigen::MatrixXd& Yi, Eigen::VectorXd& k,
-                         Eigen::MatrixXd& Ki) {
-    h_->flow_jacobian(zi.data(), f.data(), jac);
-    k = final_time * f;
-    Ki.noalias() = final_time * jac * Yi;
-    Ki.col(d) += f;
+  const int d = 2 * n_, cells = d * (d + 1);
+  Eigen::VectorXd zy(d + cells);
+  zy.head(d) = z;
+  Eigen::Map<Eigen::MatrixXd>(zy.data() + d, d, d + 1).leftCols(d).setIdentity();
+  Eigen::Map<Eigen::MatrixXd>(zy.data() + d, d, d + 1).col(d).setZero();
+  Rk4Buffers<Eigen::VectorXd> b(d + cells);
+  Eigen::VectorXd f(d);
+  Eigen::MatrixXd jac(d, d);
+  const auto flow = [&](int, const double* s, double* ds) {
+    h_->flow_jacobian(s, f.data(), jac);
+    Eigen::Map<Eigen::VectorXd>(ds, d) = final_time * f;
+    Eigen::Map<Eigen::MatrixXd> K(ds + d, d, d + 1);
+    K.noalias() = final_time * jac * Eigen::Map<const Eigen::MatrixXd>(s + d, d, d + 1);
+    K.col(d) += f;
   };
-  Eigen::VectorXd k(d);
-  for (int step = 0; step < substeps_; ++step) {
-    stage(z, Y, k, K);
-    dz = k;
-    dY = K;
-    zs = z + 0.5 * h * k;
-    Ys = Y + 0.5 * h * K;
-    stage(zs, Ys, k, K);
-    dz += 2.0 * k;
-    dY += 2.0 * K;
-    zs = z + 0.5 * h * k;
-    Ys = Y + 0.5 * h * K;
-    stage(zs, Ys, k, K);
-    dz += 2.0 * k;
-    dY += 2.0 * K;
-    zs = z + h * k;
-    Ys = Y + h * K;
-    stage(zs, Ys, k, K);
-    dz += k;
-    dY += K;
-    z += (h / 6.0) * dz;
-    Y += (h / 6.0) * dY;
-  }
+  for (int step = 0; step < substeps_; ++step) rk4_step(flow, zy, b, 0.5 * h, h, h / 6.0);
+  z = zy.head(d);
+  Y = Eigen::Map<const Eigen::MatrixXd>(zy.data() + d, d, d + 1);
 }
 
 void MultipleShooting::residual(const Eigen::VectorXd& w, Eigen::VectorXd& r) const {

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <mutex>
 #include <sstream>
+#include <string>
 
 #include "ocp_group/support/process_pool.hpp"
 #include "ocp_group/support/work_limits.hpp"
@@ -472,7 +473,10 @@ NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::Ve
                                "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
         opt->SetNumericValue(push, 1e-6);
     }
-    if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    // IPOPT's Initialize() reads ./ipopt.opt when one is there: a file left in the user's working
+    // directory would change every solve without a word. The solver's options are the ones set
+    // above, from NlpOptions, and nothing else ("" skips the file).
+    if (app->Initialize(std::string()) != Ipopt::Solve_Succeeded) {
       out.status = NlpStatus::kInvalidOption;
       out.message = "IPOPT could not be initialised";
       return out;

@@ -1,12 +1,16 @@
 #pragma once
-// The classical fourth-order Runge–Kutta step of a state alone: the sample-and-hold RK4 of
-// integrator.hpp and the arcs of the extremal's indirect shooting (extremal/shooting_system.hpp)
-// take it. The search's lane kernels (src/evaluation/lanes/) have their own, SIMD, copy; the
-// variational steps that carry a Jacobian with the state have theirs: the refinement's
-// transcription one per-robot substep (robot_stage_state, robot_stage_derivative,
-// robot_substep_end in transcription.cpp) that its interval propagation and its check-point probes
-// share, its taped Hessian interval and the shooting arcs' sensitivity their own. The operations,
-// and their order, are those both callers took before, so that their results stay bit-identical.
+// The classical fourth-order Runge–Kutta step of one vector: the sample-and-hold RK4 of
+// integrator.hpp, and both kinds of arc of the extremal's indirect shooting
+// (extremal/shooting_system.hpp): the state-costate arc, and its sensitivity arc, which steps the
+// pair (z, ∂z/∂[z₀, t_f]) as one vector. Three steppers stay apart, each for a reason:
+// - the search's lane kernels (src/evaluation/lanes/): SIMD across individuals;
+// - the transcription's per-robot variational substep (robot_stage_state, robot_stage_derivative,
+//   robot_substep_end in transcription.cpp), shared by its interval propagation and its
+//   check-point probes: it carries each robot's Jacobian blocks, not a dense one;
+// - the taped forward sweep of the Hessian (transcription_hessian.cpp): it records every stage for
+//   the discrete adjoint that follows, and replays the robots a column leaves unmoved.
+// The operations, and their order, are those the callers took before, so their results stay
+// bit-identical.
 namespace ocp_group {
 
 // The stage derivatives and the stage state of one step, sized once and reused.

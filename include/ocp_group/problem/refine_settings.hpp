@@ -163,11 +163,12 @@ struct RefineSettings {
   HardOptions hard_options() const { return {nlp_options(), transcription.margin, margin_rounds, mesh_rounds}; }
 };
 
-// The search's generations before the refinement when the problem file does not say: 48, or 16 for
+// The search's generations before the refinement when the problem file does not say: 48, or 4 for
 // 8 robots or more. From 8 robots on, no start of the trajectory search won in 18 runs on 9 layouts
-// (docs/performance.md), and 16 generations gave the same J to 1e-10 on all four 8-robot layouts of
-// the benchmark set, the search's 3.5–5.9 s down to 1.0–2.9 s.
-inline int default_search_generations(int robots) { return robots >= 8 ? 16 : 48; }
+// and none was even screened (they rank behind the geometric and rollout starts; docs/performance.md):
+// 4 generations gave every 8- and 16-robot layout of the benchmark set the same J to the last digit
+// as 16, the search's 0.6–3.0 s down to 0.2–1.4 s.
+inline int default_search_generations(int robots) { return robots >= 8 ? 4 : 48; }
 
 // Below this many robots the keep-left/right starts also come at a brisk and a slow pace (solve.cpp).
 inline constexpr int kPacedGroup = 8;
