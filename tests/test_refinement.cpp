@@ -633,6 +633,34 @@ TEST_CASE("a soft optimum that cuts through a small obstacle is reported as cons
   CHECK(fallback.refinement.starts[fallback.refinement.soft_winner].verification.constraints.violated());
 }
 
+TEST_CASE("a start that screens as a tie of a finalist that broke the tolerance is not converged again", "[refine]") {
+  // One robot straight through a small obstacle: the soft optimum cuts it beyond the tolerance.
+  const Problem p = load_problem_from_string(test::one_robot_past_obstacle("[3, 0.05]", 0.3), "small-obstacle");
+  Trajectory line;
+  line.state_size = 3;
+  line.control_size = 2;
+  for (int i = 0; i <= 10; ++i) line.rows.push_back({0.6 * i / 10.0, 0.6 * i, 0.0, 0.0, 10.0, 10.0});
+  // Three copies of one start screen to one value, bit for bit, in one route class.
+  std::vector<StartGuess> starts;
+  for (const char* name : {"first", "copy_1", "copy_2"}) starts.push_back({name, 0.0, line});
+  RefineSettings settings = p.refine;
+  settings.processes = 1;
+  settings.finalists = 1;
+  const RefinementReport r = refine_candidates(p, starts, settings);
+  REQUIRE(r.screen_intervals > 0);
+  REQUIRE(r.winner == 0);
+  CHECK(r.starts[1].screen.J == r.starts[0].screen.J);
+  CHECK(r.starts[2].screen.J == r.starts[0].screen.J);
+  // The first converged, reached the targets and cut the obstacle ...
+  CHECK(r.starts[0].reached);
+  CHECK_FALSE(r.starts[0].feasible);
+  // ... and the copies, which could only converge to the same cut, were not solved again (they
+  // were before: a finalist that broke the tolerance made room for the next-best start).
+  CHECK_FALSE(r.starts[1].finalist);
+  CHECK_FALSE(r.starts[2].finalist);
+  CHECK(r.starts[1].nlp.status == NlpStatus::kNotRun);
+}
+
 TEST_CASE("data/three_robot_crossing.yaml: three robots cross without touching, near their bound", "[refine][data]") {
   Problem p = load_problem(test::source_path("data/three_robot_crossing.yaml"));
   p.optimizer.threads = 2;
