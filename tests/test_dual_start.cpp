@@ -7,11 +7,10 @@
 #include <fstream>
 #include <span>
 
-#include <stdlib.h>
-
 #include "ocp_group/problem/problem_loader.hpp"
 #include "ocp_group/refinement/dual_start.hpp"
 #include "ocp_group/refinement/nlp_solver.hpp"
+#include "cli_helpers.hpp"
 #include "test_helpers.hpp"
 
 using namespace ocp_group;
@@ -205,24 +204,23 @@ TEST_CASE("an ipopt.opt in the working directory changes no solve", "[refine][op
   REQUIRE(reference.converged());
   REQUIRE(reference.iterations > 3);
 
-  char dir_template[] = "/tmp/ocp_group_ipopt_opt_XXXXXX";
-  REQUIRE(::mkdtemp(dir_template) != nullptr);
-  const std::filesystem::path dir(dir_template), before = std::filesystem::current_path();
-  {
-    std::ofstream opt(dir / "ipopt.opt");
-    opt << "max_iter 1\nprint_level 0\n";
-  }
-  std::filesystem::current_path(dir);
+  const std::filesystem::path dir = test::cli::fresh_dir("ipopt_opt");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "ipopt.opt") << "max_iter 1\nprint_level 0\n";
+  // Back to the old working directory, and the scratch directory gone, however the solve ends.
+  struct InDirectory {
+    std::filesystem::path before = std::filesystem::current_path(), dir;
+    explicit InDirectory(std::filesystem::path d) : dir(std::move(d)) { std::filesystem::current_path(dir); }
+    ~InDirectory() {
+      std::filesystem::current_path(before);
+      std::filesystem::remove_all(dir);
+    }
+  };
   NlpSolution beside;
-  try {
+  {
+    const InDirectory in(dir);
     beside = cold_hard_solve(p, tr);
-  } catch (...) {
-    std::filesystem::current_path(before);
-    std::filesystem::remove_all(dir);
-    throw;
   }
-  std::filesystem::current_path(before);
-  std::filesystem::remove_all(dir);
   INFO(beside.message);
   CHECK(beside.iterations == reference.iterations);
   CHECK(beside.z == reference.z);
