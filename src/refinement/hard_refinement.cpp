@@ -495,7 +495,7 @@ StartResult tighten_hard(const Problem& p, const StartGuess& candidate, StartRes
     ++rounds;
     ++solves;
     const Eigen::VectorXd last = out.nlp.z;
-    StartResult next = solve_hard(p, candidate, ts, last, options, pool, stop, StartKind::kHot, &out);
+    StartResult next = solve_hard(p, candidate, ts, last, options, pool, stop, StartKind::kResume, &out);
     failures += next.nlp.status == NlpStatus::kRestorationFailure;
     say_solve(p, progress,
               check ? "check-point round " + std::to_string(rounds) + " (" + std::to_string(ts.check_points.size()) + " points)"

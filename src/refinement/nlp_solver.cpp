@@ -451,9 +451,10 @@ NlpSolution solve_transcription(const ShootingTranscription& tr, const Eigen::Ve
     } else {
       opt->SetIntegerValue("acceptable_iter", 0);  // IPOPT's 0: never stop at an acceptable point
     }
-    if (kind == StartKind::kWarm || kind == StartKind::kHot) {
+    if (kind != StartKind::kCold) {
+      const bool resume = kind == StartKind::kResume && nlp->warm_duals();
       opt->SetStringValue("mu_strategy", "monotone");
-      opt->SetNumericValue("mu_init", kind == StartKind::kHot ? 1e-6 : 1e-3);
+      opt->SetNumericValue("mu_init", resume ? 1e-9 : kind == StartKind::kWarm ? 1e-3 : 1e-6);
     } else {
       opt->SetStringValue("mu_strategy", "adaptive");
     }

@@ -70,11 +70,15 @@ NlpSolution nlp_solution_from_bytes(const std::string& bytes);
 // barrier small and decreases it monotonically, so the first iterations do not push the point
 // back into the interior, away from the constraints it already touches, and then spend a hundred
 // iterations coming back (measured on the hard problem: 230 iterations cold, 33–60 warm).
-// A hot start starts the barrier smaller still, at 1e-6: z0 the solution of the same grid with a
-// few more rows or a slightly larger margin (hard_refinement.hpp's rounds), of the same grid's soft
-// problem (the hard fallback), or of a coarse hard grid where a point has many rows (the
-// refinement stage's rule: there a barrier of 1e-3 over thousands of rows inflates t_f first).
-enum class StartKind { kCold, kWarm, kHot };
+// A hot start starts the barrier smaller still, at 1e-6: z0 the solution of the same grid's soft
+// problem (the hard fallback), of a finer mesh's prolongation, or of a coarse hard grid where a
+// point has many rows (the refinement stage's rule: there a barrier of 1e-3 over thousands of rows
+// inflates t_f first). A resumed start (with the last solve's multipliers; hot without them)
+// starts the barrier where that solve ended, 1e-9: z0 the solution of the same grid with a few more
+// check points or a margin of 1e-5 more (hard_refinement.hpp's rounds). From 1e-6 such a round
+// first climbed to the barrier's optimum (t_f 1e-3 up on an eight-robot field) and took 30 more
+// iterations to come back: 46–54 iterations a round, against 2–26 resumed.
+enum class StartKind { kCold, kWarm, kHot, kResume };
 
 // Whether the transcription's NLP keeps the documented bounds (support/work_limits.hpp: dimension
 // and nonzeros); solve_transcription refuses one that does not (NlpStatus::kTooLarge).
