@@ -95,6 +95,7 @@ add_library(ocp_group_lib STATIC
   src/problem/layout_shift.cpp
   src/refinement/refinement_stage.cpp
   src/refinement/hard_refinement.cpp
+  src/refinement/weighted_fallback.cpp
   src/evaluation/constraint_check.cpp
   src/evaluation/replay_verdict.cpp
   src/extremal/smoothed_hamiltonian.cpp

@@ -2,10 +2,12 @@
 
 #include "ocp_group/refinement/hard_refinement.hpp"
 #include "ocp_group/refinement/rollout_starts.hpp"
+#include "ocp_group/refinement/weighted_fallback.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -131,6 +133,9 @@ void adopt_refined(const Problem& problem, Solution& s) {
     const StartResult& soft = s.refinement.starts[s.refinement.soft_winner];
     what << "; the soft optimum (J = " << soft.verification.J << ") broke the tolerance ("
          << soft.verification.constraints.describe(problem.group) << "), so the hard problem was solved from it";
+    if (s.refinement.fallback_weight_factor > 0.0)
+      what << "; it did not keep the constraints, and the soft problem with the weights a, b times "
+           << s.refinement.fallback_weight_factor << " did (its J under the problem's own weights)";
   }
   const ReplayVerdict v =
       settle_status(problem, w.nlp.converged(), what.str(),
@@ -138,7 +143,12 @@ void adopt_refined(const Problem& problem, Solution& s) {
                                           ", independent simulation agrees"
                                     : "not converged to the tolerance, but targets reached and verified",
                     s);
-  if (v.outcome == ReplayOutcome::kConstraintsViolated && !hard)
+  if (v.outcome == ReplayOutcome::kConstraintsViolated && !hard && s.refinement.fallback_tried)
+    s.message += "; the soft objective trades this clearance for time at the problem's weights a, b, and the default "
+                 "run's fallback from it (the hard problem, then the soft problem with a, b up to " +
+                 fmt::format("{:g}", *std::rbegin(kFallbackWeightFactors)) +
+                 " times) did not keep every constraint either";
+  else if (v.outcome == ReplayOutcome::kConstraintsViolated && !hard)
     s.message += "; the soft objective trades this clearance for time at the problem's weights a, b (no start kept "
                  "every constraint): raise them, or ask for --constraints hard";
 }

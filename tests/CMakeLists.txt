@@ -18,6 +18,7 @@ add_executable(ocp_group_tests
   test_cli.cpp
   test_refinement.cpp
   test_hard_refinement.cpp
+  test_weighted_fallback.cpp
   test_dual_start.cpp
   test_extremal_stage.cpp
   test_validation.cpp

@@ -262,6 +262,7 @@ void emit_refinement_hard(YAML::Emitter& e, const RefinementReport& r) {
     // The default run went on from the soft winner, which broke the tolerance, to the hard problem.
     e << YAML::Key << "hard_fallback" << YAML::Value << true;
     e << YAML::Key << "soft_winner" << YAML::Value << r.soft_winner;
+    if (r.fallback_weight_factor > 0.0) e << YAML::Key << "fallback_weight_factor" << YAML::Value << r.fallback_weight_factor;
   }
   // The hard stage's cost: the hard solves of every finalist (coarse, full grid, check-point rounds).
   double hard_seconds = 0.0;

@@ -1,6 +1,7 @@
 #include "ocp_group/refinement/hard_refinement.hpp"
 
 #include "ocp_group/refinement/dual_start.hpp"
+#include "ocp_group/refinement/weighted_fallback.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -521,6 +522,8 @@ namespace {
 
 // A feasible winner is passed over for a soft finalist this much (relative) better.
 constexpr double kFallbackGain = 0.01;
+// The fallback's hard solves' time limit, relative to the soft solve they start from, and its floor.
+constexpr double kFallbackTimeRatio = 3.0, kFallbackLeastSeconds = 10.0;
 
 bool breaks_tolerance(const StartResult& s) {
   return s.finalist && s.reached && s.verification.simulated && s.verification.constraints.violated() && s.nlp.z.size() > 0;
@@ -563,6 +566,13 @@ bool hard_from_soft(const Problem& p, RefinementReport& report, const StopReques
   // which costs a solve on a grid about twice as fine (the paper's problem: 80 -> 161 intervals).
   HardOptions options = p.refine.hard_options();
   options.mesh_rounds = 0;
+  // Each hard solve of the fallback may take kFallbackTimeRatio times the soft solve it starts from
+  // (at least kFallbackLeastSeconds): where hard iterations cost several times the soft ones, a
+  // hard solve that does not converge soon will not (32 robots: soft 36 iterations in 5.5 s; hard
+  // 78 iterations of 0.8 s up to IPOPT's 60 s limit, ending 0.7 inside an obstacle), and the
+  // weighted soft solves after it are the better use of the time.
+  options.nlp.max_seconds =
+      std::min(options.nlp.max_seconds, std::max(kFallbackLeastSeconds, kFallbackTimeRatio * soft.nlp.seconds));
   if (progress)
     progress(beside ? "the soft optimum of " + soft.nlp.route + " (J = " + number_text(soft.verification.J) +
                           ") beats the winner that keeps the constraints (J = " +
@@ -582,11 +592,32 @@ bool hard_from_soft(const Problem& p, RefinementReport& report, const StopReques
   r.finalist = true;
   r.screen.status = NlpStatus::kNotRun;
   r.screen.route = r.nlp.route;
-  const bool keeps = r.feasible && !r.verification.constraints.violated() &&
-                     (!beside || r.verification.J < report.starts[report.winner].verification.J);
-  report.starts.push_back(std::move(r));
-  if (keeps) {
+  const double to_beat = beside ? report.starts[report.winner].verification.J : std::numeric_limits<double>::infinity();
+  const auto keeps = [&](const StartResult& s) {
+    return s.feasible && !s.verification.constraints.violated() && s.verification.J < to_beat;
+  };
+  std::vector<StartResult> tried;
+  tried.push_back(std::move(r));
+  bool kept = keeps(tried.back());
+  double factor = 0.0;
+  // The hard problem did not end inside the constraints (at 32 robots it stopped at IPOPT's limit):
+  // the soft problem with heavier weights, from the soft optimum (weighted_fallback.hpp).
+  for (std::size_t i = 0; !kept && i < std::size(kFallbackWeightFactors) && !(stop && stop()); ++i) {
+    const double f = kFallbackWeightFactors[i];
+    StartResult w = weighted_soft_solve(p, i == 0 ? soft : tried.back(), f, &pool, stop);
+    say_solve(p, progress, "the hard problem did not keep the constraints: soft solve with the weights a, b times " +
+                               number_text(f), w);
+    const bool reached = w.reached;
+    kept = keeps(w);
+    if (kept) factor = f;
+    tried.push_back(std::move(w));
+    if (!reached) break;
+  }
+  for (StartResult& t : tried) report.starts.push_back(std::move(t));
+  report.fallback_tried = true;
+  if (kept) {
     report.hard_fallback = true;
+    report.fallback_weight_factor = factor;
     report.soft_winner = from;
     report.winner = static_cast<int>(report.starts.size()) - 1;
   }

@@ -72,8 +72,9 @@ void couple_near(ShootingTranscription& tr, const Eigen::VectorXd& z) {
 // A warm start's point on the transcription being solved (a solution of a nearby problem).
 using WarmStart = std::function<Eigen::VectorXd(const ShootingTranscription&)>;
 
-// The replay of an NLP solution of `ts` by CVODE, and what it shows.
-StartResult verified(const Problem& p, const TranscriptionSettings& ts, NlpSolution nlp) {
+}  // namespace
+
+StartResult verified_start(const Problem& p, const TranscriptionSettings& ts, NlpSolution nlp) {
   StartResult out;
   out.nlp = std::move(nlp);
   out.transcription = ts;
@@ -92,6 +93,8 @@ StartResult verified(const Problem& p, const TranscriptionSettings& ts, NlpSolut
   out.feasible = reached && (ts.mode == ConstraintMode::kSoft ? !v.constraints.violated() : worst_violation(p, v) <= 0.0);
   return out;
 }
+
+namespace {
 
 // A hard full-grid solve from its coarse hard solution starts hot (IPOPT's barrier at 1e-6) when a
 // point has at least this many constraint rows (robots·obstacles + pairs), warm (1e-3) below. The
@@ -199,6 +202,13 @@ int screening_intervals(const Problem& p, const RefineSettings& settings) {
   // radii ≈ 0.5: N = 20 picked J = 1.66 where 30 found 1.50, the full grid's best).
   const double per_step = 0.5 * feature;
   const double needed = std::ceil(1.25 * longest / (settings.transcription.substeps * per_step));
+  // Where the rule asks for the full grid or more, half of it still ranks the routes: on the three
+  // layouts of the benchmark and held-out sets it left unscreened (16–32 robots, radii down to
+  // 0.5), screening 40 of 80 intervals picked starts that converged to J 1.0–4.4 % lower, in 13 s
+  // instead of 189 (16 robots) and 64 instead of 86 (32); doubling the substeps on those 40, so
+  // that the step is the full grid's, picked the same starts for 1.4 times the screening time
+  // (docs/performance.md, "Screening at half the grid where the feature rule asks for all of it").
+  if (needed >= N && N / 2 >= std::max(2, base)) return N / 2;
   return static_cast<int>(std::min<double>(N, std::max<double>(base, needed)));
 }
 
@@ -496,7 +506,7 @@ void record_finalist(StageContext& ctx, const Shortlist& list, int i, const std:
   TranscriptionSettings ts = around(ctx.settings.transcription, list.from[i].trajectory);
   ts.margin = nlp.margin;
   ts.point_constraints = nlp.point_constraints;
-  StartResult r = verified(ctx.problem, ts, std::move(nlp));
+  StartResult r = verified_start(ctx.problem, ts, std::move(nlp));
   if (ctx.hard) {
     // Check points where the replay dips, solved again warm (hard_refinement.hpp).
     r.hard_seconds = hard_seconds;

@@ -52,8 +52,13 @@ struct RefinementReport {
   int winner = -1;      // index into starts: the best feasible, else the best reached; −1: none reached
   // Soft mode's fallback (hard_refinement.hpp): the soft winner broke the tolerance and the hard
   // problem was solved from it (the last start); soft_winner is the soft one's index.
+  // fallback_weight_factor > 0: the hard problem did not keep the constraints, and the winner is the
+  // soft problem's solution with a, b times this (weighted_fallback.hpp).
+  // fallback_tried: the fallback ran (its solves are the last starts), whether or not it kept them.
   bool hard_fallback = false;
   int soft_winner = -1;
+  double fallback_weight_factor = 0.0;
+  bool fallback_tried = false;
   double seconds = 0.0;
 };
 
@@ -64,12 +69,18 @@ std::vector<StartGuess> candidates_from_archive(const ShootingEvaluator& evaluat
 // penalty integrals, F = P_φ + P_χ, J = t_f + F and the objective the problem minimises.
 Evaluation reached_evaluation(const Problem& problem, double t_f, double p_phi, double p_chi);
 
+// An NLP solution of `ts` with its CVODE replay and what that shows: reached (the targets within
+// ε), feasible (soft: the constraints within the problem's tolerance; hard: kept), J under
+// `problem`'s own weights.
+StartResult verified_start(const Problem& problem, const TranscriptionSettings& ts, NlpSolution nlp);
+
 // Column names of a [t, x, u] trajectory row after t: "<robot>_<state>", then "<robot>_<control>".
 std::vector<std::string> state_control_columns(const Group& group);
 
 // The screening grid's intervals: RefineSettings::screen_intervals if set; otherwise a quarter of
 // the full grid (at least 10), or more when the layout's smallest feature (an obstacle radius, d/2)
-// needs it, so that a robot's RK4 step on the coarse grid stays within half that feature.
+// needs it, so that a robot's RK4 step on the coarse grid stays within half that feature; half the
+// full grid where that rule asks for all of it or more (measured to rank the routes still).
 int screening_intervals(const Problem& problem, const RefineSettings& settings);
 
 // A start's rank before any solve: its guess's duration plus c·Σδ of its last state. The penalties
