@@ -16,6 +16,7 @@
 #include "ocp_group/refinement/nlp_solver.hpp"
 #include "ocp_group/search/route_class.hpp"
 #include "ocp_group/refinement/refinement_stage.hpp"
+#include "ocp_group/refinement/rollout_starts.hpp"
 #include "ocp_group/refinement/hard_refinement.hpp"
 #include "ocp_group/evaluation/verification.hpp"
 #include "test_helpers.hpp"
@@ -513,6 +514,61 @@ TEST_CASE("priority starts send one robot straight through and hold it at its ta
     }
   }
   CHECK(straight_line_candidates(p, 2.0).size() == 2);
+}
+
+// The screening's probe (refine.screen_probe_iterations): every start gets the probe's iterations,
+// then the two best by J of those it left unfinished are solved again from their guesses, the very
+// solves of a screening without the probe.
+TEST_CASE("the screening's probe solves its best unfinished starts again, as a full screening does", "[refine]") {
+  Problem p = paper_problem();
+  const DirectEvaluator ev(p);
+  RouteArchive::Entry paper{"paper", 2.04975, Eigen::Map<const Eigen::VectorXd>(test::kPaperDirect.data(), 45)};
+  std::vector<StartGuess> candidates = candidates_from_archive(ev, {paper});
+  for (auto& c : straight_line_candidates(p, 1.8)) candidates.push_back(std::move(c));
+  for (auto& c : rollout_candidates(p, 3, 1)) candidates.push_back(std::move(c));
+  p.refine.screen_limit = 0;  // every start
+  p.refine.screen_probe_iterations = 0;
+  const RefinementReport full = refine_candidates(p, candidates, p.refine);
+  constexpr int kProbe = 12;
+  p.refine.screen_probe_iterations = kProbe;
+  const RefinementReport probed = refine_candidates(p, candidates, p.refine);
+  REQUIRE(full.starts.size() == probed.starts.size());
+  REQUIRE(full.screened == static_cast<int>(candidates.size()));
+  CHECK(probed.screened == full.screened);  // a rerun is not a start more
+  int longer = 0, reruns = 0, probe_only = 0;
+  for (std::size_t i = 0; i < full.starts.size(); ++i) {
+    const NlpSolution& f = full.starts[i].screen;
+    const NlpSolution& q = probed.starts[i].screen;
+    INFO(candidates[i].route << ": full " << f.iterations << " iterations, J " << f.J << "; probed " << q.iterations
+                             << ", J " << q.J);
+    if (f.iterations <= kProbe) {
+      // Finished within the probe: the same solve.
+      CHECK(q.iterations == f.iterations);
+      CHECK(q.J == f.J);
+      continue;
+    }
+    ++longer;
+    if (q.iterations == kProbe && q.status == NlpStatus::kIterationLimit) {
+      ++probe_only;
+    } else {
+      ++reruns;  // solved again from its guess: bit for bit the full screening's solve
+      CHECK(q.iterations == f.iterations);
+      CHECK(q.J == f.J);
+      CHECK(q.status == f.status);
+    }
+  }
+  REQUIRE(longer >= 3);  // the test needs the probe to leave more unfinished than it solves again
+  CHECK(reruns == 2);
+  CHECK(probe_only == longer - 2);
+  // The winner's optimum is the full screening's: the same to IPOPT's tolerance (its full-grid solve
+  // may start from where a probe left a start, 1e-7 away in J here; another basin is 1e-2 away).
+  REQUIRE(full.winner >= 0);
+  REQUIRE(probed.winner >= 0);
+  CHECK(probed.starts[probed.winner].verification.J == Approx(full.starts[full.winner].verification.J).epsilon(1e-6));
+  // No probe when it is not below the screening's own budget.
+  p.refine.screen_probe_iterations = p.refine.screen_iterations;
+  const RefinementReport unprobed = refine_candidates(p, candidates, p.refine);
+  for (std::size_t i = 0; i < full.starts.size(); ++i) CHECK(unprobed.starts[i].screen.iterations == full.starts[i].screen.iterations);
 }
 
 TEST_CASE("screening on a coarse grid finds the full grid's best start", "[refine]") {

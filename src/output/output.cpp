@@ -208,6 +208,7 @@ void emit_refine(YAML::Emitter& e, const Problem& p) {
   e << YAML::Key << "screen_intervals" << YAML::Value << r.screen_intervals;
   e << YAML::Key << "screen_limit" << YAML::Value << r.screen_limit;
   e << YAML::Key << "screen_iterations" << YAML::Value << r.screen_iterations;
+  e << YAML::Key << "screen_probe_iterations" << YAML::Value << r.screen_probe_iterations;
   e << YAML::Key << "finalists" << YAML::Value << r.finalists;
   e << YAML::Key << "finalist_gap" << YAML::Value << r.finalist_gap;
   e << YAML::Key << "max_iterations" << YAML::Value << r.max_iterations;

@@ -229,7 +229,7 @@ void fail_if_invalid(const Entry& section, const Settings& settings) {
 
 void read_refine(const Entry& e, RefineSettings& r) {
   e.expect_map({"enabled", "constraints", "intervals", "substeps", "margin", "starts", "geometric_starts", "rollout_starts",
-                "search_generations", "screen_intervals", "screen_limit", "screen_iterations", "finalists", "finalist_gap",
+                "search_generations", "screen_intervals", "screen_limit", "screen_iterations", "screen_probe_iterations", "finalists", "finalist_gap",
                 "max_iterations", "tolerance", "acceptable_tolerance", "acceptable_iterations", "max_seconds", "margin_rounds",
                 "mesh_rounds", "hard_fallback", "extremal", "extremal_epsilon", "extremal_intervals", "extremal_substeps"});
   auto flag = [&](const char* key, bool& out) {
@@ -260,6 +260,7 @@ void read_refine(const Entry& e, RefineSettings& r) {
   e.optional("screen_intervals", r.screen_intervals);
   e.optional("screen_limit", r.screen_limit);
   e.optional("screen_iterations", r.screen_iterations);
+  e.optional("screen_probe_iterations", r.screen_probe_iterations);
   e.optional("finalists", r.finalists);
   e.optional("finalist_gap", r.finalist_gap);
   e.optional("max_iterations", r.max_iterations);

@@ -45,6 +45,8 @@ bool RefineSettings::IsValid(std::string* why) const {
   if (screen_limit < 0 || screen_limit > 1000) err << "screen_limit must be in [0, 1000] (0: all), got " << screen_limit << "; ";
   if (screen_iterations < 0 || screen_iterations > 1000000)
     err << "screen_iterations must be in [0, 1000000] (0: max_iterations), got " << screen_iterations << "; ";
+  if (screen_probe_iterations < 0 || screen_probe_iterations > 1000000)
+    err << "screen_probe_iterations must be in [0, 1000000] (0: no probe), got " << screen_probe_iterations << "; ";
   if (processes < 1 || processes > 256) err << "processes must be in [1, 256], got " << processes << "; ";
   if (finalists < 1 || finalists > 64) err << "finalists must be in [1, 64], got " << finalists << "; ";
   if (!(finalist_gap >= 0.0 && finalist_gap <= 10.0)) err << "finalist_gap must be in [0, 10], got " << finalist_gap << "; ";

@@ -234,6 +234,16 @@ constexpr int kScreenRound = 4;
 // Screened values this close (relative) are taken for mirror images of one optimum.
 constexpr double kMirrorTie = 1e-3;
 
+// The screening probes every start with refine.screen_probe_iterations, then solves again, with
+// the full screening budget, the kReruns best by J of those the probe left unfinished. Simulated on
+// the IPOPT traces of every screening solve of 17 layouts (2–16 robots): the winner stayed the one
+// of the full screening on all eight of 8–16 robots, for 0–35 % less screening; probes of 30
+// iterations lost field_08_2's winner (docs/performance.md). Ranking the unfinished with defects
+// above 1e-2 last (as that simulation did) lost two held-out winners: at 40 iterations the later
+// winner is often the one whose defects are still open. A rerun starts from the start's own guess,
+// so that it is the very solve of a full screening.
+constexpr int kReruns = 2;
+
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -334,7 +344,7 @@ Screening screening_of(const StageContext& ctx, int screen_intervals) {
 // One round of the screening: the starts of `batch` solved on the coarse grid and recorded; the
 // usable ones join the full grid's order, the others `failed`.
 void screen_round(StageContext& ctx, const Screening& sc, const std::vector<int>& batch, Shortlist& list,
-                  std::vector<int>& failed) {
+                  std::vector<int>& failed, bool rerun = false) {
   RefinementReport& report = ctx.report;
   const auto task = [&](int t, bool forked) {
     const int i = batch[t];
@@ -347,7 +357,8 @@ void screen_round(StageContext& ctx, const Screening& sc, const std::vector<int>
   const auto done = [&](int t, const ProcessTaskResult& res) {
     const int i = batch[t];
     std::ostringstream o;
-    o << "screened " << report.screened + t + 1 << "/" << sc.limit << " " << ctx.candidates[i].route << ": ";
+    if (rerun) o << "solved again " << t + 1 << "/" << batch.size() << " " << ctx.candidates[i].route << ": ";
+    else o << "screened " << report.screened + t + 1 << "/" << sc.limit << " " << ctx.candidates[i].route << ": ";
     if (!res.ok) {
       o << "failed (" << res.error << ")";
     } else {
@@ -361,8 +372,10 @@ void screen_round(StageContext& ctx, const Screening& sc, const std::vector<int>
   for (std::size_t t = 0; t < batch.size(); ++t) {
     const int i = batch[t];
     NlpSolution& r = report.starts[i].screen;
+    const double probed = rerun ? r.seconds : 0.0;  // a rerun's start counts its probe's time too
     if (results[t].ok) {
       r = nlp_solution_from_bytes(results[t].bytes);
+      r.seconds += probed;
     } else {
       r.status = cut ? NlpStatus::kNotRun : NlpStatus::kFailed;
       r.message = results[t].error;
@@ -370,7 +383,7 @@ void screen_round(StageContext& ctx, const Screening& sc, const std::vector<int>
     r.route = ctx.candidates[i].route;
     r.search_value = ctx.candidates[i].search_value;
     if (r.status == NlpStatus::kNotRun) continue;
-    ++report.screened;
+    if (!rerun) ++report.screened;
     list.screened_on[i] = std::make_unique<ShootingTranscription>(ctx.problem, sc.coarse_for(ctx, i));
     if (usable(r) && r.z.size() == list.screened_on[i]->variable_count()) {
       list.from[i].trajectory = trajectory_of(*list.screened_on[i], r.z);
@@ -383,6 +396,23 @@ void screen_round(StageContext& ctx, const Screening& sc, const std::vector<int>
 
 // The screening: the starts in `ranked` order on the coarse grid, a round at a time, up to the
 // limit; the full grid's order becomes the usable ones by screened J, then the failed ones.
+// The kReruns best starts the probe left at its iteration limit, solved again from their guesses
+// with the full screening budget; their results replace the probe's.
+void rerun_unfinished(StageContext& ctx, const Screening& sc, Shortlist& list, std::vector<int>& failed) {
+  std::vector<int> unfinished;
+  for (int i = 0; i < ctx.count; ++i)
+    if (ctx.report.starts[i].screen.status == NlpStatus::kIterationLimit) unfinished.push_back(i);
+  const auto J = [&](int i) { return ctx.report.starts[i].screen.J; };
+  std::stable_sort(unfinished.begin(), unfinished.end(), [&](int a, int b) { return J(a) < J(b); });
+  if (unfinished.size() > static_cast<std::size_t>(kReruns)) unfinished.resize(kReruns);
+  if (unfinished.empty()) return;
+  for (const int i : unfinished) {
+    std::erase(list.order, i);
+    std::erase(failed, i);
+  }
+  screen_round(ctx, sc, unfinished, list, failed, true);
+}
+
 void screen_starts(StageContext& ctx, const std::vector<int>& ranked, int screen_intervals, Shortlist& list) {
   RefinementReport& report = ctx.report;
   const int count = ctx.count, P = ctx.runner.workers();
@@ -395,17 +425,26 @@ void screen_starts(StageContext& ctx, const std::vector<int>& ranked, int screen
   std::vector<int> failed;
   report.screening_stop = limit < count ? "the limit of " + std::to_string(limit) + " starts (refine.screen_limit)"
                                         : "every start screened";
+  Screening probe = sc;
+  const int probe_iterations = ctx.settings.screen_probe_iterations;
+  bool probing = probe_iterations > 0 && sc.nlp.max_iterations > probe_iterations;
+  if (probing) probe.nlp.max_iterations = probe_iterations;
   for (int r0 = 0, end = 0; r0 < count; r0 = end) {
     if (ctx.agreed_stop()) {
       report.screening_stop = "interrupted";
       break;
     }
+    if (r0 >= limit && probing) {
+      probing = false;
+      rerun_unfinished(ctx, sc, list, failed);
+    }
     // Past the limit only while no screened start has converged: one basin at least.
     if (r0 >= limit && !list.order.empty()) break;
     // A round ends at the limit, so that a limit between two rounds' ends is kept.
     end = std::min({count, r0 + kScreenRound, r0 < limit ? limit : count});
-    screen_round(ctx, sc, std::vector<int>(ranked.begin() + r0, ranked.begin() + end), list, failed);
+    screen_round(ctx, probing ? probe : sc, std::vector<int>(ranked.begin() + r0, ranked.begin() + end), list, failed);
   }
+  if (probing && !ctx.agreed_stop()) rerun_unfinished(ctx, sc, list, failed);
   const auto key = [&](int i) { return report.starts[i].screen.J; };
   std::stable_sort(list.order.begin(), list.order.end(), [&](int a, int b) { return key(a) < key(b); });
   list.order.insert(list.order.end(), failed.begin(), failed.end());  // from their own guesses, as a last resort

@@ -116,6 +116,11 @@ struct RefineSettings {
   // set no start that took more than 134 screening iterations ever won (docs/performance.md), and
   // the ones that did not stop took up to 1039 (IPOPT's time limit at 16 robots).
   int screen_iterations = 150;
+  // The screening first probes every start with this many IPOPT iterations and solves again, with
+  // screen_iterations, the two best (by J) the probe left unfinished (0: no probe; no probe either
+  // when it is not below screen_iterations). At 8–16 robots the same J on every layout of the
+  // benchmark and held-out sets, in 1–5 s less (docs/performance.md).
+  int screen_probe_iterations = 40;
   // 1: in 37 runs on 16 layouts of 2-32 robots with 2 finalists, the winner was the best-screened
   // finalist every time (docs/performance.md); the second cost a full-grid solve (16 robots: 56 s).
   int finalists = 1;
