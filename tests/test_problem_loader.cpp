@@ -216,6 +216,9 @@ TEST_CASE("the starts screened follow the group's size unless the file says", "[
   const Problem eight = load_problem(test::source_path("data/eight_robot_circle.yaml"));
   CHECK(eight.refine.screen_limit == 6);
   CHECK(eight.refine.screen_iterations == 150);
+  CHECK(eight.refine.screen_probe_iterations == 40);
+  CHECK(default_screen_probe_iterations(31) == 40);
+  CHECK(default_screen_probe_iterations(32) == 0);
   // Sixteen robots on a circle (the eight-robot file's robots, twice, on a wider circle).
   Problem sixteen = eight;
   std::vector<Robot> robots;

@@ -463,6 +463,7 @@ Problem read_problem(const YAML::Node& root, const std::string& source) {
   if (top["integrator"].defined()) read_integrator(top.required("integrator"), p.integrator);
   p.refine.search_generations = default_search_generations(p.group.robot_count());
   p.refine.screen_limit = default_screen_limit(p.group.robot_count());
+  p.refine.screen_probe_iterations = default_screen_probe_iterations(p.group.robot_count());
   p.refine.mesh_rounds = default_mesh_rounds(p.group.robot_count());
   if (top["refine"].defined()) read_refine(top.required("refine"), p.refine);
   if (top["islands"].defined()) read_islands(top.required("islands"), p.islands);

@@ -529,6 +529,26 @@ bool breaks_tolerance(const StartResult& s) {
   return s.finalist && s.reached && s.verification.simulated && s.verification.constraints.violated() && s.nlp.z.size() > 0;
 }
 
+// The hard problem did not end inside the constraints (at 32 robots it stopped at IPOPT's limit):
+// the soft problem with heavier weights (weighted_fallback.hpp), the first factor from the soft
+// optimum, each next from the last, appended to `tried` until one `keeps`. Returns its factor (0:
+// none kept them).
+double weighted_after_hard(const Problem& p, const StartResult& soft, const std::function<bool(const StartResult&)>& keeps,
+                           WorkerPool* pool, const StopRequest& stop, const RefineProgress& progress,
+                           std::vector<StartResult>& tried) {
+  for (std::size_t i = 0; i < std::size(kFallbackWeightFactors) && !(stop && stop()); ++i) {
+    const double f = kFallbackWeightFactors[i];
+    StartResult w = weighted_soft_solve(p, i == 0 ? soft : tried.back(), f, pool, stop);
+    say_solve(p, progress, "the hard problem did not keep the constraints: soft solve with the weights a, b times " +
+                               number_text(f), w);
+    const bool reached = w.reached, kept = keeps(w);
+    tried.push_back(std::move(w));
+    if (kept) return f;
+    if (!reached) break;
+  }
+  return 0.0;
+}
+
 }  // namespace
 
 int fallback_start(const RefinementReport& report) {
@@ -598,21 +618,9 @@ bool hard_from_soft(const Problem& p, RefinementReport& report, const StopReques
   };
   std::vector<StartResult> tried;
   tried.push_back(std::move(r));
-  bool kept = keeps(tried.back());
-  double factor = 0.0;
-  // The hard problem did not end inside the constraints (at 32 robots it stopped at IPOPT's limit):
-  // the soft problem with heavier weights, from the soft optimum (weighted_fallback.hpp).
-  for (std::size_t i = 0; !kept && i < std::size(kFallbackWeightFactors) && !(stop && stop()); ++i) {
-    const double f = kFallbackWeightFactors[i];
-    StartResult w = weighted_soft_solve(p, i == 0 ? soft : tried.back(), f, &pool, stop);
-    say_solve(p, progress, "the hard problem did not keep the constraints: soft solve with the weights a, b times " +
-                               number_text(f), w);
-    const bool reached = w.reached;
-    kept = keeps(w);
-    if (kept) factor = f;
-    tried.push_back(std::move(w));
-    if (!reached) break;
-  }
+  const bool hard_kept = keeps(tried.back());
+  const double factor = hard_kept ? 0.0 : weighted_after_hard(p, soft, keeps, &pool, stop, progress, tried);
+  const bool kept = hard_kept || factor > 0.0;
   for (StartResult& t : tried) report.starts.push_back(std::move(t));
   report.fallback_tried = true;
   if (kept) {

@@ -59,6 +59,11 @@ TranscriptionSettings around(const TranscriptionSettings& base, const Trajectory
   return ts;
 }
 
+// A warm start's point on the transcription being solved (a solution of a nearby problem).
+using WarmStart = std::function<Eigen::VectorXd(const ShootingTranscription&)>;
+
+}  // namespace
+
 // The Hessian keeps the blocks of robot pairs that start within 3·d of each other around an
 // interval (ShootingTranscription::couple_only_near): robots farther apart have no pair term there
 // unless the solve moves them 2·d closer, and their dense blocks are most of the linear solver's work
@@ -68,11 +73,6 @@ constexpr double kPairReach = 2.0;  // in units of d
 void couple_near(ShootingTranscription& tr, const Eigen::VectorXd& z) {
   tr.couple_only_near(z, kPairReach * tr.problem().group.min_distance());
 }
-
-// A warm start's point on the transcription being solved (a solution of a nearby problem).
-using WarmStart = std::function<Eigen::VectorXd(const ShootingTranscription&)>;
-
-}  // namespace
 
 StartResult verified_start(const Problem& p, const TranscriptionSettings& ts, NlpSolution nlp) {
   StartResult out;

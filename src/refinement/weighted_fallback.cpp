@@ -15,9 +15,7 @@ StartResult weighted_soft_solve(const Problem& problem, const StartResult& from,
   heavier.cost.b *= factor;
   ShootingTranscription tr(heavier, from.transcription);
   tr.use_pool(pool);
-  // The pair blocks near contact at the start, as every soft solve of the refinement keeps them
-  // (refinement_stage.cpp's couple_near).
-  tr.couple_only_near(from.nlp.z, 2.0 * problem.group.min_distance());
+  couple_near(tr, from.nlp.z);
   NlpSolution nlp = solve_transcription(tr, from.nlp.z, problem.refine.nlp_options(), stop, StartKind::kResume, &from.nlp.duals);
   if (nlp.z.size() != tr.variable_count()) nlp.z = from.nlp.z;
   // The heavier problem's penalties and J are not the problem's: weighed again with its a and b.

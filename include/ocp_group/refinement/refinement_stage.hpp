@@ -74,6 +74,10 @@ Evaluation reached_evaluation(const Problem& problem, double t_f, double p_phi, 
 // `problem`'s own weights.
 StartResult verified_start(const Problem& problem, const TranscriptionSettings& ts, NlpSolution nlp);
 
+// The Hessian pair blocks every soft solve of the refinement keeps: those of the robots that come
+// within reach of each other around z (ShootingTranscription::couple_only_near).
+void couple_near(ShootingTranscription& transcription, const Eigen::VectorXd& z);
+
 // Column names of a [t, x, u] trajectory row after t: "<robot>_<state>", then "<robot>_<control>".
 std::vector<std::string> state_control_columns(const Group& group);
 

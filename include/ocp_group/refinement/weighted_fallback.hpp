@@ -8,8 +8,9 @@
 //
 // Why not always the hard problem: at 32 robots its solve from the soft optimum stopped at IPOPT's
 // 60 s limit still 0.7 inside an obstacle (an iteration 0.8 s: MUMPS's factorisation over 7,793
-// inequality rows), where the soft problem with weights 10 times the problem's converged in 9 s
-// and kept the constraints (docs/performance.md, "When the hard fallback does not finish").
+// inequality rows), where the soft problem with weights 10 times the problem's converged in 134
+// iterations (20 s) and kept the constraints (docs/performance.md, "Hard rounds resumed, a
+// weighted fallback …"). Where the hard problem finishes it comes first: it keeps them to 1e-5.
 #include "ocp_group/refinement/refinement_stage.hpp"
 #include "ocp_group/support/worker_pool.hpp"
 
@@ -22,7 +23,8 @@ namespace ocp_group {
 inline constexpr double kFallbackWeightFactors[] = {10.0, 100.0, 1000.0, 10000.0};
 
 // The soft problem of `from`'s grid with a and b multiplied by `factor` (relative to `problem`'s),
-// solved hot from `from`'s solution and multipliers (the NLP options of problem.refine), and
+// solved from `from`'s solution and multipliers, resumed (StartKind::kResume: on field_08_5 65
+// iterations, against 115 hot and 336 warm), with the NLP options of problem.refine, and
 // verified under `problem`'s own weights: its J and its feasibility are the problem's, not the
 // heavier problem's. The solve's route is `from`'s with "_weighted".
 StartResult weighted_soft_solve(const Problem& problem, const StartResult& from, double factor, WorkerPool* pool,
