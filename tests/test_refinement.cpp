@@ -25,6 +25,16 @@ using namespace ocp_group;
 
 namespace {
 
+// The paper's problem's starts of the screening tests: the paper's own route (its direct search
+// vector, J 2.04975) and the two straight lines at t_f 1.8.
+std::vector<StartGuess> paper_route_and_lines(const Problem& p) {
+  const DirectEvaluator ev(p);
+  RouteArchive::Entry paper{"paper", 2.04975, Eigen::Map<const Eigen::VectorXd>(test::kPaperDirect.data(), 45)};
+  std::vector<StartGuess> candidates = candidates_from_archive(ev, {paper});
+  for (auto& c : straight_line_candidates(p, 1.8)) candidates.push_back(std::move(c));
+  return candidates;
+}
+
 // A point where every term is active: a random perturbation of the straight-line guess, which runs
 // through both obstacles and brings the robots within d of each other.
 Eigen::VectorXd active_point(const ShootingTranscription& tr, unsigned seed) {
@@ -521,10 +531,7 @@ TEST_CASE("priority starts send one robot straight through and hold it at its ta
 // solves of a screening without the probe.
 TEST_CASE("the screening's probe solves its best unfinished starts again, as a full screening does", "[refine]") {
   Problem p = paper_problem();
-  const DirectEvaluator ev(p);
-  RouteArchive::Entry paper{"paper", 2.04975, Eigen::Map<const Eigen::VectorXd>(test::kPaperDirect.data(), 45)};
-  std::vector<StartGuess> candidates = candidates_from_archive(ev, {paper});
-  for (auto& c : straight_line_candidates(p, 1.8)) candidates.push_back(std::move(c));
+  std::vector<StartGuess> candidates = paper_route_and_lines(p);
   for (auto& c : rollout_candidates(p, 3, 1)) candidates.push_back(std::move(c));
   p.refine.screen_limit = 0;  // every start
   p.refine.screen_probe_iterations = 0;
@@ -573,10 +580,7 @@ TEST_CASE("the screening's probe solves its best unfinished starts again, as a f
 
 TEST_CASE("screening on a coarse grid finds the full grid's best start", "[refine]") {
   Problem p = paper_problem();
-  const DirectEvaluator ev(p);
-  RouteArchive::Entry paper{"paper", 2.04975, Eigen::Map<const Eigen::VectorXd>(test::kPaperDirect.data(), 45)};
-  std::vector<StartGuess> candidates = candidates_from_archive(ev, {paper});
-  for (auto& c : straight_line_candidates(p, 1.8)) candidates.push_back(std::move(c));
+  std::vector<StartGuess> candidates = paper_route_and_lines(p);
   p.refine.finalists = 1;
   const RefinementReport screened = refine_candidates(p, candidates, p.refine);
   p.refine.screen_intervals = p.refine.transcription.intervals;  // no screening: every start on the full grid
