@@ -3,8 +3,11 @@
 // feasibility are judged under the problem's own weights.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "ocp_group/problem/problem_loader.hpp"
@@ -83,4 +86,46 @@ TEST_CASE("the weighted solve refuses a factor below 1 and a hard start", "[refi
                     Catch::Contains("factor below 1"));
   start.transcription.mode = ConstraintMode::kHard;
   CHECK_THROWS_WITH(weighted_soft_solve(p, start, 10.0, nullptr), Catch::Contains("not a soft solution"));
+}
+
+// A robot inside a closed ring of overlapping obstacles: every way out cuts one (by 0.14 of r = 0.6
+// at best, between two of them), so the hard problem has no solution and no weight keeps the
+// constraints. The default run goes through the whole fallback and says so.
+TEST_CASE("a layout no trajectory can keep goes through the whole fallback and says so", "[refine][fallback]") {
+  std::string obstacles;
+  for (int i = 0; i < 10; ++i) {
+    const double a = 2.0 * 3.14159265358979 * i / 10.0;
+    obstacles += "  - {center: [" + std::to_string(1.5 * std::cos(a)) + ", " + std::to_string(1.5 * std::sin(a)) +
+                 "], radius: 0.6}\n";
+  }
+  std::string file = test::one_robot_past_obstacle("[40, 40]", 0.3);  // that obstacle far away
+  file.insert(file.find("min_distance:"), obstacles);
+  Problem p = load_problem_from_string(file, "ring");
+  p.optimizer.threads = 2;
+  p.refine.search_generations = 4;
+  std::vector<std::string> lines;
+  const Solution s = solve(p, Method::kDirect, {}, {}, nullptr, [&](const std::string& l) { lines.push_back(l); });
+  INFO(s.FullReport());
+  REQUIRE(s.refined);
+  CHECK(s.status == SolutionStatus::kConstraintsViolated);
+  CHECK(s.refinement.fallback_tried);
+  CHECK_FALSE(s.refinement.hard_fallback);
+  CHECK(s.refinement.fallback_weight_factor == 0.0);
+  CHECK_THAT(s.message, Catch::Contains("did not keep every constraint either"));
+  CHECK_THAT(s.message, Catch::Contains("10000"));
+  // The hard solve, then a weighted solve per factor while they reach the targets.
+  int hard = 0, weighted = 0;
+  for (const StartResult& st : s.refinement.starts) {
+    hard += st.nlp.route.ends_with("_hard");
+    weighted += st.nlp.route.ends_with("_weighted");
+  }
+  CHECK(hard == 1);
+  CHECK(weighted >= 1);
+  CHECK(weighted <= static_cast<int>(std::size(kFallbackWeightFactors)));
+  const auto said = [&](const std::string& what) {
+    return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(what) != std::string::npos; });
+  };
+  CHECK(said("soft solve with the weights a, b times 10:"));
+  // The replay says where: the deepest cut is one of the ring's obstacles, well past the tolerance.
+  CHECK(s.verification.min_obstacle_clearance < -0.05);
 }
