@@ -217,6 +217,9 @@ TEST_CASE("the starts screened follow the group's size unless the file says", "[
   CHECK(eight.refine.screen_limit == 6);
   CHECK(eight.refine.screen_iterations == 150);
   CHECK(eight.refine.screen_probe_iterations == 40);
+  CHECK(load_problem(test::source_path("data/four_robot_swap.yaml")).refine.screen_probe_iterations == 0);
+  CHECK(default_screen_probe_iterations(7) == 0);
+  CHECK(default_screen_probe_iterations(8) == 40);
   CHECK(default_screen_probe_iterations(31) == 40);
   CHECK(default_screen_probe_iterations(32) == 0);
   // Sixteen robots on a circle (the eight-robot file's robots, twice, on a wider circle).

@@ -119,10 +119,10 @@ struct RefineSettings {
   // The screening first probes every start with this many IPOPT iterations and solves again, with
   // screen_iterations, the two best (by J) the probe left unfinished (0: no probe; no probe either
   // when it is not below screen_iterations). A problem file that does not set it gets
-  // default_screen_probe_iterations(robots). At 8–16 robots the same J on every layout of the
+  // default_screen_probe_iterations(robots); 0 here is its value below 8 robots. At 8–16 robots the same J on every layout of the
   // benchmark and held-out sets, 1–5 s sooner where starts take 60–150 iterations, up to 1.5 s
   // later where every start finishes in 20–70 (docs/performance.md, "The screening's probe").
-  int screen_probe_iterations = 40;
+  int screen_probe_iterations = 0;
   // 1: in 37 runs on 16 layouts of 2-32 robots with 2 finalists, the winner was the best-screened
   // finalist every time (docs/performance.md); the second cost a full-grid solve (16 robots: 56 s).
   int finalists = 1;
@@ -186,12 +186,14 @@ inline constexpr int kPacedGroup = 8;
 // winners ranked in the first 2.
 inline int default_screen_limit(int robots) { return robots >= 16 ? 4 : robots >= kPacedGroup ? 6 : 12; }
 
-// The screening's probe when the problem file does not say: 40 iterations below 32 robots, none
-// from 32 on. At 8–16 robots every layout of the benchmark and held-out sets kept its J with it;
-// at 32 every screening start is still descending at 40 iterations, the probe ranked two of the
-// four by where it left them, and field_32_2 ended at J 6.13321 against 5.99022, its run and
-// field_32_1's 2 and 1.8 times as long (docs/performance.md, "The screening's probe").
-inline int default_screen_probe_iterations(int robots) { return robots >= 32 ? 0 : 40; }
+// The screening's probe when the problem file does not say: 40 iterations from 8 to 31 robots,
+// none below 8 or from 32 on. At 8–16 robots every layout of the benchmark and held-out sets kept
+// its J with it. At 32 every screening start is still descending at 40 iterations, the probe ranked
+// two of the four by where it left them, and field_32_2 ended at J 6.13321 against 5.99022, its
+// run and field_32_1's 2 and 1.8 times as long. On the ten irregular 4-robot fields two winners
+// changed for worse ones (t_f 2.04098 against 2.02521, 1.91624 against 1.89439), where a whole
+// screening costs a few seconds (docs/performance.md, "The screening's probe").
+inline int default_screen_probe_iterations(int robots) { return robots >= kPacedGroup && robots < 32 ? 40 : 0; }
 
 // The hard mode's mesh-refinement rounds when the problem file does not say: 1 below 8 robots, 0
 // from 8 on. At eight robots (the eight-robot circle) the split grid of 227 intervals stopped at
